@@ -91,6 +91,9 @@ class CrosscheckReport:
     method: str
     patches: int
     checks: tuple[Check, ...] = field(default_factory=tuple)
+    #: per-sample figures when asked for: ``u``, ``v`` (k,), ``points`` (k, 3) native, ``deviation`` (k,)
+    #: = |native - OCCT| at each sample (the colour map of a viewer).
+    deviation_map: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         out = asdict(self)
@@ -136,6 +139,7 @@ def crosscheck(
     tolerance: float | None = None,
     step_roundtrip: bool = False,
     operations_check: bool = True,
+    deviation_map: bool = False,
 ) -> CrosscheckReport:
     """Compare the native evaluator of ``surface`` with OCCT on its converted patches.
 
@@ -147,6 +151,7 @@ def crosscheck(
         step_roundtrip: also write STEP, read it back with OCCT and compare.
         operations_check: also compare numpy's degree elevation, knot insertion and segment
             with OCCT's ``IncreaseDegree``, ``InsertUKnot``/``InsertVKnot`` and ``Segment``.
+        deviation_map: also return every sample's parameters, native point and point deviation.
 
     Returns:
         The report; ``passed`` is the conjunction of every check.
@@ -276,6 +281,11 @@ def crosscheck(
         method=conversion.method,
         patches=len(conversion.patches),
         checks=tuple(checks),
+        deviation_map=(
+            {"u": u.tolist(), "v": v.tolist(), "points": native[:, 0, 0].tolist(), "deviation": dev.tolist()}
+            if deviation_map
+            else None
+        ),
     )
 
 

@@ -51,6 +51,7 @@ from .schemas import (
     VersionResponse,
 )
 from .settings import Settings, get_settings
+from .viewer import mount_viewer
 
 __all__ = ["create_app", "app_version"]
 
@@ -261,6 +262,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "tolerance": req.tolerance,
                 "step_roundtrip": req.step_roundtrip,
                 "operations": req.operations,
+                "deviation_map": req.deviation_map,
             },
         )
         return CrosscheckResponse.model_validate(report)
@@ -485,4 +487,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def op_unknown(op: str) -> JSONResponse:
         raise NotFound(f"unknown operation {op!r}; available: {', '.join(sorted(engine.OPERATIONS))}", field=("op",))
 
+    mount_viewer(app)
     return app

@@ -161,8 +161,9 @@ def check(
     tolerance: float | None = None,
     step_roundtrip: bool = False,
     operations: bool = True,
+    deviation_map: bool = False,
 ) -> CrosscheckReport:
-    return crosscheck(kernel_ready(surface), _occt(), samples, tolerance, step_roundtrip, operations)
+    return crosscheck(kernel_ready(surface), _occt(), samples, tolerance, step_roundtrip, operations, deviation_map)
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,12 @@ def _convert(kw: dict[str, Any]) -> dict[str, Any]:
 def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
     s = engine.build_surface(kw["surface"])
     rep = engine.check(
-        s, kw.get("samples", 21), kw.get("tolerance"), kw.get("step_roundtrip", False), kw.get("operations", True)
+        s,
+        kw.get("samples", 21),
+        kw.get("tolerance"),
+        kw.get("step_roundtrip", False),
+        kw.get("operations", True),
+        kw.get("deviation_map", False),
     )
     return rep.to_dict()
 

@@ -444,6 +444,9 @@ class CrosscheckRequest(_Model):
     tolerance: float | None = Field(None, gt=0, description="absolute point tolerance; default 1e-9 x model size")
     step_roundtrip: bool = False
     operations: bool = Field(True, description="also compare elevation/insertion/segment with OCCT's algorithms")
+    deviation_map: bool = Field(
+        False, description="also return every sample's parameters, native point and |native - OCCT| (a colour map)"
+    )
 
 
 class CheckModel(BaseModel):
@@ -452,6 +455,13 @@ class CheckModel(BaseModel):
     tolerance: float
     passed: bool
     detail: str = ""
+
+
+class DeviationMap(BaseModel):
+    u: list[float] = Field(description="the samples' construction parameters")
+    v: list[float]
+    points: list[tuple[float, float, float]] = Field(description="the native evaluator's points")
+    deviation: list[float] = Field(description="|native - OCCT| at each sample, model units")
 
 
 class CrosscheckResponse(BaseModel):
@@ -469,6 +479,7 @@ class CrosscheckResponse(BaseModel):
     method: str
     patches: int
     checks: list[CheckModel]
+    deviation_map: DeviationMap | None = Field(None, description="per-sample figures, when asked for")
 
 
 class MeshOptions(_Model):

@@ -152,6 +152,26 @@ def test_crosscheck_report(client: TestClient, rng: np.random.Generator) -> None
     assert rep["occt_version"][:1] in ("7", "8")
 
 
+def test_crosscheck_deviation_map(client: TestClient) -> None:
+    """The per-sample map: one entry per sample, its max is the report's, its points lie on the sphere."""
+    spec = example("hemisphere_bezier")
+    plain = client.post("/v1/crosscheck", json={"surface": spec, "samples": 9, "operations": False}).json()
+    assert plain["deviation_map"] is None
+    rep = client.post(
+        "/v1/crosscheck", json={"surface": spec, "samples": 9, "operations": False, "deviation_map": True}
+    ).json()
+    m = rep["deviation_map"]
+    assert len(m["u"]) == len(m["v"]) == len(m["points"]) == len(m["deviation"]) == rep["samples"] >= 81
+    assert max(m["deviation"]) == rep["max_point_deviation"]
+    pts = np.asarray(m["points"])
+    # the hemisphere of the example is centred at the origin: every native sample is at the same distance
+    r = np.linalg.norm(pts, axis=1)
+    assert np.abs(r - r[0]).max() <= 1e-13 * r[0]
+    assert r[0] > 0.1
+    # the parameters are the samples of the domain (boundaries included)
+    assert min(m["u"]) == 0.0 and max(m["u"]) == 1.0 and min(m["v"]) == 0.0 and max(m["v"]) == 1.0
+
+
 def test_export_formats(client: TestClient) -> None:
     spec = example("nurbs_wave")
     for fmt, magic in (
