@@ -23,6 +23,8 @@ ParamMap = Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray, np.n
 
 #: tolerance, relative to the domain's extent, within which a parameter counts as inside.
 DOMAIN_SLACK = 1e-12
+#: grid evaluation through the patches is tried for conversions of at most this many patches.
+MAX_GRID_PIECES = 64
 
 
 def identity_map(u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -182,8 +184,97 @@ class Surface(ABC):
         return named(d, nder, normals)
 
     def evaluate_grid(
-        self, us: np.ndarray, vs: np.ndarray, nder: int = 0, normals: bool = False
+        self, us: np.ndarray, vs: np.ndarray, nder: int = 0, normals: bool = False, evaluator: str = "auto"
     ) -> dict[str, np.ndarray]:
-        """Named native evaluation on a tensor grid; arrays shaped (len(us), len(vs), 3)."""
-        d = self.derivatives_grid(np.asarray(us, float), np.asarray(vs, float), max(nder, 1 if normals else 0))
+        """Named evaluation on a tensor grid; arrays shaped (len(us), len(vs), 3).
+
+        Args:
+            us, vs: the grid's parameter values.
+            nder: derivative order (0..2).
+            normals: also the unit normals.
+            evaluator: ``"native"`` — the construction's own defining evaluator; ``"patches"`` — the
+                exact B-spline patches of its conversion through the one B-spline evaluator (the
+                construction's parameters mapped piece by piece, derivatives carried by the map's
+                scales); ``"auto"`` — the patches where the conversion is exact and the map keeps
+                the grid a grid on every patch (the same speed for every kind), else native.
+
+        Raises:
+            InvalidInput: ``evaluator="patches"`` for a construction without such a conversion.
+        """
+        us, vs = np.asarray(us, dtype=np.float64), np.asarray(vs, dtype=np.float64)
+        if evaluator not in ("auto", "native", "patches"):
+            raise InvalidInput(
+                f"evaluator must be auto, native or patches; got {evaluator!r}", code="bad_value", field=("evaluator",)
+            )
+        if evaluator != "native":
+            out = self._grid_through_patches(us, vs, nder, normals)
+            if out is not None:
+                return out
+            if evaluator == "patches":
+                raise InvalidInput(
+                    f"{self.kind} has no exact B-spline conversion that keeps a grid a grid on each patch;"
+                    ' use evaluator "native" or "auto"',
+                    code="no_exact_patches",
+                    field=("evaluator",),
+                )
+        d = self.derivatives_grid(us, vs, max(nder, 1 if normals else 0))
         return named(d, nder, normals)
+
+    def _grid_through_patches(
+        self, us: np.ndarray, vs: np.ndarray, nder: int, normals: bool
+    ) -> dict[str, np.ndarray] | None:
+        """The grid evaluated on the exact patches, or None where that does not apply."""
+        if not self.tensor_domain or not 0 <= nder <= 2:
+            return None
+        try:
+            conv = self.to_bspline()
+        except InvalidInput:
+            return None
+        if not conv.exact or conv.jacobian is not None or conv.inverse_jacobian is not None:
+            return None
+        if conv.param_map is identity_map and conv.scales is None and len(conv.patches) == 1:
+            patch = conv.patches[0]
+            if patch is self:
+                return None
+            return patch.evaluate_grid(us, vs, nder, normals)
+        if len(conv.patches) > MAX_GRID_PIECES:
+            return None
+        return _pieces_on_grid(conv, us, vs, nder, normals)
+
+
+def _pieces_on_grid(
+    conv: Conversion, us: np.ndarray, vs: np.ndarray, nder: int, normals: bool
+) -> dict[str, np.ndarray] | None:
+    """Evaluate a tensor grid patch by patch when the map sends each patch's share of the grid to a
+    sub-grid of that patch (rows x columns, patch u by row, patch v by column, constant scales).
+
+    Derivatives are carried to the construction's parameters with the scales s = d(patch)/d(construction):
+    d/du = s_u d/ds, d2/du2 = s_u^2 d2/ds2, d2/dudv = s_u s_v d2/dsdt; normals flip with sign(s_u s_v).
+    Returns None when some patch's share is not such a sub-grid.
+    """
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    shape = (us.size, vs.size)
+    idx, pu, pv = (np.asarray(a).reshape(shape) for a in conv.param_map(uu.ravel(), vv.ravel()))
+    if conv.scales is None:
+        su = sv = np.ones(shape)
+    else:
+        su, sv = (np.asarray(a, dtype=np.float64).reshape(shape) for a in conv.scales(uu.ravel(), vv.ravel()))
+    out: dict[str, np.ndarray] = {}
+    for k in np.unique(idx):
+        sel = idx == k
+        rows, cols = sel.any(axis=1), sel.any(axis=0)
+        if not np.array_equal(sel, np.outer(rows, cols)):
+            return None
+        block = np.ix_(rows, cols)
+        bu, bv, bsu, bsv = pu[block], pv[block], su[block], sv[block]
+        separable = np.all(bu == bu[:, :1]) and np.all(bv == bv[:1, :])
+        if not (separable and np.all(bsu == bsu[0, 0]) and np.all(bsv == bsv[0, 0])):
+            return None
+        res = conv.patches[int(k)].evaluate_grid(bu[:, 0], bv[0, :], nder, normals)
+        a, b = float(bsu[0, 0]), float(bsv[0, 0])
+        factor = {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": float(np.sign(a * b))}
+        for name, values in res.items():
+            if name not in out:
+                out[name] = np.empty(shape + values.shape[2:])
+            out[name][block] = values * factor[name] if name in factor else values
+    return out

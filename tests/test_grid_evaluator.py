@@ -1,0 +1,74 @@
+"""Grid evaluation through the exact patches (``evaluator="auto"``) against each construction's own evaluator."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from converters import build, example
+from converters.errors import InvalidInput
+from converters.examples import EXAMPLES
+
+TENSOR = [n for n in sorted(EXAMPLES) if build(example(n)).tensor_domain]
+#: kinds whose conversion is exact and keeps a grid a grid: "auto" must take the patches
+THROUGH_PATCHES = {
+    "coons_bicubic_tv72",
+    "coons_biquintic_from_surface",
+    "torus_7",
+    "sphere_octants",
+    "revolution_vase_seven_point",
+    "translational_tv61",
+    "tspline_several_junctions",
+    "hemisphere_bezier",
+    "function_bicubic",
+}
+
+
+def _grid(s, nu: int = 23, nv: int = 19) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    (u0, u1), (v0, v1) = s.domain()
+    return np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
+
+
+@pytest.mark.parametrize("name", TENSOR)
+def test_auto_grid_equals_the_native_evaluator(name: str) -> None:
+    s = build(example(name))
+    us, vs = _grid(s)
+    native = s.evaluate_grid(us, vs, 2, True, "native")
+    auto = s.evaluate_grid(us, vs, 2, True, "auto")
+    assert set(native) == set(auto)
+    size = s.size()
+    assert auto["points"].shape == (us.size, vs.size, 3)
+    assert np.abs(auto["points"] - native["points"]).max() <= 1e-13 * size, name
+    for keys in (("du", "dv"), ("duu", "duv", "dvv")):  # relative to the largest derivative of that order
+        ref = max(float(np.abs(native[k]).max()) for k in keys)
+        for key in keys:
+            assert np.abs(auto[key] - native[key]).max() <= 1e-11 * ref, (name, key)
+    defined = np.linalg.norm(native["normals"], axis=-1) > 0.5
+    assert defined.mean() > 0.5
+    assert np.abs(auto["normals"][defined] - native["normals"][defined]).max() <= 1e-10, name
+
+
+@pytest.mark.parametrize("name", sorted(THROUGH_PATCHES))
+def test_auto_takes_the_patches_for_exact_grid_preserving_conversions(name: str) -> None:
+    s = build(example(name))
+    us, vs = _grid(s, 11, 7)
+    via = s._grid_through_patches(us, vs, 1, False)
+    assert via is not None
+    patches = s.evaluate_grid(us, vs, 1, False, "patches")
+    assert np.array_equal(via["points"], patches["points"])
+    # the patches are the conversion's: a point of the grid evaluated on its patch directly
+    conv = s.to_bspline()
+    k, pu, pv = conv.param_map(np.array([us[3]]), np.array([vs[4]]))
+    direct = conv.patches[int(k[0])].derivatives(pu, pv, 0)[0, 0, 0]
+    assert np.abs(direct - patches["points"][3, 4]).max() <= 1e-14 * s.size()
+
+
+def test_evaluator_names_and_refusals() -> None:
+    tri = build(example(next(n for n in sorted(EXAMPLES) if not build(example(n)).tensor_domain)))
+    with pytest.raises(InvalidInput, match="no exact B-spline conversion") as exc:
+        tri.evaluate_grid(np.linspace(0, 1, 3), np.linspace(0, 1, 3), 0, False, "patches")
+    assert exc.value.code == "no_exact_patches"
+    s = build(example("torus_7"))
+    with pytest.raises(InvalidInput) as bad:
+        s.evaluate_grid(np.linspace(0, 1, 3), np.linspace(0, 1, 3), 0, False, "fast")
+    assert bad.value.code == "bad_value" and bad.value.field == ("evaluator",)
