@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import logging
 import platform
+import time
 import uuid
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -24,7 +25,8 @@ from converters.examples import EXAMPLES, example
 
 from . import engine
 from .errors import NotFound, PayloadTooLarge, install_handlers, problem
-from .pool import InlinePool, PoolConfig, WorkerPool
+from .logs import log_request
+from .pool import JOB_INFO, InlinePool, PoolConfig, WorkerCrashed, WorkerPool
 from .schemas import (
     AnalyzeRequest,
     AnalyzeResponse,
@@ -51,6 +53,7 @@ from .schemas import (
     VersionResponse,
 )
 from .settings import Settings, get_settings
+from .uploads import UploadLimits, check_upload
 from .viewer import mount_viewer
 
 __all__ = ["create_app", "app_version"]
@@ -105,8 +108,8 @@ def app_version() -> str:
 
 
 class BodyLimit:
-    """ASGI middleware: 413 problem+json for bodies over ``max_bytes`` (declared or streamed);
-    a request id on every request."""
+    """ASGI middleware: 413 problem+json for bodies over ``max_bytes`` (declared or streamed); a request id
+    on every request and one structured log line per request (``service.logs``)."""
 
     def __init__(self, app: ASGIApp, max_bytes: int) -> None:
         self.app = app
@@ -116,38 +119,79 @@ class BodyLimit:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
+        started = time.monotonic()
         rid = uuid.uuid4().hex
         scope.setdefault("state", {})["request_id"] = rid
-        headers = dict(scope.get("headers") or [])
-        declared = headers.get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > self.max_bytes:
-            await self._reject(scope, receive, send, rid)
-            return
-        seen = 0
-        limit = self.max_bytes
-
-        async def counted() -> Message:
-            nonlocal seen
-            msg = await receive()
-            if msg["type"] == "http.request":
-                seen += len(msg.get("body", b""))
-                if seen > limit:
-                    raise PayloadTooLarge(f"request body exceeds {limit} bytes")
-            return msg
+        info: dict[str, Any] = {}
+        token = JOB_INFO.set(info)
+        seen_status = 500
+        problem_code: str | None = None
+        problem_next = False
 
         async def tagged(msg: Message) -> None:
+            nonlocal seen_status, problem_code, problem_next
             if msg["type"] == "http.response.start":
-                msg.setdefault("headers", [])
-                msg["headers"] = list(msg["headers"]) + [(b"x-request-id", rid.encode())]
+                seen_status = int(msg["status"])
+                headers = list(msg.get("headers") or [])
+                problem_next = any(k.lower() == b"content-type" and b"problem+json" in v for k, v in headers)
+                msg["headers"] = headers + [(b"x-request-id", rid.encode())]
+            elif msg["type"] == "http.response.body" and problem_next and problem_code is None:
+                try:
+                    problem_code = str(json.loads(msg.get("body", b"") or b"{}").get("code"))
+                except (ValueError, AttributeError):
+                    problem_code = "unknown"
             await send(msg)
 
-        await self.app(scope, counted, tagged)
+        try:
+            headers = dict(scope.get("headers") or [])
+            declared = headers.get(b"content-length")
+            if declared is not None and declared.isdigit() and int(declared) > self.max_bytes:
+                await self._reject(scope, receive, tagged, rid)
+                return
+            seen = 0
+            limit = self.max_bytes
+
+            async def counted() -> Message:
+                nonlocal seen
+                msg = await receive()
+                if msg["type"] == "http.request":
+                    seen += len(msg.get("body", b""))
+                    if seen > limit:
+                        raise PayloadTooLarge(f"request body exceeds {limit} bytes")
+                return msg
+
+            await self.app(scope, counted, tagged)
+        finally:
+            JOB_INFO.reset(token)
+            log_request(
+                rid, str(scope.get("method", "")), str(scope.get("path", "")), seen_status, started, problem_code, info
+            )
 
     async def _reject(self, scope: Scope, receive: Receive, send: Send, rid: str) -> None:
         resp = problem(
             413, "Payload too large", f"request body exceeds {self.max_bytes} bytes", "payload_too_large", None, rid
         )
         await resp(scope, receive, send)
+
+
+def _upload_limits(settings: Settings) -> UploadLimits:
+    return UploadLimits(settings.max_step_entities, settings.max_step_depth, settings.max_iges_entities)
+
+
+def run_upload_job(pool: Any, name: str, kwargs: dict[str, Any]) -> Any:
+    """Run a job reading a user's file: a kernel fault of the worker while it reads the file answers 422
+    ``unreadable_file`` naming ``file`` (the file is what crashed the reader); any other crash stays 500."""
+    try:
+        return pool.run(name, kwargs)
+    except WorkerCrashed as exc:
+        if not exc.kernel_fault:
+            raise
+        raise converters.InvalidInput(
+            f"the file crashed the reader (worker exit code {exc.exitcode}); it passed the layout checks but "
+            "cannot be read",
+            code="unreadable_file",
+            field=("file",),
+        ) from exc
 
 
 def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
@@ -340,8 +384,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             data = await request.body()
         from starlette.concurrency import run_in_threadpool
 
+        fmt = await run_in_threadpool(check_upload, data, format, _upload_limits(settings))
         pool = request.app.state.pool
-        result = await run_in_threadpool(pool.run, "import", {"data": data, "format": format})
+        result = await run_in_threadpool(run_upload_job, pool, "import", {"data": data, "format": fmt})
         return ImportResponse.model_validate(result)
 
     @app.post(
@@ -409,7 +454,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
         pool = request.app.state.pool
         out = await run_in_threadpool(
-            pool.run, "ffd_mesh", {"data": data, "format": fmt, "lattice": lattice, "settings": settings}
+            run_upload_job, pool, "ffd_mesh", {"data": data, "format": fmt, "lattice": lattice, "settings": settings}
         )
         headers = {"Content-Disposition": f'attachment; filename="{out.filename}"', **out.headers}
         return Response(out.data, media_type=out.media_type, headers=headers)

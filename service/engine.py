@@ -263,28 +263,24 @@ def export(
     return Export(data, media, f"{name}.{ext}", headers)
 
 
-def sniff_format(data: bytes) -> str:
-    """'step' or 'iges' from the file's first bytes."""
-    head = data[:4096].lstrip()
-    if head.startswith(b"ISO-10303-21"):
-        return "step"
-    first = data.split(b"\n", 1)[0].rstrip(b"\r")
-    if len(first) >= 73 and first[72:73] == b"S":
-        return "iges"
-    raise InvalidInput(
-        "the upload is neither STEP (starts with ISO-10303-21) nor IGES (S in column 73 of line 1)",
-        code="bad_file",
-        field=("file",),
-    )
-
-
 def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:
-    """Every face of a STEP/IGES file as B-spline JSON."""
-    if not data:
-        raise InvalidInput("the upload is empty", code="bad_file", field=("file",))
-    fmt = fmt or sniff_format(data)
-    occt = _occt()
-    faces = occt.read_step(data) if fmt == "step" else occt.read_iges(data)
+    """Every face of a STEP/IGES file as B-spline JSON (the bytes were checked by ``service.uploads``).
+
+    Raises:
+        InvalidInput: errors name ``file`` (and the face's field, e.g. ``file.poles.0``).
+    """
+    from .uploads import sniff_format
+
+    try:
+        if not data:
+            raise InvalidInput("the upload is empty", code="bad_file")
+        fmt = fmt or sniff_format(data)
+        occt = _occt()
+        faces = occt.read_step(data) if fmt == "step" else occt.read_iges(data)
+    except SurfbridgeError as exc:
+        if exc.field[:1] != ("file",):
+            prefixed(exc, "file")
+        raise
     out = [
         {"surface": f.surface.to_spec(), "converted": bool(f.converted), "source_type": str(f.source_type)}
         for f in faces

@@ -124,13 +124,22 @@ def install_handlers(app: FastAPI) -> None:
             "Invalid request",
             detail,
             f"schema_{first['code']}",
-            first["field"] or None,
+            first["field"] or "body",
             _request_id(request),
             errors,
         )
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        if exc.status_code == 400:  # FastAPI could not parse the body (not JSON, too deeply nested ...)
+            return problem(
+                422,
+                "Invalid request",
+                f"the request body could not be parsed ({exc.detail})",
+                "invalid_body",
+                "body",
+                _request_id(request),
+            )
         code = {404: "not_found", 405: "method_not_allowed", 413: "payload_too_large"}.get(
             exc.status_code, "http_error"
         )

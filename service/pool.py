@@ -9,10 +9,14 @@ deadline is answered 504 and its worker killed; a worker that dies mid-job is an
 
 from __future__ import annotations
 
+import contextvars
 import logging
 import multiprocessing as mp
 import os
 import queue
+import shutil
+import signal
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -22,9 +26,23 @@ from typing import Any
 
 from converters.errors import SurfbridgeError
 
-__all__ = ["WorkerPool", "InlinePool", "JobTimeout", "WorkerCrashed", "PoolClosed", "PoolConfig"]
+__all__ = [
+    "WorkerPool",
+    "InlinePool",
+    "JobTimeout",
+    "WorkerCrashed",
+    "PoolClosed",
+    "PoolConfig",
+    "JOB_INFO",
+    "KERNEL_SIGNALS",
+]
 
 log = logging.getLogger("surfbridge.pool")
+
+#: a per-request mapping the pool fills with ``worker_pid`` and ``job`` (read by the request log).
+JOB_INFO: contextvars.ContextVar[dict[str, Any] | None] = contextvars.ContextVar("surfbridge_job", default=None)
+#: signals a kernel fault raises by itself (as opposed to SIGKILL from outside or the OOM killer).
+KERNEL_SIGNALS = frozenset({signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS, signal.SIGFPE, signal.SIGILL})
 
 
 class JobTimeout(SurfbridgeError):
@@ -34,9 +52,18 @@ class JobTimeout(SurfbridgeError):
 
 
 class WorkerCrashed(SurfbridgeError):
-    """The worker process died during the job (a kernel crash); it was replaced."""
+    """The worker process died during the job (a kernel crash); it was replaced.
+
+    ``exitcode`` is the worker's exit code (``-N`` for signal N), ``None`` when unknown.
+    """
 
     code = "worker_crashed"
+    exitcode: int | None = None
+
+    @property
+    def kernel_fault(self) -> bool:
+        """True when the worker died of a fault signal of its own (SIGSEGV, SIGABRT, ...)."""
+        return self.exitcode is not None and self.exitcode < 0 and -self.exitcode in KERNEL_SIGNALS
 
 
 class PoolClosed(SurfbridgeError):
@@ -64,10 +91,17 @@ def _rss_mb() -> float:
         return 0.0
 
 
-def _worker_main(conn: Connection, memory_limit_mb: float) -> None:
-    """Worker loop: receive (name, kwargs), run the job, send ("ok", result, rss) or ("err", exc, rss)."""
+def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None = None) -> None:
+    """Worker loop: receive (name, kwargs), run the job, send ("ok", result, rss) or ("err", exc, rss).
+
+    ``temp_root`` (created and removed by the supervisor) becomes the worker's temporary directory, so
+    files a reader needs are removed even when the worker dies mid-job.
+    """
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    if temp_root is not None:
+        os.environ["TMPDIR"] = temp_root
+        tempfile.tempdir = temp_root
     try:
         import resource
 
@@ -93,7 +127,12 @@ def _worker_main(conn: Connection, memory_limit_mb: float) -> None:
         except SurfbridgeError as exc:
             conn.send(("err", exc, _rss_mb()))
         except MemoryError:
-            conn.send(("err", SurfbridgeError("the job ran out of memory", code="out_of_memory"), _rss_mb()))
+            from converters.errors import InvalidInput
+
+            oom = InvalidInput(
+                "the request needs more memory than a worker may use; make it smaller", code="out_of_memory"
+            )
+            conn.send(("err", oom, _rss_mb()))
         except Exception as exc:  # noqa: BLE001 - every failure must reach the caller as a problem
             log.exception("job %s failed", name)
             err = SurfbridgeError(f"unexpected {type(exc).__name__}: {exc}", code="internal_error")
@@ -102,8 +141,9 @@ def _worker_main(conn: Connection, memory_limit_mb: float) -> None:
 
 class _Worker:
     def __init__(self, ctx: Any, memory_limit_mb: float) -> None:
+        self.temp_root = tempfile.mkdtemp(prefix="surfbridge-worker-")
         self.conn, child = ctx.Pipe(duplex=True)
-        self.proc = ctx.Process(target=_worker_main, args=(child, memory_limit_mb), daemon=True)
+        self.proc = ctx.Process(target=_worker_main, args=(child, memory_limit_mb, self.temp_root), daemon=True)
         self.proc.start()
         child.close()
         self.jobs = 0
@@ -122,13 +162,21 @@ class _Worker:
             self.rss_mb = rss
         return self.ready
 
+    def _cleanup(self) -> None:
+        self.conn.close()
+        try:
+            self.proc.close()  # releases the process's sentinel descriptor
+        except ValueError:  # pragma: no cover - still running after kill + join
+            pass
+        shutil.rmtree(self.temp_root, ignore_errors=True)
+
     def kill(self) -> None:
         try:
             self.proc.kill()
-        except (OSError, AttributeError):  # pragma: no cover
+        except (OSError, AttributeError, ValueError):  # pragma: no cover
             pass
         self.proc.join(timeout=5)
-        self.conn.close()
+        self._cleanup()
 
     def stop(self) -> None:
         try:
@@ -139,7 +187,7 @@ class _Worker:
         if self.proc.is_alive():
             self.kill()
         else:
-            self.conn.close()
+            self._cleanup()
 
 
 class WorkerPool:
@@ -188,6 +236,10 @@ class WorkerPool:
             self._replace(worker, kill=True)
             raise PoolClosed("a worker failed to start; it is being replaced, try again")
         start = time.monotonic()
+        info = JOB_INFO.get()
+        if info is not None:
+            info["worker_pid"] = worker.proc.pid
+            info["job"] = name
         try:
             worker.conn.send((name, kwargs))
         except (OSError, BrokenPipeError) as exc:
@@ -202,12 +254,15 @@ class WorkerPool:
             tag, payload, rss = worker.conn.recv()
         except (EOFError, OSError) as exc:
             self.stats["crashes"] += 1
+            worker.proc.join(timeout=2)
             code = worker.proc.exitcode
             self._replace(worker, kill=True)
             log.error("worker crashed during %s (exit code %s)", name, code)
-            raise WorkerCrashed(
+            crashed = WorkerCrashed(
                 f"the geometry kernel crashed while running {name} (exit code {code}); the worker was replaced"
-            ) from exc
+            )
+            crashed.exitcode = code
+            raise crashed from exc
         self.stats["jobs"] += 1
         worker.jobs += 1
         worker.rss_mb = rss

@@ -43,6 +43,12 @@ class Settings:
     max_worker_rss_mb: float = 2048.0
     #: address-space limit of a worker process, MiB (allocations beyond fail cleanly).
     worker_memory_limit_mb: float = 8192.0
+    #: entity instances in one uploaded STEP file.
+    max_step_entities: int = 200_000
+    #: parenthesis nesting depth in one uploaded STEP file (OCCT's parser crashes near 100,000).
+    max_step_depth: int = 64
+    #: directory entries (entities) in one uploaded IGES file.
+    max_iges_entities: int = 200_000
     #: CORS origins (empty: CORS off).
     cors_origins: tuple[str, ...] = ()
 

@@ -232,8 +232,8 @@ def test_step_export_then_import_round_trip(client: TestClient, rng: np.random.G
     assert back.weights is not None and np.allclose(back.weights, s.weights, rtol=1e-12)
     files = {"file": ("s.step", step, "application/step")}
     assert client.post("/v1/import", files=files).json()["patches"] == body["patches"]
-    _problem(client.post("/v1/import", content=b"garbage" * 20), 422, "bad_file")
-    _problem(client.post("/v1/import", content=step[: len(step) // 3]), 422, "bad_file")
+    _problem(client.post("/v1/import", content=b"garbage" * 20), 422, "bad_file", "file")
+    _problem(client.post("/v1/import", content=step[: len(step) // 3]), 422, "malformed_step", "file")
 
 
 def test_operations(client: TestClient, rng: np.random.Generator) -> None:

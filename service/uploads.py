@@ -1,0 +1,162 @@
+"""Upload bytes checked in Python before any reader sees them: STEP and IGES layout, size and complexity.
+
+OCCT's exchange readers crash on some malformed input (STEP nested ~100k parentheses deep) and spend
+seconds on huge entity counts, so every upload is checked here, in the server process and without
+the kernel, against the limits in ``Settings``: a violation answers 422 naming ``file``.
+
+STEP (ISO 10303-21): the ``ISO-10303-21;`` start, a ``HEADER;`` section and a ``DATA;`` section each
+closed by ``ENDSEC;``, the ``END-ISO-10303-21;`` end, at most ``max_step_entities`` instances and
+parentheses nested at most ``max_step_depth`` deep (strings and comments excluded), balanced.
+IGES: 80-column records, section letters S, G, D, P, T in order, the T record's counts, and at most
+``max_iges_entities`` directory entries.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from converters.errors import InvalidInput
+
+__all__ = ["UploadLimits", "sniff_format", "check_step", "check_iges", "check_upload"]
+
+#: a STEP string literal ('' escapes a quote inside) and a comment.
+_STEP_STRING = re.compile(rb"'(?:[^']|'')*'", re.S)
+_STEP_COMMENT = re.compile(rb"/\*.*?\*/", re.S)
+_STEP_ENTITY = re.compile(rb"#\s*\d+\s*=")
+_FIELD = ("file",)
+
+
+@dataclass(frozen=True)
+class UploadLimits:
+    """The upload limits (taken from ``Settings``)."""
+
+    max_step_entities: int = 200_000
+    max_step_depth: int = 64
+    max_iges_entities: int = 200_000
+
+
+def _refuse(message: str, code: str) -> InvalidInput:
+    return InvalidInput(message, code=code, field=_FIELD)
+
+
+def sniff_format(data: bytes) -> str:
+    """'step' or 'iges' from the file's first bytes.
+
+    Raises:
+        InvalidInput: ``bad_file`` when the bytes are neither.
+    """
+    head = data[:4096].lstrip()
+    if head.startswith(b"ISO-10303-21"):
+        return "step"
+    first = data.split(b"\n", 1)[0].rstrip(b"\r")
+    if len(first) >= 73 and first[72:73] == b"S":
+        return "iges"
+    raise _refuse(
+        "the upload is neither STEP (starts with ISO-10303-21) nor IGES (S in column 73 of line 1)", "bad_file"
+    )
+
+
+def _max_depth(text: bytes) -> tuple[int, int]:
+    """(deepest parenthesis nesting, final balance) of ``text`` (strings and comments already removed)."""
+    arr = np.frombuffer(text, dtype=np.uint8)
+    step = (arr == 0x28).astype(np.int32) - (arr == 0x29).astype(np.int32)
+    if step.size == 0:
+        return 0, 0
+    depth = np.cumsum(step)
+    if depth.min() < 0:
+        return int(depth.max()), -1
+    return int(depth.max()), int(depth[-1])
+
+
+def check_step(data: bytes, limits: UploadLimits) -> None:
+    """Refuse STEP bytes whose layout is broken or whose complexity is over the limits.
+
+    Raises:
+        InvalidInput: ``malformed_step`` (layout) or ``step_too_complex`` (entities, nesting), field ``file``.
+    """
+    body = _STEP_COMMENT.sub(b" ", _STEP_STRING.sub(b"''", data))
+    text = body.lstrip()
+    if not text.startswith(b"ISO-10303-21"):
+        raise _refuse("a STEP file starts with ISO-10303-21;", "malformed_step")
+    compact = re.sub(rb"\s+", b"", text)
+    for token in (b"HEADER;", b"DATA;", b"ENDSEC;"):
+        if token not in compact:
+            raise _refuse(f"the STEP file has no {token.decode()} (a truncated or damaged file)", "malformed_step")
+    if not compact.rstrip().endswith(b"END-ISO-10303-21;"):
+        raise _refuse("the STEP file does not end with END-ISO-10303-21; (a truncated file)", "malformed_step")
+    h, d = compact.find(b"HEADER;"), compact.find(b"DATA;")
+    if not h < d or compact.find(b"ENDSEC;", h) > d or compact.rfind(b"ENDSEC;") < d:
+        raise _refuse("the STEP file's HEADER and DATA sections must each end with ENDSEC;", "malformed_step")
+    depth, balance = _max_depth(body)
+    if depth > limits.max_step_depth:
+        raise _refuse(
+            f"parentheses are nested {depth} deep, over the limit of {limits.max_step_depth}", "step_too_complex"
+        )
+    if balance != 0:
+        raise _refuse("the STEP file's parentheses do not balance (a truncated or damaged file)", "malformed_step")
+    count = 0
+    for _ in _STEP_ENTITY.finditer(body):
+        count += 1
+        if count > limits.max_step_entities:
+            raise _refuse(
+                f"the STEP file holds more than {limits.max_step_entities} entity instances", "step_too_complex"
+            )
+    if count == 0:
+        raise _refuse("the STEP file's DATA section holds no entity instance", "malformed_step")
+
+
+def check_iges(data: bytes, limits: UploadLimits) -> None:
+    """Refuse IGES bytes whose fixed-format layout is broken or whose entity count is over the limit.
+
+    Every record is 80 columns with its section letter in column 73; sections come in the order
+    S, G, D, P and the single T record at the end counts the records of each.
+
+    Raises:
+        InvalidInput: ``malformed_iges`` (layout) or ``iges_too_complex`` (entities), field ``file``.
+    """
+    lines = data.splitlines()
+    if len(lines) == 1 and len(data) % 80 == 0:  # records without line breaks
+        lines = [data[i : i + 80] for i in range(0, len(data), 80)]
+    while lines and not lines[-1].strip():
+        lines.pop()
+    if not lines or any(len(line) < 73 or len(line) > 82 for line in lines):
+        raise _refuse("IGES records must be 80 columns (section letter in column 73)", "malformed_iges")
+    letters = bytes(line[72] for line in lines)
+    if b"C" in letters:
+        raise _refuse("compressed IGES is not supported", "malformed_iges")
+    m = re.fullmatch(rb"(S*)(G+)(D+)(P+)T", letters)
+    if m is None:
+        raise _refuse("IGES sections must be S, G, D, P, then one T record (a truncated file?)", "malformed_iges")
+    actual = tuple(len(g) for g in m.groups())
+    counts = re.fullmatch(rb"S\s*(\d+)G\s*(\d+)D\s*(\d+)P\s*(\d+)\s*", lines[-1][:72])
+    if counts is None or tuple(int(c) for c in counts.groups()) != actual or actual[2] % 2:
+        raise _refuse(
+            f"the IGES T record does not match the {actual} S/G/D/P records (a truncated or damaged file)",
+            "malformed_iges",
+        )
+    if actual[2] // 2 > limits.max_iges_entities:
+        raise _refuse(
+            f"the IGES file holds {actual[2] // 2} entities, over the limit of {limits.max_iges_entities}",
+            "iges_too_complex",
+        )
+
+
+def check_upload(data: bytes, fmt: str | None, limits: UploadLimits) -> str:
+    """Check an exchange upload before any reader sees it; returns its format ('step' or 'iges').
+
+    Raises:
+        InvalidInput: an empty upload (``bad_file``), a format mismatch, or a layout/complexity rule.
+    """
+    if not data or not data.strip():
+        raise _refuse("the upload is empty", "bad_file")
+    fmt = fmt or sniff_format(data)
+    if fmt == "step":
+        check_step(data, limits)
+    elif fmt == "iges":
+        check_iges(data, limits)
+    else:  # pragma: no cover - the route's pattern allows step and iges only
+        raise _refuse(f"unknown exchange format {fmt!r}", "unknown_format")
+    return fmt
