@@ -122,10 +122,6 @@ def _params(u: Any, v: Any) -> tuple[np.ndarray, np.ndarray]:
     return uu, vv
 
 
-def _xyz(p: gp_Pnt | gp_Vec) -> tuple[float, float, float]:
-    return p.X(), p.Y(), p.Z()
-
-
 @occt_door
 def evaluate(s_or_geom: BSplineSurface | Geom_Surface, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
     """Points and partial derivatives computed by OCCT (``Geom_Surface::D0/D1/D2``, one call per point).
@@ -154,18 +150,27 @@ def evaluate(s_or_geom: BSplineSurface | Geom_Surface, u: np.ndarray, v: np.ndar
     g = _as_surface(s_or_geom)
     uu, vv = _params(u, v)
     out = np.zeros((uu.size, nder + 1, nder + 1, 3))
-    p = gp_Pnt()
+    if uu.size == 0:
+        return out
+    p, q = gp_Pnt(), gp_Pnt()
     du, dv, duu, dvv, duv = gp_Vec(), gp_Vec(), gp_Vec(), gp_Vec(), gp_Vec()
-    for k, (a, b) in enumerate(zip(uu.tolist(), vv.tolist(), strict=True)):
+    rows: list[tuple[float, ...]] = []
+    for a, b in zip(uu.tolist(), vv.tolist(), strict=True):
         g.D0(a, b, p)
-        out[k, 0, 0] = _xyz(p)
-        if nder == 1:
-            g.D1(a, b, p, du, dv)
-            out[k, 1, 0], out[k, 0, 1] = _xyz(du), _xyz(dv)
-        elif nder == 2:
-            g.D2(a, b, p, du, dv, duu, dvv, duv)
-            out[k, 1, 0], out[k, 0, 1] = _xyz(du), _xyz(dv)
-            out[k, 2, 0], out[k, 1, 1], out[k, 0, 2] = _xyz(duu), _xyz(duv), _xyz(dvv)
+        if nder == 0:
+            rows.append(p.Coord())
+        elif nder == 1:
+            g.D1(a, b, q, du, dv)
+            rows.append(p.Coord() + du.Coord() + dv.Coord())
+        else:
+            g.D2(a, b, q, du, dv, duu, dvv, duv)
+            rows.append(p.Coord() + du.Coord() + dv.Coord() + duu.Coord() + duv.Coord() + dvv.Coord())
+    table = np.array(rows, dtype=np.float64).reshape(uu.size, -1, 3)
+    out[:, 0, 0] = table[:, 0]
+    if nder >= 1:
+        out[:, 1, 0], out[:, 0, 1] = table[:, 1], table[:, 2]
+    if nder == 2:
+        out[:, 2, 0], out[:, 1, 1], out[:, 0, 2] = table[:, 3], table[:, 4], table[:, 5]
     return out
 
 
@@ -193,13 +198,13 @@ def normals(
         raise InvalidInput("tolerance must be finite and > 0", code="bad_tolerance", field=("tolerance",))
     g = _as_surface(s_or_geom)
     uu, vv = _params(u, v)
-    out = np.zeros((uu.size, 3))
     props = GeomLProp_SLProps(g, 1, float(tolerance))
-    for k, (a, b) in enumerate(zip(uu.tolist(), vv.tolist(), strict=True)):
+    zero = (0.0, 0.0, 0.0)
+    rows: list[tuple[float, float, float]] = []
+    for a, b in zip(uu.tolist(), vv.tolist(), strict=True):
         props.SetParameters(a, b)
-        if props.IsNormalDefined():
-            out[k] = _xyz(props.Normal())
-    return out
+        rows.append(props.Normal().Coord() if props.IsNormalDefined() else zero)
+    return np.array(rows, dtype=np.float64).reshape(uu.size, 3)
 
 
 # ----------------------------------------------------------------- OCCT's algorithms as oracles
