@@ -1,0 +1,205 @@
+// The 3-D view: the shaded GLB mesh (optionally coloured by deviation), the control net, the
+// isoparametric lines and the patch boundaries, in the model's own (Z-up) coordinates.
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { colourAt, position } from './colormap.js';
+
+export const BACKGROUND = 0x20242c;
+const SURFACE = 0xb8c4d6;
+const NET = 0xff8a3d;
+const ISO = 0x1b2a4a;
+const BOUNDARY = 0xe8414f;
+
+export class View {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.setClearColor(BACKGROUND, 1);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
+    this.camera.up.set(0, 0, 1);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404858, 1.6));
+    this.light = new THREE.DirectionalLight(0xffffff, 1.6);
+    this.camera.add(this.light);
+    this.light.position.set(1, 1, 2);
+    this.scene.add(this.camera);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.screenSpacePanning = true;
+    this.controls.addEventListener('change', () => this.render());
+    this.groups = {
+      mesh: new THREE.Group(),
+      net: new THREE.Group(),
+      iso: new THREE.Group(),
+      boundaries: new THREE.Group(),
+    };
+    for (const g of Object.values(this.groups)) this.scene.add(g);
+    this.samples = null;
+    this.colourByDeviation = true;
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  resize() {
+    const w = Math.max(1, this.container.clientWidth);
+    const h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  static clear(group) {
+    for (const child of [...group.children]) {
+      group.remove(child);
+      child.traverse((o) => {
+        if (o.geometry) o.geometry.dispose();
+        if (o.material) o.material.dispose();
+      });
+    }
+  }
+
+  /** Replace the shaded mesh by the GLB bytes; returns the triangle count. */
+  async setMesh(arrayBuffer) {
+    const gltf = await new GLTFLoader().parseAsync(arrayBuffer, '');
+    View.clear(this.groups.mesh);
+    let triangles = 0;
+    gltf.scene.traverse((o) => {
+      if (!o.isMesh) return;
+      o.updateWorldMatrix(true, false);
+      const geometry = o.geometry.clone().applyMatrix4(o.matrixWorld);
+      if (!geometry.getAttribute('normal')) geometry.computeVertexNormals();
+      triangles += (geometry.index ? geometry.index.count : geometry.getAttribute('position').count) / 3;
+      const material = new THREE.MeshStandardMaterial({
+        color: SURFACE,
+        side: THREE.DoubleSide,
+        metalness: 0.05,
+        roughness: 0.6,
+        polygonOffset: true,
+        polygonOffsetFactor: 1,
+        polygonOffsetUnits: 1,
+      });
+      this.groups.mesh.add(new THREE.Mesh(geometry, material));
+    });
+    this.applyColours();
+    return triangles;
+  }
+
+  /** The cross-check's samples {points, deviation} and their log scale, used to colour the mesh. */
+  setDeviation(points, deviation, scale) {
+    this.samples = { points, deviation, scale };
+    this.applyColours();
+  }
+
+  setColourByDeviation(on) {
+    this.colourByDeviation = on;
+    this.applyColours();
+  }
+
+  /** Per-vertex colour of the nearest deviation sample (brute force: meshes and maps are small). */
+  applyColours() {
+    for (const mesh of this.groups.mesh.children) {
+      const material = mesh.material;
+      if (!this.colourByDeviation || !this.samples) {
+        material.vertexColors = false;
+        material.color.set(SURFACE);
+        material.needsUpdate = true;
+        continue;
+      }
+      const { points, deviation, scale } = this.samples;
+      const pos = mesh.geometry.getAttribute('position');
+      const colours = new Float32Array(pos.count * 3);
+      const sampleColours = deviation.map((d) => colourAt(position(scale, d)));
+      for (let k = 0; k < pos.count; k += 1) {
+        const x = pos.getX(k);
+        const y = pos.getY(k);
+        const z = pos.getZ(k);
+        let best = 0;
+        let bestD = Infinity;
+        for (let s = 0; s < points.length; s += 1) {
+          const p = points[s];
+          const d = (p[0] - x) ** 2 + (p[1] - y) ** 2 + (p[2] - z) ** 2;
+          if (d < bestD) {
+            bestD = d;
+            best = s;
+          }
+        }
+        colours.set(sampleColours[best], 3 * k);
+      }
+      mesh.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+      material.vertexColors = true;
+      material.color.set(0xffffff);
+      material.needsUpdate = true;
+    }
+    this.render();
+  }
+
+  /** Control nets of B-spline patches: poles as points, rows and columns as a polygon. */
+  setNets(patches) {
+    View.clear(this.groups.net);
+    const verts = [];
+    const segs = [];
+    for (const patch of patches) {
+      const P = patch.poles;
+      for (let i = 0; i < P.length; i += 1) {
+        for (let j = 0; j < P[i].length; j += 1) {
+          verts.push(...P[i][j]);
+          if (i + 1 < P.length) segs.push(...P[i][j], ...P[i + 1][j]);
+          if (j + 1 < P[i].length) segs.push(...P[i][j], ...P[i][j + 1]);
+        }
+      }
+    }
+    const pts = new THREE.BufferGeometry();
+    pts.setAttribute('position', new THREE.Float32BufferAttribute(verts, 3));
+    this.groups.net.add(new THREE.Points(pts, new THREE.PointsMaterial({ color: NET, size: 7, sizeAttenuation: false })));
+    const lines = new THREE.BufferGeometry();
+    lines.setAttribute('position', new THREE.Float32BufferAttribute(segs, 3));
+    this.groups.net.add(new THREE.LineSegments(lines, new THREE.LineBasicMaterial({ color: NET })));
+    this.render();
+  }
+
+  /** Polylines (arrays of [x, y, z]) into a group, as line segments of one colour. */
+  setPolylines(name, polylines) {
+    const group = this.groups[name];
+    View.clear(group);
+    const segs = [];
+    for (const line of polylines) {
+      for (let k = 0; k + 1 < line.length; k += 1) segs.push(...line[k], ...line[k + 1]);
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(segs, 3));
+    const colour = name === 'boundaries' ? BOUNDARY : ISO;
+    group.add(new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour })));
+    this.render();
+  }
+
+  setVisible(name, on) {
+    this.groups[name].visible = on;
+    this.render();
+  }
+
+  /** Frame everything shown (the mesh and, when shown, the control net). */
+  fit() {
+    const box = new THREE.Box3().setFromObject(this.groups.mesh);
+    if (this.groups.net.visible) box.union(new THREE.Box3().setFromObject(this.groups.net));
+    if (box.isEmpty()) return;
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const r = Math.max(sphere.radius, 1e-9);
+    const dist = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
+    const dir = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
+    this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
+    this.camera.near = dist / 100;
+    this.camera.far = dist * 100;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(sphere.center);
+    this.controls.update();
+    this.render();
+  }
+}
