@@ -925,6 +925,45 @@ class TSplineSurface(Surface):
             raise InvalidInput("nder must be an integer >= 0", code="bad_value", field=("nder",))
         return rational_quotient(self._homogeneous(u, v, int(nder)), int(nder))
 
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """The blending-function sum on the tensor grid us x vs, cell block by cell block:
+        (len(us), len(vs), nder+1, nder+1, 3).
+
+        Inside one cell of the T-mesh the same anchors are active, their s-factors depend on u only and
+        their t-factors on v only, so a block of the grid is one product
+        (rows·(nder+1), K) @ (K, columns·(nder+1)·4) over the cell's K anchors.
+        """
+        if isinstance(nder, bool) or not isinstance(nder, int | np.integer) or nder < 0:
+            raise InvalidInput("nder must be an integer >= 0", code="bad_value", field=("nder",))
+        nder = int(nder)
+        us = np.asarray(us, dtype=np.float64).ravel()
+        vs = np.asarray(vs, dtype=np.float64).ravel()
+        gs, gt = self.global_knots
+        ci = np.clip(np.searchsorted(gs, us, side="right") - 1, 1, gs.size - 3)
+        cj = np.clip(np.searchsorted(gt, vs, side="right") - 1, 1, gt.size - 3)
+        table, js, jt = self._cache["table"], self._cache["js"], self._cache["jt"]
+        sk, tk = self.knot_vectors()
+        s_tay, t_tay = self._cache["s_taylor"], self._cache["t_taylor"]
+        hom = self.homogeneous_points()
+        kk = nder + 1
+        mask = (np.add.outer(np.arange(kk), np.arange(kk)) <= nder).astype(np.float64)
+        out = np.zeros((us.size, vs.size, kk, kk, 4))
+        col_blocks = [(b, np.flatnonzero(cj == b)) for b in np.unique(cj)]
+        for a in np.unique(ci):
+            rows = np.flatnonzero(ci == a)
+            for b, cols in col_blocks:
+                cell = (int(a) - 1) * (gt.size - 3) + (int(b) - 1)
+                ok = table[cell] >= 0
+                anc, j_s, j_t = table[cell][ok], js[cell][ok], jt[cell][ok]
+                fs = _taylor_eval(s_tay[anc, j_s][None], us[rows][:, None] - sk[anc, j_s][None], nder)
+                ft = _taylor_eval(t_tay[anc, j_t][None], vs[cols][:, None] - tk[anc, j_t][None], nder)
+                right = (ft[:, :, :, None] * hom[anc][None, :, None, :]).transpose(1, 0, 2, 3)
+                left = fs.transpose(0, 2, 1).reshape(rows.size * kk, anc.size)
+                blk = (left @ right.reshape(anc.size, -1)).reshape(rows.size, kk, cols.size, kk, 4)
+                out[np.ix_(rows, cols)] = blk.transpose(0, 2, 1, 3, 4) * mask[None, None, :, :, None]
+        d = rational_quotient(out.reshape(-1, kk, kk, 4), nder)
+        return d.reshape(us.size, vs.size, kk, kk, 3)
+
     def blending_values(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """(k, n) values B_i(s, t) of every anchor's blending function (unweighted), dense."""
         u = np.asarray(u, dtype=np.float64).ravel()

@@ -8,6 +8,7 @@ import pytest
 from converters import build, example
 from converters.errors import InvalidInput
 from converters.examples import EXAMPLES
+from converters.surface import Surface
 
 TENSOR = [n for n in sorted(EXAMPLES) if build(example(n)).tensor_domain]
 #: kinds whose conversion is exact and keeps a grid a grid: "auto" must take the patches
@@ -72,3 +73,20 @@ def test_evaluator_names_and_refusals() -> None:
     with pytest.raises(InvalidInput) as bad:
         s.evaluate_grid(np.linspace(0, 1, 3), np.linspace(0, 1, 3), 0, False, "fast")
     assert bad.value.code == "bad_value" and bad.value.field == ("evaluator",)
+
+
+@pytest.mark.parametrize("name", TENSOR)
+def test_each_grid_evaluator_equals_its_scattered_evaluator(name: str) -> None:
+    """Kinds with their own grid path (Bézier, B-spline, Coons, interpolation, T-spline blocks ...) agree with
+    the same construction evaluated point by point (the meshgrid default of ``Surface``)."""
+    s = build(example(name))
+    us, vs = _grid(s, 17, 13)
+    grid = s.derivatives_grid(us, vs, 2)
+    scattered = Surface.derivatives_grid(s, us, vs, 2)
+    assert grid.shape == scattered.shape == (17, 13, 3, 3, 3)
+    for order in (0, 1, 2):
+        idx = [(a, order - a) for a in range(order + 1)]
+        ref = max(float(np.abs(scattered[:, :, a, b]).max()) for a, b in idx)
+        assert ref > 0 or order == 2
+        for a, b in idx:
+            assert np.abs(grid[:, :, a, b] - scattered[:, :, a, b]).max() <= 1e-12 * max(ref, 1e-300), (name, a, b)
