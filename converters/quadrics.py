@@ -208,15 +208,23 @@ def _sphere_schemes(method: str) -> tuple[CircleScheme, CircleScheme]:
 
 
 def _sphere_derivatives(
-    longitude: RationalCircle, latitude: RationalCircle, u: np.ndarray, v: np.ndarray, nder: int
+    longitude: RationalCircle, latitude: RationalCircle, u: np.ndarray, v: np.ndarray, nder: int, grid: bool = False
 ) -> np.ndarray:
-    """Unit sphere about the origin: (cos λ(v) cos φ(u), cos λ(v) sin φ(u), sin λ(v)) and derivatives."""
+    """Unit sphere about the origin: (cos λ(v) cos φ(u), cos λ(v) sin φ(u), sin λ(v)) and derivatives:
+    (k, K, K, 3) at the pairs (u_i, v_i), or (len(u), len(v), K, K, 3) on the grid u x v when ``grid``."""
     circle = longitude.unit(np.asarray(u, dtype=np.float64).ravel(), nder)
     lat = latitude.unit(np.asarray(v, dtype=np.float64).ravel(), nder)
     profile = np.zeros((lat.shape[0], nder + 1, 3))
     profile[:, :, 0] = lat[:, :, 0]
     profile[:, :, 2] = lat[:, :, 1]
+    if grid:
+        return revolve_derivatives(circle[:, None], profile[None, :], np.zeros(3), _EYE, nder)
     return revolve_derivatives(circle, profile, np.zeros(3), _EYE, nder)
+
+
+def _swap_uv(d: np.ndarray, grid: bool) -> np.ndarray:
+    """Derivatives computed with the roles of u and v exchanged, put back (points or grid layout)."""
+    return np.transpose(d, (1, 0, 3, 2, 4)) if grid else np.swapaxes(d, 1, 2)
 
 
 def _sphere_patches(longitude: CircleScheme, latitude: CircleScheme) -> list[BSplineSurface]:
@@ -333,12 +341,18 @@ class SphereOctantSurface(_SpherePiece):
     _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
 
     def derivatives(self, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(u, v, nder, False)
+
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(us, vs, nder, True)
+
+    def _derivatives(self, u: np.ndarray, v: np.ndarray, nder: int, grid: bool) -> np.ndarray:
         nder = check_nder(nder)
         latitude = RationalCircle((0.0, 1.0), (Arc(0.0, math.pi / 2),))
         longitude = RationalCircle((0.0, 1.0), (Arc(0.0, math.pi / 2),))
-        d = _sphere_derivatives(longitude, latitude, v, u, nder)  # computed as (v, u): swap back
-        d = np.swapaxes(d, 1, 2) * self.radius
-        d[:, 0, 0] += self.center
+        d = _sphere_derivatives(longitude, latitude, v, u, nder, grid)  # computed as (v, u): swap back
+        d = _swap_uv(d, grid) * self.radius
+        d[..., 0, 0, :] += self.center
         return d
 
     def to_bspline(self) -> Conversion:
@@ -371,13 +385,19 @@ class HemisphereSurface(_SpherePiece):
     _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
 
     def derivatives(self, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(u, v, nder, False)
+
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(us, vs, nder, True)
+
+    def _derivatives(self, u: np.ndarray, v: np.ndarray, nder: int, grid: bool) -> np.ndarray:
         nder = check_nder(nder)
         g = h = HEMISPHERE_WEIGHTS
         latitude = RationalCircle((0.0, 1.0), (Arc(-math.pi / 2, math.pi, math.sqrt(g[0] / (3 * g[2]))),))
         rotation = RationalCircle((0.0, 1.0), (Arc(math.pi, -math.pi, math.sqrt(h[0] / (3 * h[2]))),))
-        d = _sphere_derivatives(rotation, latitude, v, u, nder)
-        d = np.swapaxes(d, 1, 2) * self.radius
-        d[:, 0, 0] += self.center
+        d = _sphere_derivatives(rotation, latitude, v, u, nder, grid)
+        d = _swap_uv(d, grid) * self.radius
+        d[..., 0, 0, :] += self.center
         return d
 
     def to_bspline(self) -> Conversion:
@@ -439,10 +459,16 @@ class SphereSurface(_SpherePiece):
         return self._cache["schemes"]  # type: ignore[no-any-return]
 
     def derivatives(self, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(u, v, nder, False)
+
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        return self._derivatives(us, vs, nder, True)
+
+    def _derivatives(self, u: np.ndarray, v: np.ndarray, nder: int, grid: bool) -> np.ndarray:
         nder = check_nder(nder)
         lon, lat = self.schemes
-        d = _sphere_derivatives(lon.circle, lat.circle, u, v, nder) * self.radius
-        d[:, 0, 0] += self.center
+        d = _sphere_derivatives(lon.circle, lat.circle, u, v, nder, grid) * self.radius
+        d[..., 0, 0, :] += self.center
         return d
 
     def to_bspline(self) -> Conversion:

@@ -511,29 +511,31 @@ def revolve_derivatives(
     """Derivatives of ``S(u, v) = O + z(v) a + x(v) E(u) + y(v) E⊥(u)``, E = cos φ e1 + sin φ e2.
 
     Args:
-        circle: (k, K, 2) derivatives in u of (cos φ(u), sin φ(u)).
-        profile: (k, K, 3) derivatives in v of the generatrix's local coordinates (x, y, z) in the frame.
+        circle: (..., K, 2) derivatives in u of (cos φ(u), sin φ(u)).
+        profile: (..., K, 3) derivatives in v of the generatrix's local coordinates (x, y, z) in the frame;
+            the leading shapes of ``circle`` and ``profile`` broadcast: (k,) and (k,) for scattered
+            points, (nu, 1) and (1, nv) for a grid.
         origin: (3,) a point of the axis.
         frame: (3, 3) rows e1, e2, a (orthonormal, right-handed).
         nder: highest total order.
 
     Returns:
-        (k, K, K, 3), entry [i, j] = ∂^{i+j} S / ∂u^i ∂v^j, zero where i + j > nder.
+        (..., K, K, 3), entry [..., i, j] = ∂^{i+j} S / ∂u^i ∂v^j, zero where i + j > nder.
     """
     e1, e2, ax = frame
     cs, sn = circle[..., 0:1], circle[..., 1:2]
-    big_e = cs * e1 + sn * e2  # (k, K, 3)
+    big_e = cs * e1 + sn * e2  # (..., K, 3)
     big_ep = -sn * e1 + cs * e2
     x, y, z = profile[..., 0], profile[..., 1], profile[..., 2]
-    k, big_k = circle.shape[0], nder + 1
-    out = np.zeros((k, big_k, big_k, 3))
+    big_k = nder + 1
+    out = np.zeros(np.broadcast_shapes(circle.shape[:-2], profile.shape[:-2]) + (big_k, big_k, 3))
     for i in range(big_k):
         for j in range(big_k - i):
-            val = x[:, j, None] * big_e[:, i] + y[:, j, None] * big_ep[:, i]
+            val = x[..., j, None] * big_e[..., i, :] + y[..., j, None] * big_ep[..., i, :]
             if i == 0:
-                val = val + z[:, j, None] * ax
-            out[:, i, j] = val
-    out[:, 0, 0] += origin
+                val = val + z[..., j, None] * ax
+            out[..., i, j, :] = val
+    out[..., 0, 0, :] += origin
     return out
 
 
@@ -762,6 +764,13 @@ class RevolutionSurface(Surface):
         profile = self._local_generatrix(v, nder)
         return revolve_derivatives(circle, profile, self.axis_origin, self.frame, nder)
 
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """The same product on the grid us x vs: the circle once per u, the generatrix once per v."""
+        nder = check_nder(nder)
+        circle = self.scheme.circle.unit(np.asarray(us, dtype=np.float64).ravel(), nder)
+        profile = self._local_generatrix(vs, nder)
+        return revolve_derivatives(circle[:, None], profile[None, :], self.axis_origin, self.frame, nder)
+
     def to_bspline(self) -> Conversion:
         if "conversion" not in self._cache:
             gen = self.generatrix.reparametrized(0.0, 1.0)
@@ -924,12 +933,22 @@ class TorusSurface(Surface):
         """Native: the product of two rational circles, (R + r cos λ(v)) E(φ(u)) + r sin λ(v) z."""
         nder = check_nder(nder)
         circle_u = self.scheme.circle.unit(np.asarray(u, dtype=np.float64).ravel(), nder)
+        return revolve_derivatives(circle_u, self._tube(v, nder), self.center, np.eye(3), nder)
+
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """The same product on the grid us x vs: each circle evaluated once per grid line."""
+        nder = check_nder(nder)
+        circle_u = self.scheme.circle.unit(np.asarray(us, dtype=np.float64).ravel(), nder)
+        return revolve_derivatives(circle_u[:, None], self._tube(vs, nder)[None, :], self.center, np.eye(3), nder)
+
+    def _tube(self, v: np.ndarray, nder: int) -> np.ndarray:
+        """(k, nder+1, 3) derivatives in v of the tube circle (R + r cos λ, 0, r sin λ)."""
         tube = self.scheme.circle.unit(np.asarray(v, dtype=np.float64).ravel(), nder)
         profile = np.zeros((tube.shape[0], nder + 1, 3))
         profile[:, :, 0] = self.minor_radius * tube[:, :, 0]
         profile[:, 0, 0] += self.major_radius
         profile[:, :, 2] = self.minor_radius * tube[:, :, 1]
-        return revolve_derivatives(circle_u, profile, self.center, np.eye(3), nder)
+        return profile
 
     def to_bspline(self) -> Conversion:
         if "conversion" not in self._cache:

@@ -117,6 +117,18 @@ class TranslationalSurface(Surface):
         out[:, 0, 1:] = d2[:, 1:]
         return out
 
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """The same sum on the grid us x vs: each curve evaluated once per grid line, then broadcast."""
+        us = np.asarray(us, dtype=np.float64).ravel()
+        vs = np.asarray(vs, dtype=np.float64).ravel()
+        d1 = self.c1.derivatives(us, nder)
+        d2 = self.c2.derivatives(vs, nder)
+        out = np.zeros((us.size, vs.size, nder + 1, nder + 1, 3))
+        out[:, :, 0, 0] = d1[:, None, 0] + (d2[None, :, 0] - self.origin)
+        out[:, :, 1:, 0] = d1[:, None, 1:]
+        out[:, :, 0, 1:] = d2[None, :, 1:]
+        return out
+
     def to_bspline(self) -> Conversion:
         """Exact: knots of c1 (u) and c2 (v), poles ``A_i + B_j - a``, weights ``wA_i wB_j`` (math-spec §6)."""
         if "conversion" not in self._cache:
