@@ -454,13 +454,16 @@ def boolean_sum_grid(data: BlendingData, us: np.ndarray, vs: np.ndarray, nder: i
     hv = hermite_values(data.order, vs, nder)
     cu = np.stack([c.derivatives(vs, nder) for c in data.u_curves], axis=2)  # (nv, K, M, 3)
     cv = np.stack([c.derivatives(us, nder) for c in data.v_curves], axis=2)  # (nu, K, M, 3)
-    out = np.zeros((us.size, vs.size, nder + 1, nder + 1, 3))
+    nu, nv, m = us.size, vs.size, hu.shape[2]
+    out = np.zeros((nu, nv, nder + 1, nder + 1, 3))
     for a in range(nder + 1):
+        # P2 f - P1P2 f = Σ_n (cv[i, n] - Σ_m hu[i, m] K[m, n]) hv[j, n]: one product along v per order a
+        rest = cv[:, a] - np.einsum("im,mnc->inc", hu[:, a], data.corners)  # (nu, M, 3)
+        rest_t = np.ascontiguousarray(rest.transpose(0, 2, 1))  # (nu, 3, M)
         for b in range(nder + 1 - a):
-            p1 = np.einsum("im,jmc->ijc", hu[:, a], cu[:, b])
-            p2 = np.einsum("jm,imc->ijc", hv[:, b], cv[:, a])
-            p12 = np.einsum("im,mnc,jn->ijc", hu[:, a], data.corners, hv[:, b])
-            out[:, :, a, b] = p1 + p2 - p12
+            p1 = (hu[:, a] @ cu[:, b].transpose(1, 0, 2).reshape(m, nv * 3)).reshape(nu, nv, 3)
+            p2 = (rest_t @ hv[:, b].T).transpose(0, 2, 1)  # (nu, nv, 3)
+            out[:, :, a, b] = p1 + p2
     return out
 
 
