@@ -178,10 +178,59 @@ class Surface(ABC):
             )
         return np.clip(u, u0, u1), np.clip(v, v0, v1)
 
-    def evaluate(self, u: np.ndarray, v: np.ndarray, nder: int = 0, normals: bool = False) -> dict[str, np.ndarray]:
-        """Named native evaluation at scattered parameters (points, du, dv, ..., normals)."""
-        d = self.derivatives(np.asarray(u, float), np.asarray(v, float), max(nder, 1 if normals else 0))
+    def evaluate(
+        self, u: np.ndarray, v: np.ndarray, nder: int = 0, normals: bool = False, evaluator: str = "auto"
+    ) -> dict[str, np.ndarray]:
+        """Named evaluation at scattered parameters (points, du, dv, ..., normals); ``evaluator`` as in
+        ``evaluate_grid`` (``"auto"`` takes the exact patches where the conversion's map has constant
+        scales on each patch)."""
+        u, v = np.asarray(u, dtype=np.float64).ravel(), np.asarray(v, dtype=np.float64).ravel()
+        _check_evaluator(evaluator)
+        if evaluator != "native":
+            out = self._points_through_patches(u, v, nder, normals)
+            if out is not None:
+                return out
+            if evaluator == "patches":
+                raise _no_patches(self.kind)
+        d = self.derivatives(u, v, max(nder, 1 if normals else 0))
         return named(d, nder, normals)
+
+    def _exact_conversion(self, nder: int) -> Conversion | None:
+        """The conversion when evaluation may go through its patches (exact, constant per-patch scales)."""
+        if not self.tensor_domain or not 0 <= nder <= 2:
+            return None
+        try:
+            conv = self.to_bspline()
+        except InvalidInput:
+            return None
+        if not conv.exact or conv.jacobian is not None or conv.inverse_jacobian is not None:
+            return None
+        if len(conv.patches) == 1 and conv.patches[0] is self:
+            return None
+        return conv
+
+    def _points_through_patches(
+        self, u: np.ndarray, v: np.ndarray, nder: int, normals: bool
+    ) -> dict[str, np.ndarray] | None:
+        conv = self._exact_conversion(nder)
+        if conv is None:
+            return None
+        if conv.param_map is identity_map and conv.scales is None and len(conv.patches) == 1:
+            return conv.patches[0].evaluate(u, v, nder, normals)
+        idx, pu, pv = (np.asarray(a) for a in conv.param_map(u, v))
+        su, sv = (np.ones(u.size), np.ones(u.size)) if conv.scales is None else conv.scales(u, v)
+        out: dict[str, np.ndarray] = {}
+        for k in np.unique(idx):
+            sel = np.flatnonzero(idx == k)
+            a, b = np.asarray(su, dtype=np.float64)[sel], np.asarray(sv, dtype=np.float64)[sel]
+            if np.any(a != a[0]) or np.any(b != b[0]):
+                return None
+            res = conv.patches[int(k)].evaluate(pu[sel], pv[sel], nder, normals)
+            for name, values in res.items():
+                if name not in out:
+                    out[name] = np.empty((u.size,) + values.shape[1:])
+                out[name][sel] = values * _scale_factor(name, float(a[0]), float(b[0]))
+        return out
 
     def evaluate_grid(
         self, us: np.ndarray, vs: np.ndarray, nder: int = 0, normals: bool = False, evaluator: str = "auto"
@@ -202,21 +251,13 @@ class Surface(ABC):
             InvalidInput: ``evaluator="patches"`` for a construction without such a conversion.
         """
         us, vs = np.asarray(us, dtype=np.float64), np.asarray(vs, dtype=np.float64)
-        if evaluator not in ("auto", "native", "patches"):
-            raise InvalidInput(
-                f"evaluator must be auto, native or patches; got {evaluator!r}", code="bad_value", field=("evaluator",)
-            )
+        _check_evaluator(evaluator)
         if evaluator != "native":
             out = self._grid_through_patches(us, vs, nder, normals)
             if out is not None:
                 return out
             if evaluator == "patches":
-                raise InvalidInput(
-                    f"{self.kind} has no exact B-spline conversion that keeps a grid a grid on each patch;"
-                    ' use evaluator "native" or "auto"',
-                    code="no_exact_patches",
-                    field=("evaluator",),
-                )
+                raise _no_patches(self.kind)
         d = self.derivatives_grid(us, vs, max(nder, 1 if normals else 0))
         return named(d, nder, normals)
 
@@ -224,19 +265,11 @@ class Surface(ABC):
         self, us: np.ndarray, vs: np.ndarray, nder: int, normals: bool
     ) -> dict[str, np.ndarray] | None:
         """The grid evaluated on the exact patches, or None where that does not apply."""
-        if not self.tensor_domain or not 0 <= nder <= 2:
-            return None
-        try:
-            conv = self.to_bspline()
-        except InvalidInput:
-            return None
-        if not conv.exact or conv.jacobian is not None or conv.inverse_jacobian is not None:
+        conv = self._exact_conversion(nder)
+        if conv is None:
             return None
         if conv.param_map is identity_map and conv.scales is None and len(conv.patches) == 1:
-            patch = conv.patches[0]
-            if patch is self:
-                return None
-            return patch.evaluate_grid(us, vs, nder, normals)
+            return conv.patches[0].evaluate_grid(us, vs, nder, normals)
         if len(conv.patches) > MAX_GRID_PIECES:
             return None
         return _pieces_on_grid(conv, us, vs, nder, normals)
@@ -271,10 +304,29 @@ def _pieces_on_grid(
         if not (separable and np.all(bsu == bsu[0, 0]) and np.all(bsv == bsv[0, 0])):
             return None
         res = conv.patches[int(k)].evaluate_grid(bu[:, 0], bv[0, :], nder, normals)
-        a, b = float(bsu[0, 0]), float(bsv[0, 0])
-        factor = {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": float(np.sign(a * b))}
         for name, values in res.items():
             if name not in out:
                 out[name] = np.empty(shape + values.shape[2:])
-            out[name][block] = values * factor[name] if name in factor else values
+            out[name][block] = values * _scale_factor(name, float(bsu[0, 0]), float(bsv[0, 0]))
     return out
+
+
+def _scale_factor(name: str, a: float, b: float) -> float:
+    """The factor carrying a patch's named derivative to the construction's parameters (a = ds/du, b = dt/dv)."""
+    return {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": float(np.sign(a * b))}.get(name, 1.0)
+
+
+def _check_evaluator(evaluator: str) -> None:
+    if evaluator not in ("auto", "native", "patches"):
+        raise InvalidInput(
+            f"evaluator must be auto, native or patches; got {evaluator!r}", code="bad_value", field=("evaluator",)
+        )
+
+
+def _no_patches(kind: str) -> InvalidInput:
+    return InvalidInput(
+        f"{kind} has no exact B-spline conversion with constant parameter scales on each patch;"
+        ' use evaluator "native" or "auto"',
+        code="no_exact_patches",
+        field=("evaluator",),
+    )

@@ -66,7 +66,7 @@ def test_auto_takes_the_patches_for_exact_grid_preserving_conversions(name: str)
 
 def test_evaluator_names_and_refusals() -> None:
     tri = build(example(next(n for n in sorted(EXAMPLES) if not build(example(n)).tensor_domain)))
-    with pytest.raises(InvalidInput, match="no exact B-spline conversion") as exc:
+    with pytest.raises(InvalidInput, match="no exact B-spline conversion with constant parameter scales") as exc:
         tri.evaluate_grid(np.linspace(0, 1, 3), np.linspace(0, 1, 3), 0, False, "patches")
     assert exc.value.code == "no_exact_patches"
     s = build(example("torus_7"))
@@ -90,3 +90,22 @@ def test_each_grid_evaluator_equals_its_scattered_evaluator(name: str) -> None:
         assert ref > 0 or order == 2
         for a, b in idx:
             assert np.abs(grid[:, :, a, b] - scattered[:, :, a, b]).max() <= 1e-12 * max(ref, 1e-300), (name, a, b)
+
+
+@pytest.mark.parametrize("name", TENSOR)
+def test_auto_scattered_equals_the_native_evaluator(name: str) -> None:
+    s = build(example(name))
+    (u0, u1), (v0, v1) = s.domain()
+    rng = np.random.default_rng(len(name))
+    u = np.concatenate(([u0, u1, u0], rng.uniform(u0, u1, 300)))
+    v = np.concatenate(([v0, v1, v1], rng.uniform(v0, v1, 300)))
+    native = s.evaluate(u, v, 2, True, "native")
+    auto = s.evaluate(u, v, 2, True, "auto")
+    assert set(native) == set(auto)
+    assert np.abs(auto["points"] - native["points"]).max() <= 1e-13 * s.size(), name
+    for keys in (("du", "dv"), ("duu", "duv", "dvv")):
+        ref = max(float(np.abs(native[k]).max()) for k in keys)
+        for key in keys:
+            assert np.abs(auto[key] - native[key]).max() <= 1e-11 * ref, (name, key)
+    defined = np.linalg.norm(native["normals"], axis=-1) > 0.5
+    assert np.abs(auto["normals"][defined] - native["normals"][defined]).max() <= 1e-10, name
