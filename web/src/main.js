@@ -77,7 +77,7 @@ function placeBubble() {
   const start = Number(bubble.dataset.offset || 0);
   const line = editor.value.slice(0, start).split('\n').length; // 1-based
   const pad = parseFloat(getComputedStyle(editor).paddingTop) || 0;
-  const top = pad + line * lineHeight() - editor.scrollTop;
+  const top = pad + line * lineHeight() - editor.scrollTop + 4;
   bubble.style.top = `${Math.max(0, Math.min(top, editor.clientHeight - 8))}px`;
 }
 
@@ -178,6 +178,15 @@ function showReport(report) {
     tr.title = c.detail || '';
     body.appendChild(tr);
   }
+}
+
+function clearReport() {
+  $('report-figures').replaceChildren();
+  $('checks').querySelector('tbody').replaceChildren();
+  $('legend-min').textContent = '–';
+  $('legend-max').textContent = '–';
+  $('legend-note').textContent = 'no cross-check for this input';
+  view.samples = null;
 }
 
 function showLegend(deviation) {
@@ -321,6 +330,19 @@ async function show(surface, { fit = true } = {}) {
   } else {
     setStatus(`ready — ${conv.value.patches.length} patch${conv.value.patches.length > 1 ? 'es' : ''}`, 'ok');
   }
+  // nothing stale stays on screen: what failed is cleared
+  if (check.status === 'rejected') clearReport();
+  if (mesh === null) {
+    View.clear(view.groups.mesh);
+    $('triangles').textContent = '–';
+    $('bound').textContent = '–';
+  }
+  if (conv.status === 'rejected') {
+    View.clear(view.groups.net);
+    View.clear(view.groups.boundaries);
+  }
+  if (iso.status === 'rejected') View.clear(view.groups.iso);
+  view.render();
   if (fit && mesh !== null) view.fit();
   state.generation += 1;
   document.body.dataset.generation = String(state.generation);

@@ -12,6 +12,19 @@ const NET = 0xff8a3d;
 const ISO = 0x1b2a4a;
 const BOUNDARY = 0xe8414f;
 
+/** A line material drawn slightly in front of the surface (and boundaries in front of iso lines). */
+function lineMaterial(colour, bias) {
+  const material = new THREE.LineBasicMaterial({ color: colour });
+  material.onBeforeCompile = (shader) => {
+    shader.vertexShader = shader.vertexShader.replace(
+      '#include <project_vertex>',
+      `#include <project_vertex>\n\tgl_Position.z -= ${bias.toFixed(6)} * gl_Position.w;`,
+    );
+  };
+  material.customProgramCacheKey = () => `line-bias-${bias}`;
+  return material;
+}
+
 export class View {
   constructor(container) {
     this.container = container;
@@ -161,7 +174,7 @@ export class View {
     this.groups.net.add(new THREE.Points(pts, new THREE.PointsMaterial({ color: NET, size: 7, sizeAttenuation: false })));
     const lines = new THREE.BufferGeometry();
     lines.setAttribute('position', new THREE.Float32BufferAttribute(segs, 3));
-    this.groups.net.add(new THREE.LineSegments(lines, new THREE.LineBasicMaterial({ color: NET })));
+    this.groups.net.add(new THREE.LineSegments(lines, lineMaterial(NET, 0.0002)));
     this.render();
   }
 
@@ -175,8 +188,8 @@ export class View {
     }
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.Float32BufferAttribute(segs, 3));
-    const colour = name === 'boundaries' ? BOUNDARY : ISO;
-    group.add(new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour })));
+    const material = name === 'boundaries' ? lineMaterial(BOUNDARY, 0.0006) : lineMaterial(ISO, 0.0003);
+    group.add(new THREE.LineSegments(geometry, material));
     this.render();
   }
 
@@ -185,10 +198,10 @@ export class View {
     this.render();
   }
 
-  /** Frame everything shown (the mesh and, when shown, the control net). */
+  /** Frame the shaded surface (the control net may reach beyond: zoom out to see all of it). */
   fit() {
     const box = new THREE.Box3().setFromObject(this.groups.mesh);
-    if (this.groups.net.visible) box.union(new THREE.Box3().setFromObject(this.groups.net));
+    if (box.isEmpty()) box.setFromObject(this.groups.net);
     if (box.isEmpty()) return;
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-9);
