@@ -279,10 +279,38 @@ def test_hemisphere_is_shaded_with_its_net_and_an_exact_deviation_legend(
     page.uncheck("#show-iso")
     px_off = _pixels(page.locator("#view canvas").screenshot())
     assert _near(px_off, NET, 40).sum() < net_pixels / 20
-    page.screenshot(path=str(shots / "viewer-deviation.png"))
     page.check("#show-net")
     page.check("#show-iso")
     assert browser.errors == []
+
+
+def test_an_approximate_conversion_is_coloured_by_its_measured_deviation(
+    browser: Session, server: str, shots: Path
+) -> None:
+    page = browser.page
+    _choose(page, "curved_knot_tv_9_2")  # fitted, not exact: deviations of order 1e-9
+    request = {"surface": example("curved_knot_tv_9_2"), "deviation_map": True, "operations": False}
+    status, _, body = _post(server + "/v1/crosscheck", request)
+    report = json.loads(body)
+    assert status == 200 and not report["exact"]
+    deviation = report["deviation_map"]["deviation"]
+    assert float(page.inner_text("#legend-max")) == pytest.approx(max(deviation), rel=5e-3)
+    assert float(page.inner_text("#legend-min")) == pytest.approx(min(deviation), rel=5e-3, abs=1e-300)
+    assert page.inner_text("[data-figure='conversion']").startswith("approximate")
+    page.uncheck("#show-net")
+    page.uncheck("#show-iso")
+    coloured = _pixels(page.locator("#view canvas").screenshot())
+    page.screenshot(path=str(shots / "viewer-deviation.png"))
+    page.uncheck("#show-deviation")
+    plain = _pixels(page.locator("#view canvas").screenshot())
+    page.check("#show-deviation")
+    page.check("#show-net")
+    page.check("#show-iso")
+    # the colour map is what changes the surface's pixels: viridis hues where the plain shading is grey-blue
+    surface = ~_near(plain, BACKGROUND, 8)
+    assert surface.mean() > 0.1
+    changed = np.abs(coloured.astype(np.int32) - plain.astype(np.int32)).max(axis=-1) > 24
+    assert changed[surface].mean() > 0.5
 
 
 def test_step_download_reads_back_in_occt_as_the_same_surface(browser: Session, tmp_path: Path) -> None:

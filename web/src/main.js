@@ -155,7 +155,7 @@ function showReport(report) {
     ['model size (diagonal)', fmt(report.size)],
     ['samples', String(report.samples)],
     ['patches', String(report.patches)],
-    ['conversion', `${report.method}${report.exact ? ' (exact)' : `, max error ${fmt(report.max_error)}`}`],
+    ['conversion', report.exact ? 'exact' : `approximate, max error ${fmt(report.max_error)}`],
     ['OCCT', report.occt_version],
   ];
   const dl = $('report-figures');
@@ -169,6 +169,7 @@ function showReport(report) {
     if (k === 'passed') dd.className = report.passed ? 'ok' : 'bad';
     dl.append(dt, dd);
   }
+  $('method').textContent = `method: ${report.method}`;
   const body = $('checks').querySelector('tbody');
   body.replaceChildren();
   for (const c of report.checks) {
@@ -183,6 +184,7 @@ function showReport(report) {
 function clearReport() {
   $('report-figures').replaceChildren();
   $('checks').querySelector('tbody').replaceChildren();
+  $('method').textContent = '';
   $('legend-min').textContent = '–';
   $('legend-max').textContent = '–';
   $('legend-note').textContent = 'no cross-check for this input';
