@@ -55,8 +55,10 @@ __all__ = [
     "SUBCELLS",
 ]
 
-#: sub-cells per direction of each Bézier piece on which the derivative bounds are taken.
-SUBCELLS = 3
+#: sub-cells per direction of each Bézier piece on which the derivative bounds are taken (at least).
+SUBCELLS = 2
+#: patches with few pieces subdivide further, up to about this many sub-cells per patch (at most 8 x 8 per piece).
+SUBCELL_BUDGET = 2048
 #: relative margin for floating-point rounding in the bound (on the derivative constants).
 _REL_MARGIN = 1e-9
 #: absolute rounding allowance, relative to the model size (evaluation and interpolation).
@@ -229,11 +231,12 @@ def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) 
     """Rigorous bounds on the second derivatives of Bézier pieces, in each piece's [0, 1]² parameters.
 
     Polynomial pieces: the second-difference nets, subdivided. Rational pieces S = G / w: the
-    polynomials ``N_ss = w³ S_ss = w² G_ss - 2 w w_s G_s + (2 w_s² - w w_ss) G`` (degree (3p-2, 3q)),
-    ``N_st = w² G_st - w w_t G_s - w w_s G_t + (2 w_s w_t - w w_st) G`` and ``N_tt`` are sampled on
-    a Chebyshev grid and turned into their sub-cells' Bernstein coefficients by one linear map (exact
-    for polynomials of that degree; its rounding is bounded by the map's infinity norms and added);
-    then ``|S_ss| <= max|coefficients| / min(weight coefficients)³`` on every sub-cell.
+    polynomials ``N_ss = w³ S_ss = w² G_ss - 2 w w_s G_s + (2 w_s² - w w_ss) G``,
+    ``N_st = w² G_st - w w_t G_s - w w_s G_t + (2 w_s w_t - w w_st) G``, ``N_tt`` and ``D = w³``, all
+    of degree (3p, 3q), are sampled on a Chebyshev grid and turned into their sub-cells' Bernstein
+    coefficients n_k, d_k by one linear map (exact for polynomials of that degree; its rounding is
+    bounded by the map's infinity norms and added). D's coefficients are positive, so
+    ``N / D = Σ (d_k B_k / D) (n_k / d_k)`` is a convex combination and ``|S_ss| <= max_k |n_k| / d_k``.
 
     Args:
         nets: (N, p+1, q+1, 4) homogeneous nets.
@@ -257,8 +260,6 @@ def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) 
             sub = _subcells(d, lu, _subdivision(q - b, k).reshape(-1, q - b + 1), k)
             out.append(np.sqrt(np.einsum("...c,...c->...", sub, sub).max(axis=(1, 2, 3, 4))))
         return np.stack(out, axis=1) * (1.0 + _REL_MARGIN)
-    wmin = _subcells(w[..., 0], _subdivision(p, k).reshape(-1, p + 1), _subdivision(q, k).reshape(-1, q + 1), k)
-    wmin3 = wmin.min(axis=(3, 4)) ** 3
     su, sv = _cheb(3 * p + 1), _cheb(3 * q + 1)
     hg = np.concatenate([g, w], axis=-1)
     bu = [_bernstein_all(p, su, r) for r in range(3)]
@@ -268,30 +269,28 @@ def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) 
     G = {key: v[..., :3] for key, v in val.items()}
     W = {key: v[..., 3:] for key, v in val.items()}
     w0, ws, wt = W[0, 0], W[1, 0], W[0, 1]
-    terms = {
-        "ss": (w0 * w0 * G[2, 0], -2.0 * w0 * ws * G[1, 0], (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]),
-        "st": (
-            w0 * w0 * G[1, 1],
-            -w0 * wt * G[1, 0],
-            -w0 * ws * G[0, 1],
-            (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0],
-        ),
-        "tt": (w0 * w0 * G[0, 2], -2.0 * w0 * wt * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
-    }
-    degrees = {"ss": (3 * p - 2, 3 * q), "st": (3 * p - 1, 3 * q - 1), "tt": (3 * p, 3 * q - 2)}
+    terms = (
+        (w0 * w0 * G[2, 0], -2.0 * w0 * ws * G[1, 0], (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]),
+        (w0 * w0 * G[1, 1], -w0 * wt * G[1, 0], -w0 * ws * G[0, 1], (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]),
+        (w0 * w0 * G[0, 2], -2.0 * w0 * wt * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
+    )
+    # every N and D = w³ as a polynomial of degree (3p, 3q): one map from grid values to sub-cell coefficients
+    lu = (_subdivision(3 * p, k) @ np.linalg.inv(_bernstein(3 * p, su))).reshape(-1, su.size)
+    lv = (_subdivision(3 * q, k) @ np.linalg.inv(_bernstein(3 * q, sv))).reshape(-1, sv.size)
+    vals = np.concatenate([sum(t[1:], t[0]) for t in terms] + [w0**3], axis=-1)  # (N, nu, nv, 10)
+    sub = _subcells(vals, lu, lv, k)  # (N, k, k, 3p+1, 3q+1, 10)
+    # rounding of the coefficients: (value error) x (the map's infinity norms)
     eps = np.finfo(np.float64).eps
+    amp = np.abs(lu).sum(axis=1).max() * np.abs(lv).sum(axis=1).max() * 4.0 * (p + q + 8) * eps
+    mags = [sum((np.abs(x) for x in t[1:]), np.abs(t[0])).max(axis=(1, 2, 3)) * amp for t in terms]
+    den = sub[..., 9] - (np.abs(w0) ** 3).max(axis=(1, 2, 3))[:, None, None, None, None] * amp
+    if not np.all(den > 0.0):  # pragma: no cover - weights are positive; a failure means extreme rounding
+        raise InvalidInput("weights too close to zero to bound the mesh", code="bad_weights", field=("weights",))
     out = []
-    for name in ("ss", "st", "tt"):
-        m, n = degrees[name]
-        lu = (_subdivision(m, k) @ np.linalg.pinv(_bernstein(m, su))).reshape(-1, su.size)
-        lv = (_subdivision(n, k) @ np.linalg.pinv(_bernstein(n, sv))).reshape(-1, sv.size)
-        vals = sum(terms[name][1:], terms[name][0])
-        mag = sum((np.abs(t) for t in terms[name][1:]), np.abs(terms[name][0])).max(axis=(1, 2, 3))
-        # rounding: values carry ~ (p + q + 8) eps x the terms' magnitude; the map amplifies by its norms
-        slack = mag * (p + q + 8) * 4.0 * eps * np.abs(lu).sum(axis=1).max() * np.abs(lv).sum(axis=1).max()
-        sub = _subcells(vals, lu, lv, k)
-        norm = np.sqrt(np.einsum("...c,...c->...", sub, sub).max(axis=(3, 4))) + slack[:, None, None]
-        out.append((norm / wmin3).max(axis=(1, 2)))
+    for c, mag in enumerate(mags):
+        num = np.sqrt(np.einsum("...c,...c->...", sub[..., 3 * c : 3 * c + 3], sub[..., 3 * c : 3 * c + 3]))
+        # N / D is a convex combination of the ratios of coefficients (D's coefficients are positive)
+        out.append(((num + mag[:, None, None, None, None]) / den).max(axis=(1, 2, 3, 4)))
     return np.stack(out, axis=1) * (1.0 + _REL_MARGIN)
 
 
@@ -379,7 +378,8 @@ def _plan(
     consts = []
     for pc in pieces:
         a, b = pc.nets.shape[:2]
-        consts.append(chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational))
+        sub = int(min(max(math.isqrt(SUBCELL_BUDGET // (a * b)), SUBCELLS), 8))
+        consts.append(chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, sub))
     return pieces, [grid_counts(c, target) for c in consts], consts, size
 
 
@@ -671,38 +671,10 @@ def mesh_patches(
     )
     apex_vid[centre_cells] = base_centre + np.arange(centre_cells.size)
     n_vert = base_centre + centre_cells.size
-    # segments: interior sides use the cell corners; boundary sides expand their intervals
-    seg_cell: list[np.ndarray] = []
-    seg_side: list[np.ndarray] = []
-    seg_a: list[np.ndarray] = []
-    seg_b: list[np.ndarray] = []
-    ar = np.arange(n_cell)
-    on_boundary = np.stack(
-        [c_j == 0, c_i == ku[c_piece] - 1, c_j == kv[c_piece] - 1, c_i == 0], axis=1
-    )
-    for s in range(4):
-        cells = ar[~on_boundary[:, s]]
-        seg_cell.append(cells)
-        seg_side.append(np.full(cells.size, s))
-        seg_a.append(corner_vid[cells, s])
-        seg_b.append(corner_vid[cells, (s + 1) % 4])
-    o, loc = _ragged(iv_count)
-    smp = own_sample[iv_first][o] + loc
-    fwd = (iv_side[o] == 0) | (iv_side[o] == 1)
-    va, vb = s_vid[smp], s_vid[smp + 1]
-    seg_cell.append(iv_cell[o])
-    seg_side.append(iv_side[o])
-    seg_a.append(np.where(fwd, va, vb))
-    seg_b.append(np.where(fwd, vb, va))
-    sc, ss = np.concatenate(seg_cell), np.concatenate(seg_side)
-    sa, sb = np.concatenate(seg_a), np.concatenate(seg_b)
-    ac = apex_corner[sc]
-    keep = (ac < 0) | ((ss != ac) & (ss != (ac + 3) % 4))
-    tris = np.stack([apex_vid[sc[keep]], sa[keep], sb[keep]], axis=1)
-    tri_piece = c_piece[sc[keep]]
-    if max_triangles is not None and tris.shape[0] > max_triangles:
+    n_tris = int(side_count.sum() - 2 * has_free.sum())
+    if max_triangles is not None and n_tris > max_triangles:
         raise InvalidInput(
-            f"the mesh would have {tris.shape[0]} triangles, over the budget of {max_triangles};"
+            f"the mesh would have {n_tris} triangles, over the budget of {max_triangles};"
             " use a larger linear_deflection",
             code="triangle_budget",
             field=_FIELD,
@@ -761,12 +733,51 @@ def mesh_patches(
             ds = hs[:, :3] - hs[:, 3:4] * pnt
             dt = ht[:, :3] - ht[:, 3:4] * pnt
             nrm[sel] = np.cross(ds, dt)
-            nscale[sel] = np.linalg.norm(ds, axis=1) * np.linalg.norm(dt, axis=1)
+            ls, lt = np.linalg.norm(ds, axis=1), np.linalg.norm(dt, axis=1)
+            # a vanishing partial (a pole) makes the normal undefined: flag it with a zero scale
+            nscale[sel] = np.where(np.minimum(ls, lt) > 1e-8 * np.maximum(ls, lt), ls * lt, np.inf)
         a_, b_ = local // pt.nb, local % pt.nb
         u0, u1 = pt.ub[a_], pt.ub[a_ + 1]
         v0, v1 = pt.vb[b_], pt.vb[b_ + 1]
         uv[sel, 0] = np.where(s_ == 1.0, u1, u0 + (u1 - u0) * s_)
         uv[sel, 1] = np.where(t_ == 1.0, v1, v0 + (v1 - v0) * t_)
+    # ---------------------------------------------------------------- triangles
+    # cells without extra nodes: split along the shorter diagonal (apex BL -> BL-TR, apex BR -> BR-TL)
+    regular = ~extra.any(axis=1)
+    p = xyz[corner_vid]
+    d02 = ((p[:, 0] - p[:, 2]) ** 2).sum(axis=1)
+    d13 = ((p[:, 1] - p[:, 3]) ** 2).sum(axis=1)
+    apex_corner = np.where(regular, np.where(d13 < d02, 1, 0), apex_corner)
+    apex_vid = np.where(apex_corner >= 0, corner_vid[np.arange(n_cell), np.maximum(apex_corner, 0)], apex_vid)
+    # segments: interior sides use the cell corners; boundary sides expand their intervals
+    seg_cell: list[np.ndarray] = []
+    seg_side: list[np.ndarray] = []
+    seg_a: list[np.ndarray] = []
+    seg_b: list[np.ndarray] = []
+    ar = np.arange(n_cell)
+    on_boundary = np.stack(
+        [c_j == 0, c_i == ku[c_piece] - 1, c_j == kv[c_piece] - 1, c_i == 0], axis=1
+    )
+    for s in range(4):
+        cells = ar[~on_boundary[:, s]]
+        seg_cell.append(cells)
+        seg_side.append(np.full(cells.size, s))
+        seg_a.append(corner_vid[cells, s])
+        seg_b.append(corner_vid[cells, (s + 1) % 4])
+    o, loc = _ragged(iv_count)
+    smp = own_sample[iv_first][o] + loc
+    fwd = (iv_side[o] == 0) | (iv_side[o] == 1)
+    va, vb = s_vid[smp], s_vid[smp + 1]
+    seg_cell.append(iv_cell[o])
+    seg_side.append(iv_side[o])
+    seg_a.append(np.where(fwd, va, vb))
+    seg_b.append(np.where(fwd, vb, va))
+    sc, ss = np.concatenate(seg_cell), np.concatenate(seg_side)
+    sa, sb = np.concatenate(seg_a), np.concatenate(seg_b)
+    ac = apex_corner[sc]
+    keep = (ac < 0) | ((ss != ac) & (ss != (ac + 3) % 4))
+    tris = np.stack([apex_vid[sc[keep]], sa[keep], sb[keep]], axis=1)
+    tri_piece = c_piece[sc[keep]]
     # ---------------------------------------------------------------- weld patch-boundary vertices
     on_pb = np.zeros(n_vert, dtype=bool)
     for pt in pts:
@@ -807,7 +818,7 @@ def mesh_patches(
     if normals:
         nrm, nscale = nrm[used], nscale[used]
         ln = np.linalg.norm(nrm, axis=1)
-        bad = ln <= 1e-8 * nscale
+        bad = ~(ln > 1e-8 * nscale)
         if bad.any():  # degenerate parametrization (poles): the area-weighted triangle normals
             acc = np.zeros_like(nrm)
             for c in range(3):
