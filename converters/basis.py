@@ -1,7 +1,8 @@
 """Univariate bases, vectorized over many parameters: Bernstein and B-spline, with derivatives.
 
-The one place basis functions are computed. Every function takes an array of parameters and
-returns arrays with the parameter axis first.
+The one place basis functions are computed (B-spline spans and basis: the compiled kernels of
+``_kernels``). Every function takes an array of parameters and returns arrays with the parameter
+axis first.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ from __future__ import annotations
 from math import comb
 
 import numpy as np
+
+from . import _kernels
 
 __all__ = [
     "bernstein",
@@ -58,75 +61,34 @@ def find_spans(flat: np.ndarray, p: int, n_poles: int, t: np.ndarray) -> np.ndar
     The last non-empty span is used for ``t == flat[n_poles]`` (the domain end); parameters
     outside the domain fall into the first or last span (extrapolation). Piegl & Tiller A2.1.
     """
-    k = np.searchsorted(flat, t, side="right") - 1
-    return np.clip(k, p, n_poles - 1)
+    t = np.asarray(t, dtype=np.float64)
+    out = np.empty(t.size, dtype=np.int64)
+    _kernels.find_spans(_kernels.c64(flat), int(p), int(n_poles), _kernels.c64(t.ravel()), out)
+    return out.reshape(t.shape)
 
 
 def basis_derivatives(flat: np.ndarray, p: int, spans: np.ndarray, t: np.ndarray, nder: int) -> np.ndarray:
-    """Non-zero B-spline basis functions and derivatives, vectorized (Piegl & Tiller A2.3).
+    """Non-zero B-spline basis functions and derivatives (Piegl & Tiller A2.3, compiled).
 
     Args:
         flat: flat knot vector.
         p: degree.
         spans: span index per parameter (from ``find_spans``), shape (k,).
         t: parameters, shape (k,).
-        nder: highest derivative order wanted.
+        nder: highest derivative order wanted (orders above p are zero).
 
     Returns:
         (k, nder+1, p+1) array: ``D[:, d, r]`` is the d-th derivative of ``N_{span-p+r, p}``.
     """
-    t = np.asarray(t, dtype=np.float64)
-    npt = t.shape[0]
-    ndu = np.zeros((npt, p + 1, p + 1))
-    left = np.zeros((npt, p + 1))
-    right = np.zeros((npt, p + 1))
-    ndu[:, 0, 0] = 1.0
-    for j in range(1, p + 1):
-        left[:, j] = t - flat[spans + 1 - j]
-        right[:, j] = flat[spans + j] - t
-        saved = np.zeros(npt)
-        for r in range(j):
-            ndu[:, j, r] = right[:, r + 1] + left[:, j - r]
-            denom = ndu[:, j, r]
-            safe = np.where(denom != 0.0, denom, 1.0)
-            temp = np.where(denom != 0.0, ndu[:, r, j - 1] / safe, 0.0)
-            ndu[:, r, j] = saved + right[:, r + 1] * temp
-            saved = left[:, j - r] * temp
-        ndu[:, j, j] = saved
-    out = np.zeros((npt, nder + 1, p + 1))
-    out[:, 0, :] = ndu[:, :, p]
-    if nder == 0:
-        return out
-    for r in range(p + 1):
-        a = np.zeros((npt, 2, p + 1))
-        s1, s2 = 0, 1
-        a[:, 0, 0] = 1.0
-        for k in range(1, nder + 1):
-            d = np.zeros(npt)
-            rk = r - k
-            pk = p - k
-            if r >= k:
-                den = ndu[:, pk + 1, rk]
-                a[:, s2, 0] = np.where(den != 0.0, a[:, s1, 0] / np.where(den != 0.0, den, 1.0), 0.0)
-                d = a[:, s2, 0] * ndu[:, rk, pk]
-            j1 = 1 if rk >= -1 else -rk
-            j2 = k - 1 if r - 1 <= pk else p - r
-            for j in range(j1, j2 + 1):
-                den = ndu[:, pk + 1, rk + j]
-                a[:, s2, j] = np.where(
-                    den != 0.0, (a[:, s1, j] - a[:, s1, j - 1]) / np.where(den != 0.0, den, 1.0), 0.0
-                )
-                d = d + a[:, s2, j] * ndu[:, rk + j, pk]
-            if r <= pk:
-                den = ndu[:, pk + 1, r]
-                a[:, s2, k] = np.where(den != 0.0, -a[:, s1, k - 1] / np.where(den != 0.0, den, 1.0), 0.0)
-                d = d + a[:, s2, k] * ndu[:, r, pk]
-            out[:, k, r] = d
-            s1, s2 = s2, s1
-    fac = float(p)
-    for k in range(1, nder + 1):
-        out[:, k, :] *= fac
-        fac *= p - k
+    t = _kernels.c64(np.asarray(t, dtype=np.float64).ravel())
+    spans = _kernels.c64(np.asarray(spans).ravel(), np.int64)
+    flat = _kernels.c64(flat)
+    if spans.size != t.size or nder < 0:
+        raise ValueError("one span per parameter and nder >= 0 are required")
+    if t.size and (spans.min() < p or spans.max() + p + 1 > flat.size):
+        raise ValueError("spans must lie in [p, len(flat) - p - 1]")
+    out = np.empty((t.size, int(nder) + 1, int(p) + 1))
+    _kernels.basis_derivatives(flat, int(p), spans, t, int(nder), out)
     return out
 
 

@@ -8,17 +8,14 @@ from typing import Any
 
 import numpy as np
 
-from . import limits
-from .basis import basis_derivatives, compress_knots, expand_knots, find_spans
+from . import _kernels, limits
+from .basis import compress_knots, expand_knots
 from .errors import InvalidInput
-from .evaluation import rational_quotient
+from .evaluation import NAMES, NORMAL_EPS
 from .surface import Conversion, Domain, Surface, identity_map
 from .validate import as_float_array, check_degree, check_pole_grid, check_weights, frozen
 
 __all__ = ["BSplineSurface", "check_knots", "unroll_periodic"]
-
-#: parameters per chunk in scattered evaluation (bounds temporary memory).
-_CHUNK = 65536
 
 
 def check_knots(
@@ -353,64 +350,115 @@ class BSplineSurface(Surface):
         u, v = self.wrap(np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64))
         return super().check_params(u, v, clamp, field)
 
-    # ----------------------------------------------------------------- evaluation (Cox-de Boor)
+    # ----------------------------------------------------------------- evaluation (compiled, span-wise)
+    def _kernel_args(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Flat knots and (nu, nv, 4) homogeneous poles of the non-periodic form, as the kernels take them."""
+        if "kernel" not in self._cache:
+            u_flat, v_flat, h = self._unrolled()
+            self._cache["kernel"] = (_kernels.c64(u_flat), _kernels.c64(v_flat), _kernels.c64(h))
+        return self._cache["kernel"]  # type: ignore[no-any-return]
+
+    def _run(
+        self,
+        u: np.ndarray,
+        v: np.ndarray,
+        grid: bool,
+        nder: int,
+        mode: int,
+        out: np.ndarray,
+        slots: np.ndarray,
+        nslot: int,
+    ) -> None:
+        """One kernel pass: scattered (u[i], v[i]) or the grid u x v, written into ``out`` (points, slots, dim)."""
+        u_flat, v_flat, h = self._kernel_args()
+        run = _kernels.surface_grid if grid else _kernels.surface_points
+        run(
+            u_flat,
+            v_flat,
+            self.u_degree,
+            self.v_degree,
+            h,
+            _kernels.c64(u),
+            _kernels.c64(v),
+            nder,
+            mode,
+            out,
+            slots,
+            nslot,
+            NORMAL_EPS,
+        )
+
+    def _params(self, u: np.ndarray, v: np.ndarray, grid: bool) -> tuple[np.ndarray, np.ndarray]:
+        u = np.asarray(u, dtype=np.float64)
+        v = np.asarray(v, dtype=np.float64)
+        if not grid:
+            u, v = np.broadcast_arrays(u, v)
+        return self.wrap(u.ravel(), v.ravel())
+
+    def _derivative_array(self, u: np.ndarray, v: np.ndarray, nder: int, grid: bool, mode: int) -> np.ndarray:
+        nder = _order(nder)
+        u, v = self._params(u, v, grid)
+        kk = nder + 1
+        k, l = np.meshgrid(np.arange(kk), np.arange(kk), indexing="ij")
+        slots = np.where(k + l <= nder, k * kk + l, -1).astype(np.int64)
+        npts = u.size * v.size if grid else u.size
+        out = np.zeros((npts, kk, kk, 4 if mode == _kernels.HOMOGENEOUS else 3))
+        self._run(u, v, grid, nder, mode, out.reshape(npts, kk * kk, -1), slots, -1)
+        return out.reshape(u.size, v.size, *out.shape[1:]) if grid else out
+
+    def _mode(self) -> int:
+        return _kernels.RATIONAL if self.rational else _kernels.POLYNOMIAL
+
     def homogeneous_derivatives(self, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
         """(k, K, K, 4) derivatives of the homogeneous surface at scattered (u, v)."""
-        u_flat, v_flat, h = self._unrolled()
-        p, q = self.u_degree, self.v_degree
-        nu, nv = h.shape[:2]
-        u, v = self.wrap(np.asarray(u, float).ravel(), np.asarray(v, float).ravel())
-        out = np.empty((u.size, nder + 1, nder + 1, 4))
-        ar_p = np.arange(p + 1)
-        ar_q = np.arange(q + 1)
-        for s in range(0, u.size, _CHUNK):
-            uu, vv = u[s : s + _CHUNK], v[s : s + _CHUNK]
-            su = find_spans(u_flat, p, nu, uu)
-            sv = find_spans(v_flat, q, nv, vv)
-            bu = basis_derivatives(u_flat, p, su, uu, min(nder, p))
-            bv = basis_derivatives(v_flat, q, sv, vv, min(nder, q))
-            iu = (su - p)[:, None] + ar_p[None, :]
-            iv = (sv - q)[:, None] + ar_q[None, :]
-            local = h[iu[:, :, None], iv[:, None, :]]  # (k, p+1, q+1, 4)
-            full = np.einsum("kar,kbs,krsc->kabc", bu, bv, local, optimize=True)
-            blk = out[s : s + _CHUNK]
-            blk[...] = 0.0
-            blk[:, : full.shape[1], : full.shape[2]] = full
-        return out * _ORDER_MASK(nder)[:, :, None]
+        return self._derivative_array(u, v, nder, False, _kernels.HOMOGENEOUS)
 
     def homogeneous_derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
         """(len(us), len(vs), K, K, 4) homogeneous derivatives on a grid, span-wise (banded)."""
-        u_flat, v_flat, h = self._unrolled()
-        p, q = self.u_degree, self.v_degree
-        nu, nv = h.shape[:2]
-        us, vs = self.wrap(np.asarray(us, float).ravel(), np.asarray(vs, float).ravel())
-        su = find_spans(u_flat, p, nu, us)
-        sv = find_spans(v_flat, q, nv, vs)
-        du, dv = min(nder, p), min(nder, q)
-        bu = basis_derivatives(u_flat, p, su, us, du)  # (a, du+1, p+1)
-        bv = basis_derivatives(v_flat, q, sv, vs, dv)
-        iu = (su - p)[:, None] + np.arange(p + 1)[None, :]
-        # contract u first: (a, du+1, nv, 4)
-        qrows = np.einsum("adr,arjc->adjc", bu, h[iu], optimize=True)
-        iv = (sv - q)[:, None] + np.arange(q + 1)[None, :]
-        full = np.einsum("adbsc,bes->abdec", qrows[:, :, iv], bv, optimize=True)
-        out = np.zeros((us.size, vs.size, nder + 1, nder + 1, 4))
-        out[:, :, : du + 1, : dv + 1] = full
-        return out * _ORDER_MASK(nder)[:, :, None]
+        return self._derivative_array(us, vs, nder, True, _kernels.HOMOGENEOUS)
 
     def derivatives(self, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
-        h = self.homogeneous_derivatives(u, v, nder)
-        return rational_quotient(h, nder) if self.rational else h[..., :3]
+        return self._derivative_array(u, v, nder, False, self._mode())
 
     def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
-        h = self.homogeneous_derivatives_grid(us, vs, nder)
-        return rational_quotient(h, nder) if self.rational else h[..., :3]
+        return self._derivative_array(us, vs, nder, True, self._mode())
+
+    def _named(self, u: np.ndarray, v: np.ndarray, nder: int, normals: bool, grid: bool) -> dict[str, np.ndarray]:
+        """The API's named fields in one kernel pass (normals from du x dv in the same pass)."""
+        nder = _order(nder)
+        u, v = self._params(u, v, grid)
+        order = max(nder, 1 if normals else 0)
+        fields = [(kl, name) for kl, name in NAMES.items() if sum(kl) <= nder]
+        slots = np.full((order + 1, order + 1), -1, dtype=np.int64)
+        for f, ((k, l), _) in enumerate(fields):
+            slots[k, l] = f
+        npts = u.size * v.size if grid else u.size
+        nf = len(fields) + (1 if normals else 0)
+        out = np.empty((npts, nf, 3))
+        self._run(u, v, grid, order, self._mode(), out, slots, len(fields) if normals else -1)
+        shaped = out.reshape(u.size, v.size, nf, 3) if grid else out
+        res = {name: shaped[..., f, :] for f, (_, name) in enumerate(fields)}
+        if normals:
+            res["normals"] = shaped[..., len(fields), :]
+        return res
+
+    def evaluate(self, u: np.ndarray, v: np.ndarray, nder: int = 0, normals: bool = False) -> dict[str, np.ndarray]:
+        return self._named(u, v, nder, normals, grid=False)
+
+    def evaluate_grid(
+        self, us: np.ndarray, vs: np.ndarray, nder: int = 0, normals: bool = False, evaluator: str = "auto"
+    ) -> dict[str, np.ndarray]:
+        if evaluator not in ("auto", "native", "patches"):  # the base class names the error
+            return super().evaluate_grid(us, vs, nder, normals, evaluator)
+        return self._named(us, vs, nder, normals, grid=True)
 
 
-def _ORDER_MASK(nder: int) -> np.ndarray:  # noqa: N802 - reads as a constant table
-    """(K, K) mask keeping the entries with k + l <= nder."""
-    k = np.arange(nder + 1)
-    return (k[:, None] + k[None, :] <= nder).astype(np.float64)
+def _order(nder: int) -> int:
+    """A derivative order as a non-negative int."""
+    n = int(nder)
+    if n < 0 or n != nder:
+        raise ValueError(f"derivative order must be a non-negative integer, got {nder!r}")
+    return n
 
 
 def _flat_vector(value: Any, name: str) -> np.ndarray:

@@ -6,51 +6,53 @@ is ``d^{k+l} S / du^k dv^l`` (entries with ``k + l > nder`` are left at zero).
 
 from __future__ import annotations
 
-from math import comb
-
 import numpy as np
 
-__all__ = ["rational_quotient", "unit_normals", "named", "NAMES"]
+from . import _kernels
+
+__all__ = ["rational_quotient", "unit_normals", "named", "NAMES", "NORMAL_EPS"]
+
+#: a normal is undefined where ``|du x dv| <= NORMAL_EPS |du| |dv|``.
+NORMAL_EPS = 1e-14
 
 #: (k, l) -> the field name used by the API.
 NAMES = {(0, 0): "points", (1, 0): "du", (0, 1): "dv", (2, 0): "duu", (1, 1): "duv", (0, 2): "dvv"}
 
 
 def rational_quotient(h: np.ndarray, nder: int) -> np.ndarray:
-    """Euclidean derivatives of ``A / w`` from homogeneous ones (Piegl & Tiller A4.4).
+    """Euclidean derivatives of ``A / w`` from homogeneous ones (Piegl & Tiller A4.4, compiled).
 
     Args:
         h: (..., K, K, 4) derivatives of the homogeneous map (w x, w y, w z, w).
-        nder: highest total order present.
+        nder: highest total order present (<= K - 1).
 
     Returns:
         (..., K, K, 3) derivatives of the Euclidean map.
     """
-    a = h[..., :3]
-    w = h[..., 3]
-    out = np.zeros(a.shape)
-    w0 = w[..., 0, 0][..., None]
-    for k in range(nder + 1):
-        for l in range(nder - k + 1):
-            v = a[..., k, l, :].copy()
-            for j in range(1, l + 1):
-                v -= comb(l, j) * w[..., 0, j][..., None] * out[..., k, l - j, :]
-            for i in range(1, k + 1):
-                v -= comb(k, i) * w[..., i, 0][..., None] * out[..., k - i, l, :]
-                for j in range(1, l + 1):
-                    v -= comb(k, i) * comb(l, j) * w[..., i, j][..., None] * out[..., k - i, l - j, :]
-            out[..., k, l, :] = v / w0
+    h = np.asarray(h, dtype=np.float64)
+    kk = h.shape[-2]
+    if h.ndim < 3 or h.shape[-3] != kk or h.shape[-1] != 4 or not 0 <= nder < kk:
+        raise ValueError("rational_quotient takes (..., K, K, 4) derivatives and 0 <= nder < K")
+    lead = h.shape[:-3]
+    out = np.zeros((*lead, kk, kk, 3))
+    _kernels.rational_quotient(_kernels.c64(h.reshape(-1, kk, kk, 4)), int(nder), out.reshape(-1, kk, kk, 3))
     return out
 
 
-def unit_normals(du: np.ndarray, dv: np.ndarray, rel_eps: float = 1e-14) -> np.ndarray:
-    """``du x dv`` normalized; the zero vector where the normal is undefined (collapsed edge)."""
-    n = np.cross(du, dv)
-    length = np.linalg.norm(n, axis=-1)
-    scale = np.linalg.norm(du, axis=-1) * np.linalg.norm(dv, axis=-1)
-    ok = length > rel_eps * np.maximum(scale, 1e-300)
-    safe = np.where(ok, length, 1.0)
-    return np.where(ok[..., None], n / safe[..., None], 0.0)
+def unit_normals(du: np.ndarray, dv: np.ndarray, rel_eps: float = NORMAL_EPS) -> np.ndarray:
+    """``du x dv`` normalized; the zero vector where the normal is undefined (collapsed edge).
+
+    Undefined means ``|du x dv| <= rel_eps |du| |dv|`` (compiled; the surface kernels apply the same rule).
+    """
+    du, dv = np.broadcast_arrays(np.asarray(du, dtype=np.float64), np.asarray(dv, dtype=np.float64))
+    shape = du.shape
+    if shape[-1:] != (3,):
+        raise ValueError("unit_normals takes (..., 3) vectors")
+    out = np.empty(shape)
+    _kernels.unit_normals(
+        _kernels.c64(du.reshape(-1, 3)), _kernels.c64(dv.reshape(-1, 3)), float(rel_eps), out.reshape(-1, 3)
+    )
+    return out
 
 
 def named(d: np.ndarray, nder: int, normals: bool = False) -> dict[str, np.ndarray]:

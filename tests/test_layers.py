@@ -1,4 +1,8 @@
-"""The layer rule of design.md: converters (outside occt/) imports numpy and the standard library only."""
+"""The layer rule of design.md: converters (outside occt/) imports numpy and the standard library only.
+
+One exception: ``converters/_kernels.py``, the compiled evaluation kernels, is the only module that
+imports numba.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +12,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 ALLOWED = {"numpy", "converters", "__future__"} | set(sys.stdlib_module_names)
+KERNELS = ROOT / "converters" / "_kernels.py"
 
 
 def _imports(path: Path) -> set[str]:
@@ -24,8 +29,20 @@ def _imports(path: Path) -> set[str]:
 def test_converters_import_numpy_and_stdlib_only() -> None:
     files = [p for p in (ROOT / "converters").rglob("*.py") if "occt" not in p.relative_to(ROOT).parts]
     assert len(files) >= 8
-    bad = {str(p.relative_to(ROOT)): sorted(_imports(p) - ALLOWED) for p in files}
+    bad = {
+        str(p.relative_to(ROOT)): sorted(_imports(p) - ALLOWED - ({"numba"} if p == KERNELS else set())) for p in files
+    }
     assert {k: v for k, v in bad.items() if v} == {}
+
+
+def test_only_the_kernels_module_imports_numba() -> None:
+    users = [
+        str(p.relative_to(ROOT))
+        for d in ("converters", "service")
+        for p in (ROOT / d).rglob("*.py")
+        if "numba" in _imports(p) or "llvmlite" in _imports(p)
+    ]
+    assert users == ["converters/_kernels.py"]
 
 
 def test_only_the_door_imports_the_kernel() -> None:
