@@ -7,6 +7,7 @@ The browser tests skip when ``/usr/bin/chromium`` or the ``playwright`` package 
 
 from __future__ import annotations
 
+import hashlib
 import io
 import json
 import os
@@ -75,7 +76,11 @@ def server() -> Iterator[str]:
         if not thread.is_alive() or time.monotonic() > deadline:
             pytest.fail("the service did not start")
         time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
+    base = f"http://127.0.0.1:{port}"
+    # the first geometry request imports the kernel in this process: do it before any page races for it
+    warm = {"surface": example("twist_net"), "mesh": {"linear_deflection": 0.05}, "crosscheck": True}
+    assert _post(base + "/v1/export/glb", warm)[0] == 200
+    yield base
     srv.should_exit = True
     thread.join(10)
 
@@ -122,7 +127,7 @@ def test_page_is_built_and_every_asset_is_served_without_outside_urls(server: st
     parser = _Refs()
     parser.feed(html)
     assets = [r for r in parser.refs if not r.startswith("data:")]
-    assert {"assets/app.js", "assets/app.css"} <= set(assets), assets
+    assert {r.split("?")[0] for r in assets} >= {"assets/app.js", "assets/app.css"}, assets
     assert _outside_urls(html) == []
     for ref in assets:
         assert not ref.startswith(("http:", "https:", "//")), ref
@@ -136,6 +141,17 @@ def test_page_is_built_and_every_asset_is_served_without_outside_urls(server: st
         if path.is_file():
             assert _outside_urls(path.read_text(errors="replace")) == [], path
             assert _get(f"{server}/assets/{path.relative_to(STATIC / 'assets').as_posix()}")[0] == 200
+
+
+def test_the_committed_page_is_the_build_of_web_src() -> None:
+    """service/static is web/src built (npm --prefix web run build): same HTML and CSS, content digests current."""
+    web = Path(__file__).resolve().parent.parent / "web" / "src"
+    built = (STATIC / "index.html").read_text()
+    for name in ("app.js", "app.css"):
+        digest = hashlib.sha256((STATIC / "assets" / name).read_bytes()).hexdigest()[:12]
+        assert f'assets/{name}?v={digest}"' in built, f"{name}: rebuild the page (npm --prefix web run build)"
+    assert re.sub(r"\?v=[0-9a-f]{12}", "", built) == (web / "index.html").read_text()
+    assert (STATIC / "assets" / "app.css").read_text() == (web / "style.css").read_text()
 
 
 def test_the_page_is_not_part_of_the_api_schema(server: str) -> None:
@@ -188,8 +204,13 @@ def browser(server: str) -> Iterator[Session]:
         session = Session(page, [], [])
         page.on("request", lambda r: session.requests.append(r.url))
         page.on("pageerror", lambda e: session.errors.append(str(e)))
+        page.on("console", lambda m: session.errors.append(m.text) if m.type == "error" else None)
         page.goto(server + "/")
-        page.wait_for_function("Number(document.body.dataset.generation) >= 1", timeout=60_000)
+        try:
+            page.wait_for_function("Number(document.body.dataset.generation) >= 1", timeout=120_000)
+        except Exception:
+            context.close()
+            pytest.fail(f"the page did not load: {session.errors} {session.requests}")
         try:
             yield session
         finally:
@@ -336,6 +357,76 @@ def test_step_download_reads_back_in_occt_as_the_same_surface(browser: Session, 
     assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
     assert json.loads(page.input_value("#editor"))["kind"] == "bspline"
     assert float(page.inner_text("#legend-max")) <= 1e-12
+
+
+@pytest.mark.parametrize("fmt", ["iges", "stl", "glb"])
+def test_other_downloads_hold_the_surface_shown(browser: Session, tmp_path: Path, fmt: str) -> None:
+    import trimesh
+
+    page = browser.page
+    _choose(page, "hemisphere_bezier")
+    with page.expect_download(timeout=60_000) as info:
+        page.click(f"#dl-{fmt}")
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(str(path))
+    assert path.suffix in (f".{fmt}", ".igs")
+    native = build(example("hemisphere_bezier"))
+    if fmt == "iges":
+        faces = occt.read_iges(path.read_bytes())
+        g = np.linspace(0.0, 1.0, 9)
+        got = faces[0].surface.evaluate_grid(g, g)["points"]
+        assert np.abs(got - native.evaluate_grid(g, g)["points"]).max() <= 1e-12 * native.size()
+        return
+    # the mesh file is the one shown: its triangle count, every vertex on the unit sphere (this hemisphere)
+    mesh = trimesh.load(path, force="mesh")
+    assert len(mesh.faces) == int(page.inner_text("#triangles"))
+    radius = np.linalg.norm(mesh.vertices, axis=1)
+    assert np.abs(radius - 1.0).max() < 1e-6
+
+
+def test_a_deflection_the_api_refuses_is_shown_under_the_deflection_field(browser: Session, server: str) -> None:
+    page = browser.page
+    _choose(page, "hemisphere_bezier")
+    triangles = page.inner_text("#triangles")
+    status, _, body = _post(
+        server + "/v1/export/glb",
+        {"surface": example("hemisphere_bezier"), "mesh": {"linear_deflection": 1e-7, "relative": False}},
+    )
+    problem = json.loads(body)
+    assert status == 422 and problem["field"] == "mesh.linear_deflection"
+    before = _generation(page)
+    page.fill("#deflection", "1e-7")
+    page.press("#deflection", "Tab")
+    _after(page, before)
+    msg = page.locator("#deflection-error")
+    assert msg.is_visible()
+    assert msg.get_attribute("data-field") == problem["field"] and msg.get_attribute("data-code") == problem["code"]
+    assert problem["detail"] in msg.inner_text()
+    field, box = page.locator("#deflection").bounding_box(), msg.bounding_box()
+    assert field is not None and box is not None and 0 <= box["y"] - (field["y"] + field["height"]) <= 30
+    assert page.inner_text("#triangles") == triangles  # the mesh shown stays
+
+
+def test_an_uploaded_request_json_is_shown_and_its_errors_found_in_it(browser: Session) -> None:
+    page = browser.page
+    good = {"surface": example("twist_net")}
+    before = _generation(page)
+    page.set_input_files(
+        "#upload-json",
+        files=[{"name": "twist.json", "mimeType": "application/json", "buffer": json.dumps(good).encode()}],
+    )
+    _after(page, before)
+    assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+    # a request body {"surface": ...} keeps its wrapping: the API's field paths are found as they are
+    bad = {"surface": {**example("twist_net"), "weights": [[1, 1], [1]]}}
+    before = _generation(page)
+    page.set_input_files(
+        "#upload-json", files=[{"name": "bad.json", "mimeType": "application/json", "buffer": json.dumps(bad).encode()}]
+    )
+    _after(page, before)
+    field = page.get_attribute("#field-error", "data-field")
+    assert field is not None and field.startswith("surface.weights")
+    assert json.loads(page.inner_text("#editor-backdrop mark")) == _value_at(bad["surface"], field)
 
 
 def test_changing_the_deflection_remeshes_with_the_api_triangle_count(browser: Session, server: str) -> None:

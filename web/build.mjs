@@ -1,6 +1,7 @@
 // Build the viewer into service/static: index.html, assets/app.js (the page + three.js, bundled and
 // minified by esbuild from node_modules, no network at run time), assets/app.css, assets/LICENSES.txt.
 // Usage: npm --prefix web ci && npm --prefix web run build
+import { createHash } from 'node:crypto';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -25,8 +26,12 @@ const result = await esbuild.build({
   logLevel: 'warning',
 });
 
-copyFileSync(join(here, 'src', 'index.html'), join(out, 'index.html'));
 copyFileSync(join(here, 'src', 'style.css'), join(assets, 'app.css'));
+// index.html names each asset with a digest of its content, so a browser never keeps a stale copy
+const digest = (name) => createHash('sha256').update(readFileSync(join(assets, name))).digest('hex').slice(0, 12);
+let html = readFileSync(join(here, 'src', 'index.html'), 'utf8');
+for (const name of ['app.js', 'app.css']) html = html.replace(`assets/${name}"`, `assets/${name}?v=${digest(name)}"`);
+writeFileSync(join(out, 'index.html'), html);
 
 const three = JSON.parse(readFileSync(join(here, 'node_modules', 'three', 'package.json'), 'utf8'));
 const license = readFileSync(join(here, 'node_modules', 'three', 'LICENSE'), 'utf8');

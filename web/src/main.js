@@ -16,6 +16,7 @@ const state = {
   prefix: '', // '' when the editor holds the surface, 'surface' when it holds {"surface": ...}
   size: null, // bounding-box diagonal (cross-check report)
   generation: 0,
+  deflection: null, // the linear deflection of the mesh shown (what STL / GLB downloads use)
   importedPatches: null,
 };
 
@@ -45,7 +46,7 @@ function clearErrors() {
   $('field-error').hidden = true;
   $('editor-wrap').classList.remove('invalid');
   $('deflection').classList.remove('invalid');
-  $('deflection').removeAttribute('title');
+  $('deflection-error').hidden = true;
   renderBackdrop(null);
 }
 
@@ -101,8 +102,13 @@ function showErrors(items) {
       `<span class="code">${escapeHTML(item.code)}</span>`;
     list.appendChild(li);
     if (item.field && item.field.startsWith('mesh')) {
+      const msg = $('deflection-error');
       $('deflection').classList.add('invalid');
-      $('deflection').title = `${item.field}: ${item.message} (${item.code})`;
+      msg.dataset.field = item.field;
+      msg.dataset.code = item.code;
+      msg.innerHTML = `<strong>${escapeHTML(item.field)}</strong>: ${escapeHTML(item.message)} ` +
+        `<span class="code">${escapeHTML(item.code)}</span>`;
+      msg.hidden = false;
       continue;
     }
     const path = item.position !== undefined ? null : editorPathOf(item.field);
@@ -214,7 +220,7 @@ function syncSlider(deflection) {
 
 async function fetchMesh(surface, deflection) {
   const body = { surface, crosscheck: false };
-  if (deflection) body.mesh = { linear_deflection: deflection, relative: false };
+  if (deflection !== null) body.mesh = { linear_deflection: deflection, relative: false };
   const { blob, headers } = await postFile('v1/export/glb', body);
   const triangles = await view.setMesh(await blob.arrayBuffer());
   const stated = Number(headers.get('X-Surfbridge-Triangles'));
@@ -231,6 +237,7 @@ async function fetchMesh(surface, deflection) {
     $('bound-note').textContent = "OCCT BRepMesh's target chordal deflection — not a certified bound";
   }
   $('deflection').value = String(Number(used.toPrecision(4)));
+  state.deflection = used;
   syncSlider(used);
   return used;
 }
@@ -417,8 +424,8 @@ async function importCad(file) {
 async function download(format) {
   if (!state.surface) return;
   const body = { surface: state.surface };
-  if (['stl', 'glb'].includes(format) && Number($('deflection').value) > 0) {
-    body.mesh = { linear_deflection: Number($('deflection').value), relative: false };
+  if (['stl', 'glb'].includes(format) && state.deflection) {
+    body.mesh = { linear_deflection: state.deflection, relative: false };
   }
   setStatus(`exporting ${format.toUpperCase()}…`);
   try {
@@ -479,9 +486,14 @@ async function main() {
     remesh(d);
   });
   $('deflection').addEventListener('change', () => {
-    const d = Number($('deflection').value);
-    if (d > 0) remesh(d);
-    else showErrors([{ field: 'mesh.linear_deflection', code: 'bad_value', message: 'must be a positive number' }]);
+    // the API judges the value (its 422 is shown under the field); an empty field keeps the mesh
+    if ($('deflection').value.trim() !== '') remesh(Number($('deflection').value));
+  });
+  $('editor').addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) {
+      e.preventDefault();
+      showEditor();
+    }
   });
   for (const id of ['show-net', 'show-iso', 'show-boundaries']) {
     $(id).addEventListener('change', (e) => view.setVisible(id.slice(5), e.target.checked));
