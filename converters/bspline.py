@@ -402,8 +402,9 @@ class BSplineSurface(Surface):
         k, l = np.meshgrid(np.arange(kk), np.arange(kk), indexing="ij")
         slots = np.where(k + l <= nder, k * kk + l, -1).astype(np.int64)
         npts = u.size * v.size if grid else u.size
-        out = np.zeros((npts, kk, kk, 4 if mode == _kernels.HOMOGENEOUS else 3))
-        self._run(u, v, grid, nder, mode, out.reshape(npts, kk * kk, -1), slots, -1)
+        dim = 4 if mode == _kernels.HOMOGENEOUS else 3
+        out = np.zeros((npts, kk, kk, dim))
+        self._run(u, v, grid, nder, mode, out.reshape(npts, kk * kk, dim), slots, -1)
         return out.reshape(u.size, v.size, *out.shape[1:]) if grid else out
 
     def _mode(self) -> int:
