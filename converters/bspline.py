@@ -443,7 +443,11 @@ class BSplineSurface(Surface):
             res["normals"] = shaped[..., len(fields), :]
         return res
 
-    def evaluate(self, u: np.ndarray, v: np.ndarray, nder: int = 0, normals: bool = False) -> dict[str, np.ndarray]:
+    def evaluate(
+        self, u: np.ndarray, v: np.ndarray, nder: int = 0, normals: bool = False, evaluator: str = "auto"
+    ) -> dict[str, np.ndarray]:
+        if evaluator not in ("auto", "native", "patches"):  # the base class names the error
+            return super().evaluate(u, v, nder, normals, evaluator)
         return self._named(u, v, nder, normals, grid=False)
 
     def evaluate_grid(
