@@ -295,6 +295,10 @@ def test_hemisphere_is_shaded_with_its_net_and_an_exact_deviation_legend(
     assert page.inner_text("[data-figure='passed']") == "yes"
     assert int(page.inner_text("[data-figure='samples']")) == report["samples"]
     page.screenshot(path=str(shots / "viewer-hemisphere.png"))
+    page.click("#fit-all")  # framed with its whole control net: the net's pixels can only grow
+    assert _near(_pixels(page.locator("#view canvas").screenshot()), NET, 40).sum() > net_pixels
+    page.screenshot(path=str(shots / "viewer-control-net.png"))
+    page.click("#fit-surface")
     # the net is what drew those pixels: hidden, they go
     page.uncheck("#show-net")
     page.uncheck("#show-iso")

@@ -450,6 +450,8 @@ async function download(format) {
 async function main() {
   view = new View($('view'));
   $('apply').addEventListener('click', showEditor);
+  $('fit-surface').addEventListener('click', () => view.fit(false));
+  $('fit-all').addEventListener('click', () => view.fit(true));
   $('editor').addEventListener('input', () => {
     $('field-error').hidden = true;
     $('editor-wrap').classList.remove('invalid');

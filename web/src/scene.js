@@ -198,14 +198,15 @@ export class View {
     this.render();
   }
 
-  /** Frame the shaded surface (the control net may reach beyond: zoom out to see all of it). */
-  fit() {
+  /** Frame the shaded surface (the control net may reach beyond it), or with `withNet` the net as well. */
+  fit(withNet = false) {
     const box = new THREE.Box3().setFromObject(this.groups.mesh);
-    if (box.isEmpty()) box.setFromObject(this.groups.net);
+    if (box.isEmpty() || withNet) box.union(new THREE.Box3().setFromObject(this.groups.net));
     if (box.isEmpty()) return;
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-9);
-    const dist = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
+    const half = Math.atan(Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) * Math.min(1, this.camera.aspect));
+    const dist = (r / Math.sin(half)) * 1.05;
     const dir = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.near = dist / 100;
