@@ -227,7 +227,9 @@ def _elevate_to_two(h: np.ndarray) -> np.ndarray:
     return h
 
 
-def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) -> np.ndarray:
+def chord_constants(
+    nets: np.ndarray, rational: bool, subcells: int = SUBCELLS, per_subcell: bool = False
+) -> np.ndarray:
     """Rigorous bounds on the second derivatives of Bézier pieces, in each piece's [0, 1]² parameters.
 
     Polynomial pieces: the second-difference nets, subdivided. Rational pieces S = G / w: the
@@ -242,9 +244,11 @@ def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) 
         nets: (N, p+1, q+1, 4) homogeneous nets.
         rational: False when every weight is 1 (the polynomial bound is used).
         subcells: the bounds are maxima over subcells x subcells sub-cells (tighter as it grows).
+        per_subcell: return the bounds of every sub-cell, in the sub-cell's own [0, 1]² parameters.
 
     Returns:
-        (N, 3): ``M_ss, M_st, M_tt`` with ``|S_ss| <= M_ss`` etc. over each piece.
+        (N, 3): ``M_ss, M_st, M_tt`` with ``|S_ss| <= M_ss`` etc. over each piece, or (N, k, k, 3)
+        with ``per_subcell``.
     """
     h = _elevate_to_two(np.asarray(nets, dtype=np.float64))
     p, q = h.shape[1] - 1, h.shape[2] - 1
@@ -258,40 +262,53 @@ def chord_constants(nets: np.ndarray, rational: bool, subcells: int = SUBCELLS) 
             d = np.diff(np.diff(g, n=a, axis=1), n=b, axis=2) * float(math.perm(p, a) * math.perm(q, b))
             lu = _subdivision(p - a, k).reshape(-1, p - a + 1)
             sub = _subcells(d, lu, _subdivision(q - b, k).reshape(-1, q - b + 1), k)
-            out.append(np.sqrt(np.einsum("...c,...c->...", sub, sub).max(axis=(1, 2, 3, 4))))
-        return np.stack(out, axis=1) * (1.0 + _REL_MARGIN)
+            out.append(np.sqrt(np.einsum("...c,...c->...", sub, sub).max(axis=(3, 4))))
+        return _finish(np.stack(out, axis=-1), k, per_subcell)
     su, sv = _cheb(3 * p + 1), _cheb(3 * q + 1)
-    hg = np.concatenate([g, w], axis=-1)
-    bu = [_bernstein_all(p, su, r) for r in range(3)]
+    nu, nv, n_p = su.size, sv.size, h.shape[0]
+    # grid-first layout (index u, index v, channel, piece): every product below is a plain GEMM
+    hg = np.ascontiguousarray(np.concatenate([g, w], axis=-1).transpose(1, 2, 3, 0))  # (p+1, q+1, 4, N)
     bv = [_bernstein_all(q, sv, r) for r in range(3)]
-    rows = [_apply(b, hg, 1) for b in bu]
-    val = {(a, b): _apply(bv[b], rows[a], 2) for a, b in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))}
-    G = {key: v[..., :3] for key, v in val.items()}
-    W = {key: v[..., 3:] for key, v in val.items()}
+    rows = [(_bernstein_all(p, su, r) @ hg.reshape(p + 1, -1)).reshape(nu, q + 1, -1) for r in range(3)]
+    val = {
+        (a, b): np.matmul(bv[b], rows[a]).reshape(nu, nv, 4, n_p)
+        for a, b in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))
+    }
+    G = {key: v[:, :, :3] for key, v in val.items()}
+    W = {key: v[:, :, 3:] for key, v in val.items()}
     w0, ws, wt = W[0, 0], W[1, 0], W[0, 1]
+    ww = w0 * w0
     terms = (
-        (w0 * w0 * G[2, 0], -2.0 * w0 * ws * G[1, 0], (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]),
-        (w0 * w0 * G[1, 1], -w0 * wt * G[1, 0], -w0 * ws * G[0, 1], (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]),
-        (w0 * w0 * G[0, 2], -2.0 * w0 * wt * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
+        (ww * G[2, 0], (-2.0 * w0 * ws) * G[1, 0], (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]),
+        (ww * G[1, 1], (-w0 * wt) * G[1, 0], (-w0 * ws) * G[0, 1], (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]),
+        (ww * G[0, 2], (-2.0 * w0 * wt) * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
     )
     # every N and D = w³ as a polynomial of degree (3p, 3q): one map from grid values to sub-cell coefficients
-    lu = (_subdivision(3 * p, k) @ np.linalg.inv(_bernstein(3 * p, su))).reshape(-1, su.size)
-    lv = (_subdivision(3 * q, k) @ np.linalg.inv(_bernstein(3 * q, sv))).reshape(-1, sv.size)
-    vals = np.concatenate([sum(t[1:], t[0]) for t in terms] + [w0**3], axis=-1)  # (N, nu, nv, 10)
-    sub = _subcells(vals, lu, lv, k)  # (N, k, k, 3p+1, 3q+1, 10)
+    lu = (_subdivision(3 * p, k) @ np.linalg.inv(_bernstein(3 * p, su))).reshape(-1, nu)
+    lv = (_subdivision(3 * q, k) @ np.linalg.inv(_bernstein(3 * q, sv))).reshape(-1, nv)
+    vals = np.concatenate([sum(t[1:], t[0]) for t in terms] + [ww * w0], axis=2)  # (nu, nv, 10, N)
+    sub = (lu @ vals.reshape(nu, -1)).reshape(lu.shape[0], nv, -1)
+    sub = np.matmul(lv, sub).reshape(k, 3 * p + 1, k, 3 * q + 1, 10, n_p)
     # rounding of the coefficients: (value error) x (the map's infinity norms)
     eps = np.finfo(np.float64).eps
     amp = np.abs(lu).sum(axis=1).max() * np.abs(lv).sum(axis=1).max() * 4.0 * (p + q + 8) * eps
-    mags = [sum((np.abs(x) for x in t[1:]), np.abs(t[0])).max(axis=(1, 2, 3)) * amp for t in terms]
-    den = sub[..., 9] - (np.abs(w0) ** 3).max(axis=(1, 2, 3))[:, None, None, None, None] * amp
+    mags = [sum((np.abs(x) for x in t[1:]), np.abs(t[0])).max(axis=(0, 1, 2)) * amp for t in terms]
+    den = sub[:, :, :, :, 9] - (w0[:, :, 0] ** 3).max(axis=(0, 1)) * amp
     if not np.all(den > 0.0):  # pragma: no cover - weights are positive; a failure means extreme rounding
         raise InvalidInput("weights too close to zero to bound the mesh", code="bad_weights", field=("weights",))
     out = []
     for c, mag in enumerate(mags):
-        num = np.sqrt(np.einsum("...c,...c->...", sub[..., 3 * c : 3 * c + 3], sub[..., 3 * c : 3 * c + 3]))
+        x = sub[:, :, :, :, 3 * c : 3 * c + 3]
+        num = np.sqrt(np.einsum("abcdkn,abcdkn->abcdn", x, x))
         # N / D is a convex combination of the ratios of coefficients (D's coefficients are positive)
-        out.append(((num + mag[:, None, None, None, None]) / den).max(axis=(1, 2, 3, 4)))
-    return np.stack(out, axis=1) * (1.0 + _REL_MARGIN)
+        out.append(((num + mag) / den).max(axis=(1, 3)))  # (k, k, N)
+    return _finish(np.stack(out, axis=-1).transpose(2, 0, 1, 3), k, per_subcell)
+
+
+def _finish(c: np.ndarray, k: int, per_subcell: bool) -> np.ndarray:
+    """(N, k, k, 3) sub-cell bounds in piece parameters -> the piece maxima, or sub-cell parameters."""
+    c = c * (1.0 + _REL_MARGIN)
+    return c / float(k * k) if per_subcell else c.max(axis=(1, 2))
 
 
 # ============================================================ grid sizing
@@ -376,11 +393,53 @@ def _plan(
     if target <= 0.0:
         target = 0.5 * deflection
     consts = []
+    fine = []
     for pc in pieces:
         a, b = pc.nets.shape[:2]
-        sub = int(min(max(math.isqrt(SUBCELL_BUDGET // (a * b)), SUBCELLS), 8))
-        consts.append(chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, sub))
-    return pieces, [grid_counts(c, target) for c in consts], consts, size
+        k = int(min(max(math.isqrt(SUBCELL_BUDGET // (a * b)), SUBCELLS), 8))
+        c = chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, k, per_subcell=True)
+        # every sub-cell becomes a piece of its own (its net by subdivision): the grids adapt inside pieces
+        p1, q1 = pc.nets.shape[2], pc.nets.shape[3]
+        mu = _subdivision(p1 - 1, k).reshape(-1, p1)
+        mv = _subdivision(q1 - 1, k).reshape(-1, q1)
+        nets = _apply(mv, _apply(mu, pc.nets, 2), 3).reshape(a, b, k, p1, k, q1, 4)
+        nets = nets.transpose(0, 2, 1, 4, 3, 5, 6).reshape(a * k, b * k, p1, q1, 4)
+        frac = np.arange(k) / k
+        ub = np.append((pc.u_breaks[:-1, None] + np.diff(pc.u_breaks)[:, None] * frac).ravel(), pc.u_breaks[-1])
+        vb = np.append((pc.v_breaks[:-1, None] + np.diff(pc.v_breaks)[:, None] * frac).ravel(), pc.v_breaks[-1])
+        fine.append(Pieces(nets, ub, vb, pc.rational))
+        consts.append(c.reshape(a, b, k, k, 3).transpose(0, 2, 1, 3, 4).reshape(a * k * b * k, 3))
+    counts = [
+        _smooth(grid_counts(c, target), f.nets.shape[0], f.nets.shape[1]) for c, f in zip(consts, fine, strict=True)
+    ]
+    return fine, counts, consts, size
+
+
+#: neighbouring pieces whose counts along their common edge differ by at most this ratio take the larger
+#: count (one vertex set without transition fans costs fewer triangles than the fans).
+SMOOTH_RATIO = 1.2
+
+
+def _smooth(k: np.ndarray, na: int, nb: int, ratio: float | None = None) -> np.ndarray:
+    """Raise per-piece counts to their neighbours' where they are close (the bound only improves)."""
+    r = SMOOTH_RATIO if ratio is None else ratio
+    k = k.reshape(na, nb, 2).copy()
+    for _ in range(3):
+        ku, kv = k[..., 0], k[..., 1]
+        # k_u is shared across edges between (a, b) and (a, b + 1); k_v between (a, b) and (a + 1, b)
+        if nb > 1:
+            lo, hi = ku[:, :-1], ku[:, 1:]
+            m = np.maximum(lo, hi)
+            close = m <= r * np.minimum(lo, hi)
+            ku[:, :-1] = np.where(close, m, lo)
+            ku[:, 1:] = np.where(close, np.maximum(ku[:, 1:], m), ku[:, 1:])
+        if na > 1:
+            lo, hi = kv[:-1], kv[1:]
+            m = np.maximum(lo, hi)
+            close = m <= r * np.minimum(lo, hi)
+            kv[:-1] = np.where(close, m, lo)
+            kv[1:] = np.where(close, np.maximum(kv[1:], m), kv[1:])
+    return k.reshape(na * nb, 2)
 
 
 def estimate_triangles(patches: Sequence[BSplineSurface], linear_deflection: float) -> int:
@@ -401,8 +460,17 @@ def _ragged(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _bernstein(n: int, t: np.ndarray) -> np.ndarray:
-    i = np.arange(n + 1)
-    return _binom(n)[None, :] * t[:, None] ** i[None, :] * (1.0 - t[:, None]) ** (n - i)[None, :]
+    """(len(t), n+1) Bernstein basis values (powers by repeated products: no pow calls)."""
+    t = np.asarray(t, dtype=np.float64).ravel()
+    a = np.empty((t.size, n + 1))
+    b = np.empty((t.size, n + 1))
+    a[:, 0] = 1.0
+    b[:, n] = 1.0
+    s = 1.0 - t
+    for i in range(1, n + 1):
+        a[:, i] = a[:, i - 1] * t
+        b[:, n - i] = b[:, n - i + 1] * s
+    return a * b * _binom(n)[None, :]
 
 
 def _bernstein_d1(n: int, t: np.ndarray) -> np.ndarray:
@@ -432,56 +500,56 @@ class _Patch:
     vedge0: int = 0
 
 
-def _boundary_edge_points(pt: _Patch) -> list[tuple[int, int, int, np.ndarray]]:
-    """Patch-boundary piece edges: (global edge id, piece, side, (5, 3) points at f = 0, ¼, ½, ¾, 1)."""
+def _boundary_edge_points(pt: _Patch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Patch-boundary piece edges: global edge ids, pieces, sides, and (E, 5, 3) points at f = 0, ¼, ½, ¾, 1."""
     f = np.linspace(0.0, 1.0, 5)
-    out = []
     p, q = pt.nets.shape[1] - 1, pt.nets.shape[2] - 1
     bu, bv = _bernstein(p, f), _bernstein(q, f)
-    for a in range(pt.na):
-        for b, side, t in ((0, 0, 0.0), (pt.nb - 1, 2, 1.0)):
-            net = pt.nets[a * pt.nb + b]
-            row = np.einsum("j,ijc->ic", _bernstein(q, np.array([t]))[0], net)
-            h = bu @ row
-            eid = pt.uedge0 + (b + (1 if side == 2 else 0)) * pt.na + a
-            out.append((eid, pt.piece0 + a * pt.nb + b, side, h[:, :3] / h[:, 3:4]))
-    for b in range(pt.nb):
-        for a, side, s in ((0, 3, 0.0), (pt.na - 1, 1, 1.0)):
-            net = pt.nets[a * pt.nb + b]
-            col = np.einsum("i,ijc->jc", _bernstein(p, np.array([s]))[0], net)
-            h = bv @ col
-            eid = pt.vedge0 + (a + (1 if side == 1 else 0)) * pt.nb + b
-            out.append((eid, pt.piece0 + a * pt.nb + b, side, h[:, :3] / h[:, 3:4]))
-    return out
+    nets = pt.nets.reshape(pt.na, pt.nb, p + 1, q + 1, 4)
+    ar_a, ar_b = np.arange(pt.na), np.arange(pt.nb)
+    top, right = pt.uedge0 + pt.nb * pt.na, pt.vedge0 + pt.na * pt.nb
+    rows = [
+        (np.einsum("fi,aic->afc", bu, nets[:, 0, :, 0]), pt.uedge0 + ar_a, ar_a * pt.nb, 0),
+        (np.einsum("fi,aic->afc", bu, nets[:, -1, :, -1]), top + ar_a, ar_a * pt.nb + pt.nb - 1, 2),
+        (np.einsum("fj,bjc->bfc", bv, nets[0, :, 0, :]), pt.vedge0 + ar_b, ar_b, 3),
+        (np.einsum("fj,bjc->bfc", bv, nets[-1, :, -1, :]), right + ar_b, (pt.na - 1) * pt.nb + ar_b, 1),
+    ]
+    h = np.concatenate([r[0] for r in rows])
+    eid = np.concatenate([r[1] for r in rows])
+    piece = pt.piece0 + np.concatenate([r[2] for r in rows])
+    side = np.concatenate([np.full(r[1].size, r[3]) for r in rows])
+    return eid, piece, side, h[..., :3] / h[..., 3:4]
 
 
-def _match_edges(edges: list[tuple[int, int, int, np.ndarray]], tol: float) -> list[tuple[int, int, int, int, bool]]:
-    """Pairs of patch-boundary piece edges that are the same curve: (edge1, piece1, side1, ... , reversed)."""
-    if len(edges) < 2:
+def _match_edges(
+    eid: np.ndarray, piece: np.ndarray, side: np.ndarray, pts: np.ndarray, tol: float
+) -> list[tuple[int, int, int, int, int, int, bool]]:
+    """Pairs of patch-boundary piece edges that are the same curve, with the same parametrization up to
+    reversal: (edge1, piece1, side1, edge2, piece2, side2, reversed). Collapsed edges are left out."""
+    live = np.flatnonzero(np.abs(pts - pts[:, :1]).max(axis=(1, 2)) > tol)
+    if live.size < 2:
         return []
-    pts = np.stack([e[3] for e in edges])  # (E, 5, 3)
-    length = np.abs(pts - pts[:, :1]).max(axis=(1, 2))
-    live = np.flatnonzero(length > tol)
+    x = pts[live].reshape(live.size, -1)
+    xr = pts[live][:, ::-1].reshape(live.size, -1)
+    pairs = []
+    for c in range(0, live.size, 256):
+        blk = x[c : c + 256]
+        fwd = np.abs(blk[:, None, :] - x[None, :, :]).max(axis=2) <= tol
+        rev = np.abs(blk[:, None, :] - xr[None, :, :]).max(axis=2) <= tol
+        for kind, hit in ((False, fwd), (True, rev)):
+            i, j = np.nonzero(hit)
+            i = i + c
+            keep = j > i
+            pairs.extend(zip(i[keep].tolist(), j[keep].tolist(), [kind] * int(keep.sum()), strict=True))
     used: set[int] = set()
     out = []
-    sub = pts[live]
-    for ii, i in enumerate(live):
-        if i in used:
+    for i, j, kind in sorted(pairs):
+        if i in used or j in used:
             continue
-        fwd = np.abs(sub - pts[i][None]).max(axis=(1, 2))
-        rev = np.abs(sub - pts[i][None, ::-1]).max(axis=(1, 2))
-        for kind, dist in ((False, fwd), (True, rev)):
-            for jj in np.flatnonzero(dist <= tol):
-                j = int(live[jj])
-                if j == i or j in used or jj <= ii:
-                    continue
-                used.update((int(i), j))
-                e1, e2 = edges[int(i)], edges[j]
-                out.append((e1[0], e1[1], e1[2], e2[0], e2[1], e2[2], kind))  # type: ignore[arg-type]
-                break
-            if i in used:
-                break
-    return out  # type: ignore[return-value]
+        used.update((i, j))
+        a, b = int(live[i]), int(live[j])
+        out.append((int(eid[a]), int(piece[a]), int(side[a]), int(eid[b]), int(piece[b]), int(side[b]), kind))
+    return out
 
 
 def free_edges(triangles: np.ndarray) -> tuple[int, int]:
@@ -593,8 +661,9 @@ def mesh_patches(
     extra_num: list[np.ndarray] = []
     extra_den: list[np.ndarray] = []
     weld_tol = WELD_TOLERANCE * size
-    bedges = [e for pt in pts for e in _boundary_edge_points(pt)]
-    for e1, p1, s1, e2, p2, s2, rev in _match_edges(bedges, weld_tol):  # type: ignore[misc]
+    be = [_boundary_edge_points(pt) for pt in pts]
+    matches = _match_edges(*(np.concatenate([b[i] for b in be]) for i in range(4)), weld_tol)
+    for e1, p1, s1, e2, p2, s2, rev in matches:
         for (ea, _pa, _sa), (_eb, pbb, sb) in (((e1, p1, s1), (e2, p2, s2)), ((e2, p2, s2), (e1, p1, s1))):
             kk = int(side_k[pbb, sb])
             n = np.arange(kk + 1)
@@ -747,7 +816,12 @@ def mesh_patches(
     p = xyz[corner_vid]
     d02 = ((p[:, 0] - p[:, 2]) ** 2).sum(axis=1)
     d13 = ((p[:, 1] - p[:, 3]) ** 2).sum(axis=1)
+    # cells with extra nodes: the free corner farthest from the others (never a collapsed pole corner)
     apex_corner = np.where(regular, np.where(d13 < d02, 1, 0), apex_corner)
+    fan = np.flatnonzero(~regular & has_free)
+    pf = p[fan]
+    spread = np.sqrt(((pf[:, :, None, :] - pf[:, None, :, :]) ** 2).sum(axis=-1)).sum(axis=2)
+    apex_corner[fan] = np.argmax(np.where(free[fan], spread, -1.0), axis=1)
     apex_vid = np.where(apex_corner >= 0, corner_vid[np.arange(n_cell), np.maximum(apex_corner, 0)], apex_vid)
     # segments: interior sides use the cell corners; boundary sides expand their intervals
     seg_cell: list[np.ndarray] = []
@@ -799,24 +873,25 @@ def mesh_patches(
         key = np.floor((xyz[cand] - lo) / weld_tol).astype(np.int64)
         _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
         remap[cand] = cand[first[inv.ravel()]]
-    corner_uv = uv[tris]
+    pre = tris
     tris = remap[tris]
-    ok = (tris[:, 0] != tris[:, 1]) & (tris[:, 1] != tris[:, 2]) & (tris[:, 2] != tris[:, 0])
-    tris, tri_piece, corner_uv = tris[ok], tri_piece[ok], corner_uv[ok]
-    e1 = xyz[tris[:, 1]] - xyz[tris[:, 0]]
-    e2 = xyz[tris[:, 2]] - xyz[tris[:, 0]]
-    fn = np.cross(e1, e2)
-    area2 = np.linalg.norm(fn, axis=1)
-    ok = area2 > (1e-13 * size) ** 2
-    tris, tri_piece, fn, corner_uv = tris[ok], tri_piece[ok], fn[ok], corner_uv[ok]
+    # welded duplicates and collapsed edges leave triangles of (near) zero area: drop them
+    c0 = xyz[tris[:, 0]]
+    fn = np.cross(xyz[tris[:, 1]] - c0, xyz[tris[:, 2]] - c0)
+    ok = np.einsum("ij,ij->i", fn, fn) > (1e-13 * size) ** 4
+    if not ok.all():
+        pre, tris, tri_piece, fn = pre[ok], tris[ok], tri_piece[ok], fn[ok]
+    corner_uv = uv[pre]
     used = np.zeros(n_vert, dtype=bool)
     used[tris.ravel()] = True
-    new_index = np.cumsum(used) - 1
-    tris = new_index[tris]
-    xyz, uv = xyz[used], uv[used]
+    if not used.all():
+        new_index = np.cumsum(used) - 1
+        tris = new_index[tris]
+        xyz, uv = xyz[used], uv[used]
+        if normals:
+            nrm, nscale = nrm[used], nscale[used]
     vnormals = None
     if normals:
-        nrm, nscale = nrm[used], nscale[used]
         ln = np.linalg.norm(nrm, axis=1)
         bad = ~(ln > 1e-8 * nscale)
         if bad.any():  # degenerate parametrization (poles): the area-weighted triangle normals
