@@ -1,10 +1,21 @@
-"""Evaluation speed: surfbridge's numpy evaluator vs OCCT (per point from Python), same run.
+"""Evaluation speed: surfbridge's compiled evaluator against OCCT, splipy and geomdl, in the same run.
 
-    .venv/bin/python bench/evaluate.py [--grid 1000] [--scattered 1000000] [--occt-points 20000] [--repeat 5]
+    .venv/bin/python bench/evaluate.py [--quick] [--repeat 7] [--occt-points 20000] [--geomdl-points 2000]
+                                       [--cold]
 
 The surface is the reference of the performance issue: a bicubic rational NURBS with 20 x 20 poles.
-OCCT is timed on a subset of points (one Python call per point) and the per-point figure is scaled;
-ratios are printed from the same run. Medians of --repeat runs. BLAS is pinned to one thread.
+Three workloads: a 1000 x 1000 grid of points, 1M scattered parameters, and the grid with first
+derivatives and unit normals (``--quick``: 200 x 200 and 40 000). OCCT has no many-points evaluator
+reachable from Python (OCP exposes ``Geom_BSplineSurface::D0/D1`` and ``BSplSLib::D0/D1`` one point per
+call), so it is timed one Python call per point on a subset of points and scaled, and geomdl (pure
+Python) likewise; such rows say ``measured_points < points``. splipy (if installed) evaluates whole
+grids and arrays in one call. Every implementation is checked against surfbridge's values first.
+BLAS and numba are pinned to one thread (the service parallelizes by process). Median, min and max
+of the repeats; wall-clock time. ``--cold`` also times the first call in a fresh process with the
+kernels' cache present and with an empty cache (compilation).
+
+``run(quick)`` returns the rows for a bench runner: workload, implementation, median_s, min_s, max_s,
+points, measured_points.
 """
 
 from __future__ import annotations
@@ -12,14 +23,21 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from collections.abc import Callable
+from typing import Any
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 import numpy as np  # noqa: E402
 
 from converters.bspline import BSplineSurface  # noqa: E402
+
+GRID, SCATTERED, NORMALS = "grid points", "scattered points", "grid points + D1 + normals"
 
 
 def reference_surface() -> BSplineSurface:
@@ -33,53 +51,224 @@ def reference_surface() -> BSplineSurface:
     return BSplineSurface(3, 3, knots, mults, knots, mults, poles, weights)
 
 
-def timed(fn, repeat: int) -> float:  # type: ignore[no-untyped-def]
+def _times(fn: Callable[[], Any], repeat: int) -> list[float]:
+    """Wall-clock seconds of ``repeat`` calls, after one untimed call (first-call set-up is not counted)."""
+    fn()
     out = []
     for _ in range(repeat):
         t = time.perf_counter()
         fn()
         out.append(time.perf_counter() - t)
-    return statistics.median(out)
+    return out
+
+
+def _row(workload: str, impl: str, times: list[float], points: int, measured: int | None = None) -> dict[str, Any]:
+    scale = points / (measured or points)
+    return {
+        "workload": workload,
+        "implementation": impl,
+        "median_s": statistics.median(times) * scale,
+        "min_s": min(times) * scale,
+        "max_s": max(times) * scale,
+        "points": points,
+        "measured_points": measured or points,
+    }
+
+
+def _check(name: str, got: np.ndarray, ref: np.ndarray, size: float) -> None:
+    err = float(np.abs(np.asarray(got) - ref).max()) / size
+    if not err < 1e-9:
+        raise AssertionError(f"{name} disagrees with surfbridge: max error {err:.2e} x size")
+
+
+def _splipy(s: BSplineSurface) -> Any:
+    """The same surface as a splipy Surface (homogeneous control points, u index fastest)."""
+    import splipy
+
+    uf, vf = s.flat_knots()
+    bu = splipy.BSplineBasis(s.u_degree + 1, uf)
+    bv = splipy.BSplineBasis(s.v_degree + 1, vf)
+    cp = s.homogeneous().transpose(1, 0, 2).reshape(-1, 4)
+    return splipy.Surface(bu, bv, cp, rational=True)
+
+
+def _geomdl(s: BSplineSurface) -> Any:
+    from geomdl import NURBS
+
+    g = NURBS.Surface()
+    g.degree_u, g.degree_v = s.u_degree, s.v_degree
+    nu, nv = s.shape
+    g.ctrlpts_size_u, g.ctrlpts_size_v = nu, nv
+    g.ctrlptsw = s.homogeneous().reshape(-1, 4).tolist()  # v index fastest
+    uf, vf = s.flat_knots()
+    g.knotvector_u, g.knotvector_v = uf.tolist(), vf.tolist()
+    return g
+
+
+def run(
+    quick: bool = False, repeat: int | None = None, occt_points: int | None = None, geomdl_points: int | None = None
+) -> list[dict[str, Any]]:
+    """Time every implementation on the three workloads; rows as described in the module docstring."""
+    from converters import _kernels
+
+    n_grid = 200 if quick else 1000
+    n_sc = 40_000 if quick else 1_000_000
+    repeat = repeat or (3 if quick else 7)
+    occt_points = occt_points or (2_000 if quick else 20_000)
+    geomdl_points = geomdl_points or (200 if quick else 2_000)
+    s = reference_surface()
+    size = s.size()
+    rng = np.random.default_rng(1)
+    g = np.linspace(0.0, 1.0, n_grid)
+    u, v = rng.uniform(size=n_sc), rng.uniform(size=n_sc)
+    n_pts = n_grid * n_grid
+    _kernels.warm()
+    rows: list[dict[str, Any]] = []
+
+    # surfbridge: the compiled span-wise kernels
+    ref_grid = s.evaluate_grid(g, g)["points"]
+    ref_sc = s.evaluate(u, v)["points"]
+    ref_n = s.evaluate_grid(g, g, 1, normals=True)
+    rows.append(_row(GRID, "surfbridge", _times(lambda: s.evaluate_grid(g, g), repeat), n_pts))
+    rows.append(_row(SCATTERED, "surfbridge", _times(lambda: s.evaluate(u, v), repeat), n_sc))
+    rows.append(_row(NORMALS, "surfbridge", _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_pts))
+
+    # OCCT, one Python call per point, on a subset
+    try:
+        from converters import occt
+    except ImportError:  # pragma: no cover - OCP is a dependency
+        occt = None
+    if occt is not None:
+        geom = occt.to_geom(s)
+        k = min(occt_points, n_sc)
+        gu, gv = (a.ravel()[:k] for a in np.meshgrid(g, g, indexing="ij"))
+        _check("OCCT", occt.evaluate(geom, gu, gv, 0)[:, 0, 0], ref_grid.reshape(-1, 3)[:k], size)
+        _check("OCCT normals", occt.normals(geom, gu, gv), ref_n["normals"].reshape(-1, 3)[:k], 1.0)
+        reps = max(3, repeat // 2)
+        rows.append(
+            _row(GRID, "OCCT per point from Python", _times(lambda: occt.evaluate(geom, gu, gv, 0), reps), n_pts, k)
+        )
+        rows.append(
+            _row(
+                SCATTERED,
+                "OCCT per point from Python",
+                _times(lambda: occt.evaluate(geom, u[:k], v[:k], 0), reps),
+                n_sc,
+                k,
+            )
+        )
+
+        def d1_normals() -> None:
+            occt.evaluate(geom, gu, gv, 1)
+            occt.normals(geom, gu, gv)
+
+        rows.append(_row(NORMALS, "OCCT per point from Python", _times(d1_normals, reps), n_pts, k))
+
+    # splipy: whole grids / arrays in one call
+    try:
+        sp = _splipy(s)
+    except ImportError:
+        sp = None
+    if sp is not None:
+        _check("splipy", sp(g, g), ref_grid, size)
+        _check("splipy scattered", sp(u[:1000], v[:1000], tensor=False), ref_sc[:1000], size)
+        _check("splipy normals", sp.normal(g, g), ref_n["normals"], 1.0)
+        rows.append(_row(GRID, "splipy", _times(lambda: sp(g, g), repeat), n_pts))
+        rows.append(_row(SCATTERED, "splipy", _times(lambda: sp(u, v, tensor=False), max(1, repeat // 2)), n_sc))
+
+        def sp_normals() -> None:
+            sp(g, g)
+            sp.derivative(g, g, d=(1, 0))
+            sp.derivative(g, g, d=(0, 1))
+            sp.normal(g, g)
+
+        rows.append(_row(NORMALS, "splipy", _times(sp_normals, max(1, repeat // 2)), n_pts))
+
+    # geomdl: pure Python, a subset of points, extrapolated
+    try:
+        gd = _geomdl(s)
+    except ImportError:
+        gd = None
+    if gd is not None:
+        k = min(geomdl_points, n_sc)
+        pairs = list(zip(u[:k].tolist(), v[:k].tolist(), strict=True))
+        _check("geomdl", np.array(gd.evaluate_list(pairs)), ref_sc[:k], size)
+        gpairs = [(a, b) for a in g for b in g][:k]
+        rows.append(_row(GRID, "geomdl (subset, extrapolated)", _times(lambda: gd.evaluate_list(gpairs), 1), n_pts, k))
+        rows.append(
+            _row(SCATTERED, "geomdl (subset, extrapolated)", _times(lambda: gd.evaluate_list(pairs), 1), n_sc, k)
+        )
+        from geomdl import operations
+
+        def gd_normals() -> None:
+            for a, b in gpairs:
+                gd.derivatives(a, b, 1)
+                operations.normal(gd, (a, b))
+
+        rows.append(_row(NORMALS, "geomdl (subset, extrapolated)", _times(gd_normals, 1), n_pts, k))
+    return rows
+
+
+def cold_start() -> list[dict[str, Any]]:
+    """First evaluation in a fresh process: the kernels' cache present, and an empty cache (compiling).
+
+    The empty cache is a fresh NUMBA_CACHE_DIR (numba looks there before the cache beside the module).
+    """
+    code = (
+        "import time; t = time.perf_counter(); from converters import _kernels; _kernels.warm(); "
+        "print(time.perf_counter() - t)"
+    )
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="surfbridge-numba-") as empty:
+        for label, env in (
+            ("kernel load, cache present", {}),
+            ("kernel compile, empty cache", {"NUMBA_CACHE_DIR": empty}),
+        ):
+            t0 = time.perf_counter()
+            out = subprocess.run(
+                [sys.executable, "-c", code], capture_output=True, text=True, check=True, env={**os.environ, **env}
+            )
+            wall = time.perf_counter() - t0
+            inner = float(out.stdout.strip().splitlines()[-1])
+            rows.append(
+                {
+                    "workload": "cold start (import + warm)",
+                    "implementation": label,
+                    "median_s": inner,
+                    "min_s": inner,
+                    "max_s": wall,
+                    "points": 0,
+                    "measured_points": 0,
+                }
+            )
+    return rows
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--grid", type=int, default=1000)
-    ap.add_argument("--scattered", type=int, default=1_000_000)
-    ap.add_argument("--occt-points", type=int, default=20_000)
-    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--repeat", type=int, default=None)
+    ap.add_argument("--occt-points", type=int, default=None)
+    ap.add_argument("--geomdl-points", type=int, default=None)
+    ap.add_argument("--cold", action="store_true", help="also time the first call in a fresh process")
     a = ap.parse_args()
+    rows = run(a.quick, a.repeat, a.occt_points, a.geomdl_points)
     from converters import occt
 
-    s = reference_surface()
-    rng = np.random.default_rng(1)
-    g = np.linspace(0, 1, a.grid)
-    u, v = rng.uniform(size=a.scattered), rng.uniform(size=a.scattered)
-    npts = a.grid * a.grid
-    rows = []
-    t_grid = timed(lambda: s.derivatives_grid(g, g, 0), a.repeat)
-    rows.append(("grid points", npts, t_grid))
-    t_sc = timed(lambda: s.derivatives(u, v, 0), max(1, a.repeat // 2))
-    rows.append(("scattered points", a.scattered, t_sc))
-    t_gn = timed(lambda: s.evaluate_grid(g, g, 1, normals=True), max(1, a.repeat // 2))
-    rows.append(("grid points + D1 + normals", npts, t_gn))
-    ou, ov = u[: a.occt_points], v[: a.occt_points]
-    geom = occt.to_geom(s)
-    t_occt = timed(lambda: occt.evaluate(geom, ou, ov, 0), max(1, a.repeat // 2)) / a.occt_points
-    t_occt1 = timed(lambda: occt.evaluate(geom, ou, ov, 1), max(1, a.repeat // 2)) / a.occt_points
     print(f"surface: bicubic rational NURBS 20x20 poles; OCCT {occt.occt_version()}; numpy {np.__version__}")
-    print(f"OCCT from Python: {t_occt * 1e6:.2f} us/point (D0), {t_occt1 * 1e6:.2f} us/point (D1), "
-          f"measured on {a.occt_points} points")
-    print(f"{'work':<30}{'points':>10}{'surfbridge':>14}{'OCCT (scaled)':>16}{'ratio':>10}")
-    for name, n, t in rows:
-        per = t_occt1 if "D1" in name else t_occt
-        print(f"{name:<30}{n:>10}{t * 1e3:>11.1f} ms{per * n * 1e3:>13.0f} ms{per * n / t:>9.1f}x")
-    for name, mod in (("geomdl", "geomdl"), ("splipy", "splipy")):
-        try:
-            __import__(mod)
-            print(f"{name} is installed: comparison left to the performance benchmarks")
-        except ImportError:
-            print(f"{name}: not installed (pip install {mod} to compare)")
+    print("OCCT many-points evaluator from Python: none exposed by OCP (D0/D1 one point per call)")
+    ours = {r["workload"]: r["median_s"] for r in rows if r["implementation"] == "surfbridge"}
+    print(f"{'workload':<28}{'implementation':<31}{'points':>9}{'median':>13}{'min':>13}{'max':>13}{'ratio':>10}")
+    for r in rows:
+        sub = "" if r["measured_points"] == r["points"] else f"  (measured on {r['measured_points']})"
+        print(
+            f"{r['workload']:<28}{r['implementation']:<31}{r['points']:>9}{r['median_s'] * 1e3:>10.1f} ms"
+            f"{r['min_s'] * 1e3:>10.1f} ms{r['max_s'] * 1e3:>10.1f} ms{r['median_s'] / ours[r['workload']]:>9.1f}x{sub}"
+        )
+    print("ratio: median time / surfbridge's median on the same workload")
+    if a.cold:
+        for r in cold_start():
+            print(f"{r['implementation']:<40} {r['median_s']:.2f} s in the process ({r['max_s']:.2f} s with start-up)")
 
 
 if __name__ == "__main__":
