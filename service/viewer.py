@@ -19,7 +19,9 @@ def mount_viewer(app: FastAPI) -> None:
 
     @app.get("/", include_in_schema=False)
     def viewer_page() -> FileResponse:
-        return FileResponse(index, media_type="text/html")
+        # revalidated on every visit: the page names its assets by content digest, so a rebuilt page
+        # brings its new assets with it
+        return FileResponse(index, media_type="text/html", headers={"Cache-Control": "no-cache"})
 
     if (STATIC / "assets").is_dir():
         app.mount("/assets", StaticFiles(directory=STATIC / "assets"), name="assets")

@@ -90,6 +90,11 @@ def _get(url: str) -> tuple[int, str, bytes]:
         return resp.status, resp.headers.get("content-type", ""), resp.read()
 
 
+def _headers(url: str) -> dict[str, str]:
+    with urllib.request.urlopen(url, timeout=30) as resp:
+        return {k.lower(): v for k, v in resp.headers.items()}
+
+
 def _post(url: str, body: dict[str, Any]) -> tuple[int, dict[str, str], bytes]:
     req = urllib.request.Request(
         url, data=json.dumps(body).encode(), headers={"Content-Type": "application/json"}, method="POST"
@@ -124,6 +129,7 @@ def test_page_is_built_and_every_asset_is_served_without_outside_urls(server: st
     assert status == 200 and ctype.startswith("text/html")
     html = body.decode()
     assert html == (STATIC / "index.html").read_text()
+    assert _headers(server + "/")["cache-control"] == "no-cache"
     parser = _Refs()
     parser.feed(html)
     assets = [r for r in parser.refs if not r.startswith("data:")]
