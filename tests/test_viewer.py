@@ -386,6 +386,11 @@ def test_other_downloads_hold_the_surface_shown(browser: Session, tmp_path: Path
         g = np.linspace(0.0, 1.0, 9)
         got = faces[0].surface.evaluate_grid(g, g)["points"]
         assert np.abs(got - native.evaluate_grid(g, g)["points"]).max() <= 1e-12 * native.size()
+        before = _generation(page)  # and back in through the page's IGES upload
+        page.set_input_files("#upload-cad", str(path))
+        _after(page, before)
+        assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+        assert "IGES" in page.inner_text("#example-description")
         return
     # the mesh file is the one shown: its triangle count, every vertex on the unit sphere (this hemisphere)
     mesh = trimesh.load(path, force="mesh")
@@ -480,6 +485,27 @@ def test_multipatch_result_shows_patch_boundaries(browser: Session, server: str,
     page.uncheck("#show-boundaries")
     assert _near(_pixels(page.locator("#view canvas").screenshot()), BOUNDARY, 30).sum() < edges / 20
     page.check("#show-boundaries")
+    # orbit (drag), pan (right-drag) and zoom (wheel) each move the picture
+    box = page.locator("#view canvas").bounding_box()
+    assert box is not None
+    cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    for button, wheel in (("left", 0), ("right", 0), (None, 400)):
+        start = _pixels(page.locator("#view canvas").screenshot())
+        page.mouse.move(cx, cy)
+        if button:
+            page.mouse.down(button=button)
+            page.mouse.move(cx + 120, cy + 40, steps=5)
+            page.mouse.up(button=button)
+        else:
+            page.mouse.wheel(0, wheel)
+        # the input is delivered asynchronously: look again a few times before calling the picture unchanged
+        for _ in range(20):
+            moved = _pixels(page.locator("#view canvas").screenshot())
+            changed = (np.abs(moved.astype(np.int32) - start.astype(np.int32)).max(axis=-1) > 24).mean()
+            if changed > 0.02:
+                break
+        assert changed > 0.02, button
+    page.click("#fit-surface")
 
 
 @pytest.mark.parametrize(
