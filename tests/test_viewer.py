@@ -393,7 +393,8 @@ def test_other_downloads_hold_the_surface_shown(browser: Session, tmp_path: Path
         assert "IGES" in page.inner_text("#example-description")
         return
     # the mesh file is the one shown: its triangle count, every vertex on the unit sphere (this hemisphere)
-    mesh = trimesh.load(path, force="mesh")
+    mesh = trimesh.load_mesh(path)
+    assert isinstance(mesh, trimesh.Trimesh)
     assert len(mesh.faces) == int(page.inner_text("#triangles"))
     radius = np.linalg.norm(mesh.vertices, axis=1)
     assert np.abs(radius - 1.0).max() < 1e-6
