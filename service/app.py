@@ -134,7 +134,9 @@ class BodyLimit:
                 seen_status = int(msg["status"])
                 headers = list(msg.get("headers") or [])
                 problem_next = any(k.lower() == b"content-type" and b"problem+json" in v for k, v in headers)
-                msg["headers"] = headers + [(b"x-request-id", rid.encode())]
+                if not any(k.lower() == b"x-request-id" for k, _ in headers):
+                    headers.append((b"x-request-id", rid.encode()))
+                msg["headers"] = headers
             elif msg["type"] == "http.response.body" and problem_next and problem_code is None:
                 try:
                     problem_code = str(json.loads(msg.get("body", b"") or b"{}").get("code"))
@@ -293,7 +295,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.post("/v1/convert", tags=["geometry"], responses=ERRORS)
     def convert(req: ConvertRequest, pool: PoolDep) -> ConvertResponse:
         """The exact B-spline patches OCCT receives."""
-        return ConvertResponse.model_validate(pool.run("convert", {"surface": _spec(req.surface)}))
+        out = pool.run("convert", {"surface": _spec(req.surface), "settings": settings})
+        return ConvertResponse.model_validate(out)
 
     @app.post("/v1/crosscheck", tags=["geometry"], responses=ERRORS)
     def crosscheck(req: CrosscheckRequest, pool: PoolDep) -> CrosscheckResponse:
@@ -307,6 +310,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "step_roundtrip": req.step_roundtrip,
                 "operations": req.operations,
                 "deviation_map": req.deviation_map,
+                "settings": settings,
             },
         )
         return CrosscheckResponse.model_validate(report)
@@ -461,7 +465,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     def _op(name: str, req: Any, pool: Any) -> OperationResponse:
         body = req.model_dump(exclude={"surface"})
-        out = pool.run("operation", {"op": name, "surface": _spec(req.surface), "body": body})
+        out = pool.run("operation", {"op": name, "surface": _spec(req.surface), "body": body, "settings": settings})
         return OperationResponse.model_validate(out)
 
     @app.post("/v1/operations/split", tags=["operations"], responses=ERRORS)
@@ -490,7 +494,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         """Corner twists, the normal surface as a Bézier net (7.2.5) checked against S_u x S_v, the convexity
         condition of Bézier nets (with a sampled check), and the convex hull property."""
         body = req.model_dump(exclude={"surface"})
-        out = pool.run("operation", {"op": "analyze", "surface": _spec(req.surface), "body": body})
+        out = pool.run(
+            "operation", {"op": "analyze", "surface": _spec(req.surface), "body": body, "settings": settings}
+        )
         return AnalyzeResponse.model_validate(out)
 
     @app.post(
@@ -512,12 +518,20 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         if req.format != "json":
             out = pool.run(
                 "isocurve_file",
-                {"surface": _spec(req.surface), "direction": req.direction, "at": req.at, "format": req.format},
+                {
+                    "surface": _spec(req.surface),
+                    "direction": req.direction,
+                    "at": req.at,
+                    "format": req.format,
+                    "settings": settings,
+                },
             )
             headers = {"Content-Disposition": f'attachment; filename="{out.filename}"'}
             return Response(out.data, media_type=out.media_type, headers=headers)
         body = req.model_dump(exclude={"surface", "format"})
-        out = pool.run("operation", {"op": "isocurve", "surface": _spec(req.surface), "body": body})
+        out = pool.run(
+            "operation", {"op": "isocurve", "surface": _spec(req.surface), "body": body, "settings": settings}
+        )
         return IsocurveResponse.model_validate(out)
 
     @app.post("/v1/operations/tspline-refine", tags=["operations"], responses=ERRORS)
@@ -525,7 +539,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         """Local T-spline refinement (Sederberg 2004): insert control points, resolve violations; the surface
         is unchanged (the report gives the measured deviation)."""
         body = req.model_dump(exclude={"surface"})
-        out = pool.run("operation", {"op": "tspline-refine", "surface": _spec(req.surface), "body": body})
+        out = pool.run(
+            "operation", {"op": "tspline-refine", "surface": _spec(req.surface), "body": body, "settings": settings}
+        )
         return TSplineRefineResponse.model_validate(out)
 
     @app.post("/v1/operations/{op}", tags=["operations"], responses={404: {"model": Problem}}, include_in_schema=False)

@@ -69,10 +69,15 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
     from .app import create_app
+    from .logs import configure
     from .settings import Settings
 
+    configure(args.log_format, args.log_level)
     settings = Settings.from_env()
-    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level)
+    # one structured line per request comes from the app itself (service.logs): no uvicorn access log
+    host = args.host or settings.host
+    port = settings.port if args.port is None else args.port
+    uvicorn.run(create_app(settings), host=host, port=port, log_level=args.log_level, access_log=False)
     return 0
 
 
@@ -174,9 +179,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
 
     s = sub.add_parser("serve", help="run the HTTP service")
-    s.add_argument("--host", default="127.0.0.1")
-    s.add_argument("--port", type=int, default=8000)
+    s.add_argument("--host", default=None, help="default: SURFBRIDGE_HOST or 127.0.0.1 (loopback only)")
+    s.add_argument("--port", type=int, default=None, help="default: SURFBRIDGE_PORT or 8000")
     s.add_argument("--log-level", default="info")
+    s.add_argument(
+        "--log-format", default="json", choices=["json", "text"], help="request log lines (default: json)"
+    )
     s.set_defaults(func=_cmd_serve)
 
     c = sub.add_parser("convert", help="one construction to a file, with the cross-check report")

@@ -231,7 +231,7 @@ def export(
     conv = surface.to_bspline()
     headers: dict[str, str] = {"X-Surfbridge-Exact": str(conv.exact).lower()}
     if run_check:
-        report = crosscheck(surface, occt, samples=21, operations_check=False)
+        report = crosscheck(surface, occt, samples=settings.export_check_samples, operations_check=False)
         headers["X-Surfbridge-Max-Deviation"] = repr(report.max_point_deviation)
         headers["X-Surfbridge-Check-Passed"] = str(report.passed).lower()
     shape = occt.make_shape(conv.patches, sew=solid or is_mesh)
@@ -249,6 +249,9 @@ def export(
     else:
         assert is_mesh
         lin, ang, relative = _mesh_params(surface, mesh, settings)
+        from .budget import check_mesh
+
+        check_mesh(surface, lin, ang, relative, settings)
         m = occt.mesh(shape, lin, ang, relative)
         if m.triangles.shape[0] > settings.max_triangles:
             raise InvalidInput(

@@ -9,14 +9,25 @@ from typing import Any
 
 from converters.errors import InvalidInput
 
-from . import engine
+from . import budget, engine
 from .settings import Settings
 
 __all__ = ["JOBS", "run", "warm_up"]
 
 
+def _settings(kw: dict[str, Any]) -> Settings:
+    got = kw.get("settings")
+    return got if isinstance(got, Settings) else Settings()
+
+
 def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
     s = engine.build_surface(kw["surface"])
+    params, grid = kw.get("params"), kw.get("grid")
+    nder, normals = kw.get("derivatives", 0), kw.get("normals", False)
+    if params is not None and grid is None:
+        budget.check_evaluate(s, len(params), nder, normals, _settings(kw), "params")
+    elif grid is not None and params is None:
+        budget.check_evaluate(s, int(grid["nu"]) * int(grid["nv"]), nder, normals, _settings(kw), "grid")
     return engine.evaluate(
         s,
         kw["settings"],
@@ -29,11 +40,15 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
 
 
 def _convert(kw: dict[str, Any]) -> dict[str, Any]:
-    return engine.convert(engine.build_surface(kw["surface"]))
+    s = engine.build_surface(kw["surface"])
+    budget.check_poles(s, _settings(kw))
+    return engine.convert(s)
 
 
 def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
     s = engine.build_surface(kw["surface"])
+    budget.check_poles(s, _settings(kw))
+    budget.check_samples(s, kw.get("samples", 21), _settings(kw))
     rep = engine.check(
         s,
         kw.get("samples", 21),
@@ -47,7 +62,8 @@ def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
 
 def _export(kw: dict[str, Any]) -> engine.Export:
     s = engine.build_surface(kw["surface"])
-    settings: Settings = kw["settings"]
+    settings = _settings(kw)
+    budget.check_poles(s, settings)
     return engine.export(
         s,
         kw["format"],
@@ -69,11 +85,15 @@ def _ffd_mesh(kw: dict[str, Any]) -> engine.Export:
 
 def _isocurve_file(kw: dict[str, Any]) -> engine.Export:
     s = engine.build_surface(kw["surface"])
+    budget.check_poles(s, _settings(kw))
     return engine.isocurve_file(s, kw["direction"], kw["at"], kw["format"])
 
 
 def _operation(kw: dict[str, Any]) -> dict[str, Any]:
-    return engine.operation(kw["op"], engine.build_surface(kw["surface"]), kw.get("body", {}))
+    s = engine.build_surface(kw["surface"])
+    body = kw.get("body", {})
+    budget.check_operation(kw["op"], s, body, _settings(kw))
+    return engine.operation(kw["op"], s, body)
 
 
 def _selftest(kw: dict[str, Any]) -> dict[str, Any]:

@@ -18,7 +18,7 @@ class Settings:
     host: str = "127.0.0.1"
     port: int = 8000
     #: largest request body (JSON or upload), bytes -> 413 beyond.
-    max_body_bytes: int = 64 * 1024 * 1024
+    max_body_bytes: int = 16 * 1024 * 1024
     #: parameter pairs in one /v1/evaluate request.
     max_eval_points: int = 1_000_000
     #: samples per direction in a cross-check.
@@ -31,8 +31,22 @@ class Settings:
     min_angular_deflection: float = 0.02
     max_angular_deflection: float = 1.0
     default_angular_deflection: float = 0.5
-    #: triangle budget of one mesh.
-    max_triangles: int = 2_000_000
+    #: triangle budget of one mesh (estimated before meshing, counted after) -> 422 triangle_budget.
+    max_triangles: int = 100_000
+    #: meshing work: estimated triangles x sqrt((p+1)(q+1)) (BRepMesh slows with the degree).
+    max_mesh_work: float = 1_000_000.0
+    #: numbers in one /v1/evaluate answer (points x returned vectors x 3, + params) -> 422 too_expensive.
+    max_response_values: int = 3_000_000
+    #: evaluation work of one request: points x (p+1)(q+1) x derivative terms -> 422 too_expensive.
+    max_eval_work: int = 500_000_000
+    #: cross-check samples (the grid merged with the knot lines) OCCT evaluates in one request.
+    max_check_points: int = 40_000
+    #: poles of the converted surface (all patches) for kernel work: conversion, files, checks, operations.
+    max_total_poles: int = 62_500
+    #: Bezier patches one extraction may produce.
+    max_patches: int = 2_500
+    #: samples per direction of the cross-check an export runs (knot lines added); 2..max_check_samples.
+    export_check_samples: int = 5
     #: worker processes for geometry jobs (0: run jobs in the server process, no isolation).
     workers: int = 2
     #: hard deadline of one job, seconds (504 beyond; the worker is killed and replaced).
