@@ -351,6 +351,8 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
         pair = np.stack([kv_b, ku_b] if swap else [ku_b, kv_b], axis=1)
         better = pair[:, 0] * pair[:, 1] < best[:, 0] * best[:, 1]
         best[better] = pair[better]
+    # at least 2 x 2 cells per piece (the ring triangulation needs an inner node)
+    best = np.maximum(best, 2.0)
     # rounding in the root: step k_v up until the bound holds exactly
     for _ in range(8):
         over = _cell_bound(m, best) > deflection
@@ -392,26 +394,38 @@ def _plan(
     target = deflection - margin - WELD_TOLERANCE * size * math.sqrt(3.0)
     if target <= 0.0:
         target = 0.5 * deflection
-    consts = []
-    fine = []
+    consts, fine, counts = [], [], []
     for pc in pieces:
         a, b = pc.nets.shape[:2]
-        k = int(min(max(math.isqrt(SUBCELL_BUDGET // (a * b)), SUBCELLS), 8))
-        c = chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, k, per_subcell=True)
-        # every sub-cell becomes a piece of its own (its net by subdivision): the grids adapt inside pieces
+        kc = 8 if a * b * 64 <= SUBCELL_BUDGET else 4 if a * b * 16 <= SUBCELL_BUDGET else SUBCELLS
+        c = chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, kc, per_subcell=True)
+        # each piece is cut into k x k sub-pieces with their own grids (the grids adapt inside knot spans);
+        # k (a divisor of kc) is the one with the fewest triangles (every sub-piece has at least 2 x 2 cells)
+        best = None
+        divisors = [m for m in (1, 2, 4, 8) if m <= kc and kc % m == 0]
+        for ka in divisors:
+            for kb in divisors:
+                gu, gv = kc // ka, kc // kb
+                scale = np.array([gu * gu, gu * gv, gv * gv], dtype=np.float64)  # to sub-piece parameters
+                ck = c.reshape(a, b, ka, gu, kb, gv, 3).max(axis=(3, 5)) * scale
+                ck = ck.transpose(0, 2, 1, 3, 4).reshape(a * ka * b * kb, 3)
+                cnt = _smooth(grid_counts(ck, target), a * ka, b * kb)
+                est = float((cnt[:, 0] * cnt[:, 1]).sum())
+                if best is None or est < best[0]:
+                    best = (est, ka, kb, ck, cnt)
+        assert best is not None
+        _, ka, kb, ck, cnt = best
         p1, q1 = pc.nets.shape[2], pc.nets.shape[3]
-        mu = _subdivision(p1 - 1, k).reshape(-1, p1)
-        mv = _subdivision(q1 - 1, k).reshape(-1, q1)
-        nets = _apply(mv, _apply(mu, pc.nets, 2), 3).reshape(a, b, k, p1, k, q1, 4)
-        nets = nets.transpose(0, 2, 1, 4, 3, 5, 6).reshape(a * k, b * k, p1, q1, 4)
-        frac = np.arange(k) / k
-        ub = np.append((pc.u_breaks[:-1, None] + np.diff(pc.u_breaks)[:, None] * frac).ravel(), pc.u_breaks[-1])
-        vb = np.append((pc.v_breaks[:-1, None] + np.diff(pc.v_breaks)[:, None] * frac).ravel(), pc.v_breaks[-1])
+        mu = _subdivision(p1 - 1, ka).reshape(-1, p1)
+        mv = _subdivision(q1 - 1, kb).reshape(-1, q1)
+        nets = _apply(mv, _apply(mu, pc.nets, 2), 3).reshape(a, b, ka, p1, kb, q1, 4)
+        nets = nets.transpose(0, 2, 1, 4, 3, 5, 6).reshape(a * ka, b * kb, p1, q1, 4)
+        fu, fv = np.arange(ka) / ka, np.arange(kb) / kb
+        ub = np.append((pc.u_breaks[:-1, None] + np.diff(pc.u_breaks)[:, None] * fu).ravel(), pc.u_breaks[-1])
+        vb = np.append((pc.v_breaks[:-1, None] + np.diff(pc.v_breaks)[:, None] * fv).ravel(), pc.v_breaks[-1])
         fine.append(Pieces(nets, ub, vb, pc.rational))
-        consts.append(c.reshape(a, b, k, k, 3).transpose(0, 2, 1, 3, 4).reshape(a * k * b * k, 3))
-    counts = [
-        _smooth(grid_counts(c, target), f.nets.shape[0], f.nets.shape[1]) for c, f in zip(consts, fine, strict=True)
-    ]
+        consts.append(ck)
+        counts.append(cnt)
     return fine, counts, consts, size
 
 
@@ -650,97 +664,120 @@ def mesh_patches(
         ids = pt.vedge0 + a * pt.nb + b
         e_lo[ids] = pt.corner0 + a * (pt.nb + 1) + b
         e_hi[ids] = pt.corner0 + a * (pt.nb + 1) + b + 1
-    # ---------------------------------------------------------------- edge samples (union of both sides)
-    ps_owner, ps_n = _ragged((side_k + 1).ravel())  # own nodes of every piece side
-    ps_piece, ps_side = ps_owner // 4, ps_owner % 4
-    cand_edge = side_edge.ravel()[ps_owner]
-    cand_num = ps_n
-    cand_den = side_k.ravel()[ps_owner]
-    cand_own = np.arange(ps_owner.size)
-    extra_edge: list[np.ndarray] = []
-    extra_num: list[np.ndarray] = []
-    extra_den: list[np.ndarray] = []
+    # ---------------------------------------------------------------- edge samples: the finer side's nodes
+    ekmax = np.zeros(n_edge, dtype=np.int64)
+    np.maximum.at(ekmax, side_edge.ravel(), side_k.ravel())
     weld_tol = WELD_TOLERANCE * size
     be = [_boundary_edge_points(pt) for pt in pts]
-    matches = _match_edges(*(np.concatenate([b[i] for b in be]) for i in range(4)), weld_tol)
-    for e1, p1, s1, e2, p2, s2, rev in matches:
-        for (ea, _pa, _sa), (_eb, pbb, sb) in (((e1, p1, s1), (e2, p2, s2)), ((e2, p2, s2), (e1, p1, s1))):
-            kk = int(side_k[pbb, sb])
-            n = np.arange(kk + 1)
-            extra_edge.append(np.full(kk + 1, ea))
-            extra_num.append(kk - n if rev else n)
-            extra_den.append(np.full(kk + 1, kk))
-    if extra_edge:
-        cand_edge = np.concatenate([cand_edge, *extra_edge])
-        cand_num = np.concatenate([cand_num, *extra_num])
-        cand_den = np.concatenate([cand_den, *extra_den])
-    cand_f = cand_num / cand_den
-    order = np.lexsort((cand_f, cand_edge))
-    se, sf = cand_edge[order], cand_f[order]
-    new = np.ones(order.size, dtype=bool)
-    new[1:] = (se[1:] != se[:-1]) | (sf[1:] != sf[:-1])
-    sample_of_sorted = np.cumsum(new) - 1
-    sample_of = np.empty(order.size, dtype=np.int64)
-    sample_of[order] = sample_of_sorted
-    s_edge, s_f = se[new], sf[new]
-    # vertex ids: corners first, then edge-interior samples, then piece-interior nodes, then centres
-    interior_sample = (s_f > 0.0) & (s_f < 1.0)
-    s_vid = np.where(s_f == 0.0, e_lo[s_edge], e_hi[s_edge])
-    n_int_samples = int(interior_sample.sum())
-    s_vid[interior_sample] = n_corner + np.arange(n_int_samples)
-    own_sample = sample_of[cand_own]  # sample id of every own node (piece, side, n)
-    own_vid = s_vid[own_sample]
-    # ---------------------------------------------------------------- piece grids
-    gsize = (ku + 1) * (kv + 1)
-    goff = np.cumsum(gsize) - gsize
-    gid = np.full(int(gsize.sum()), -1, dtype=np.int64)
-    # boundary nodes from the sides
-    gi = np.where(ps_side == 0, ps_n, np.where(ps_side == 1, ku[ps_piece], np.where(ps_side == 2, ps_n, 0)))
-    gj = np.where(ps_side == 0, 0, np.where(ps_side == 1, ps_n, np.where(ps_side == 2, kv[ps_piece], ps_n)))
-    gid[goff[ps_piece] + gi * (kv[ps_piece] + 1) + gj] = own_vid
-    # interior nodes
-    icount = np.maximum(ku - 1, 0) * np.maximum(kv - 1, 0)
-    i_owner, i_local = _ragged(icount)
-    i_i = 1 + i_local // np.maximum(kv[i_owner] - 1, 1)
-    i_j = 1 + i_local % np.maximum(kv[i_owner] - 1, 1)
-    base_interior = n_corner + n_int_samples
-    gid[goff[i_owner] + i_i * (kv[i_owner] + 1) + i_j] = base_interior + np.arange(i_owner.size)
-    # ---------------------------------------------------------------- cells and their side segments
-    ccount = ku * kv
-    coff = np.cumsum(ccount) - ccount
+    for e1, _p1, _s1, e2, _p2, _s2, _rev in _match_edges(*(np.concatenate([b[i] for b in be]) for i in range(4)), weld_tol):
+        ekmax[e1] = ekmax[e2] = max(ekmax[e1], ekmax[e2])  # uniform samples: the same set either way round
+    esoff = np.cumsum(ekmax - 1) - (ekmax - 1)
+    n_esamples = int((ekmax - 1).sum())
+    base_interior = n_corner + n_esamples
+    icount = (ku - 1) * (kv - 1)
+    ioff = np.cumsum(icount) - icount
+    n_vert = base_interior + int(icount.sum())
+
+    def sample_vid(e: np.ndarray, n: np.ndarray) -> np.ndarray:
+        kk = ekmax[e]
+        return np.where(n == 0, e_lo[e], np.where(n == kk, e_hi[e], n_corner + esoff[e] + n - 1))
+
+    def inner_vid(piece: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+        return base_interior + ioff[piece] + (i - 1) * (kv[piece] - 1) + (j - 1)
+
+    # ---------------------------------------------------------------- outer loops (counter-clockwise)
+    ps_edge = side_edge.ravel()
+    o_owner, o_n = _ragged(ekmax[ps_edge])  # o_owner = 4 * piece + side
+    o_piece, o_side = o_owner // 4, o_owner % 4
+    o_e = ps_edge[o_owner]
+    o_k = ekmax[o_e]
+    rev_side = o_side >= 2
+    o_vid = sample_vid(o_e, np.where(rev_side, o_k - o_n, o_n))
+    x = o_n / o_k  # position along the side, counter-clockwise
+    hk = np.stack([ku, kv, ku, kv], axis=1)  # own count along each side
+    h_own = 1.0 / hk[o_piece, o_side]
+    upper = (x > h_own) & (x >= 1.0 - h_own)
+    o_chunk = np.where(upper, (o_side + 1) % 4, o_side)
+    h_next = 1.0 / hk[o_piece, o_chunk]
+    kappa = np.where(upper, h_next, np.clip(x, h_own, 1.0 - h_own))
+    # loop position within the piece, and the chunk order (nodes from the previous side first)
+    loop_len = ekmax[side_edge].sum(axis=1)
+    loop_off = np.cumsum(loop_len) - loop_len
+    o_pos = np.arange(o_owner.size) - loop_off[o_piece]
+    o_gid = 4 * o_piece + o_chunk
+    order = np.lexsort((o_pos, ~upper, o_gid))
+    og, ovid, okap, opos, opiece = o_gid[order], o_vid[order], kappa[order], o_pos[order], o_piece[order]
+    first = np.ones(og.size, dtype=bool)
+    first[1:] = og[1:] != og[:-1]
+    # every chunk's sequence: its cyclic predecessor in the loop, then its own nodes
+    pred_pos = (opos[first] - 1) % loop_len[opiece[first]]
+    pred_vid = o_vid[loop_off[opiece[first]] + pred_pos]
+    n_chunk = 4 * n_piece
+    c_count = np.bincount(og, minlength=n_chunk)  # own outer nodes per chunk (>= 1: its corner)
+    seq_off = np.cumsum(c_count + 1) - (c_count + 1)
+    seq = np.empty(int((c_count + 1).sum()), dtype=np.int64)
+    seq[seq_off] = pred_vid
+    grp_start = np.flatnonzero(first)
+    within = np.arange(og.size) - np.repeat(grp_start, c_count)
+    seq[seq_off[og] + 1 + within] = ovid
+    # ---------------------------------------------------------------- inner rectangle sides (corner to corner)
+    in_len = np.stack([ku - 1, kv - 1, ku - 1, kv - 1], axis=1).ravel()
+    i_owner, i_n = _ragged(in_len)
+    ip, iside = i_owner // 4, i_owner % 4
+    kup, kvp = ku[ip], kv[ip]
+    gi = np.select([iside == 0, iside == 1, iside == 2], [1 + i_n, kup - 1, kup - 1 - i_n], 1)
+    gj = np.select([iside == 0, iside == 1, iside == 2], [np.ones_like(i_n), 1 + i_n, kvp - 1], kvp - 1 - i_n)
+    ivid = inner_vid(ip, gi, gj)
+    ikap = np.select([iside == 0, iside == 1, iside == 2], [gi / kup, gj / kvp, 1.0 - gi / kup], 1.0 - gj / kvp)
+    in_off = np.cumsum(in_len) - in_len
+    # ---------------------------------------------------------------- the ring: a merge of both sequences per chunk
+    # events: outer node j >= 1 of a chunk (advance outer) and inner node j >= 1 (advance inner)
+    ev_chunk = np.concatenate([og, i_owner[i_n >= 1]])
+    ev_kap = np.concatenate([okap, ikap[i_n >= 1]])
+    ev_type = np.concatenate([np.zeros(og.size, dtype=np.int64), np.ones(int((i_n >= 1).sum()), dtype=np.int64)])
+    ev_idx = np.concatenate([1 + within, i_n[i_n >= 1]])
+    eo = np.lexsort((ev_idx, ev_type, ev_kap, ev_chunk))
+    ev_chunk, ev_type, ev_idx = ev_chunk[eo], ev_type[eo], ev_idx[eo]
+    ev_first = np.ones(eo.size, dtype=bool)
+    ev_first[1:] = ev_chunk[1:] != ev_chunk[:-1]
+    start = np.flatnonzero(ev_first)
+    glen = np.diff(np.append(start, eo.size))
+    inner_ev = ev_type == 1
+    cum_in = np.cumsum(inner_ev)
+    cum_out = np.cumsum(~inner_ev)
+    base_in = np.repeat(cum_in[start] - inner_ev[start], glen)
+    base_out = np.repeat(cum_out[start] - (~inner_ev)[start], glen)
+    b_before = cum_in - inner_ev - base_in
+    a_before = cum_out - (~inner_ev) - base_out
+    ring_a = np.empty(eo.size, dtype=np.int64)
+    ring_b = np.empty(eo.size, dtype=np.int64)
+    ring_c = np.empty(eo.size, dtype=np.int64)
+    ie, oe = np.flatnonzero(inner_ev), np.flatnonzero(~inner_ev)
+    # advancing the outer sequence: (o_{j-1}, o_j, current inner); the inner one: (current outer, i_j, i_{j-1})
+    so, io = seq_off[ev_chunk], in_off[ev_chunk]
+    ring_a[oe] = seq[so[oe] + ev_idx[oe] - 1]
+    ring_b[oe] = seq[so[oe] + ev_idx[oe]]
+    ring_c[oe] = ivid[io[oe] + b_before[oe]]
+    ring_a[ie] = seq[so[ie] + a_before[ie]]
+    ring_b[ie] = ivid[io[ie] + ev_idx[ie]]
+    ring_c[ie] = ivid[io[ie] + ev_idx[ie] - 1]
+    ring = np.stack([ring_a, ring_b, ring_c], axis=1)
+    ring_piece = ev_chunk // 4
+    # ---------------------------------------------------------------- inner cells
+    ccount = np.maximum(ku - 2, 0) * np.maximum(kv - 2, 0)
     c_piece, c_local = _ragged(ccount)
-    c_i, c_j = c_local // kv[c_piece], c_local % kv[c_piece]
-    n_cell = c_piece.size
-    g0 = goff[c_piece]
-    row = kv[c_piece] + 1
+    c_i = 1 + c_local // np.maximum(kv[c_piece] - 2, 1)
+    c_j = 1 + c_local % np.maximum(kv[c_piece] - 2, 1)
     corner_vid = np.stack(
-        [gid[g0 + c_i * row + c_j], gid[g0 + (c_i + 1) * row + c_j], gid[g0 + (c_i + 1) * row + c_j + 1],
-         gid[g0 + c_i * row + c_j + 1]],
+        [
+            inner_vid(c_piece, c_i, c_j),
+            inner_vid(c_piece, c_i + 1, c_j),
+            inner_vid(c_piece, c_i + 1, c_j + 1),
+            inner_vid(c_piece, c_i, c_j + 1),
+        ],
         axis=1,
     )  # BL, BR, TR, TL
-    # boundary side intervals: own node n -> n+1 of each piece side spans samples own_sample[n] .. [n+1]
-    ps_last = np.concatenate([ps_n[1:] == 0, [True]])  # the last own node of each piece side
-    iv_first = np.flatnonzero(~ps_last)
-    iv_piece, iv_side, iv_n = ps_piece[iv_first], ps_side[iv_first], ps_n[iv_first]
-    iv_count = own_sample[iv_first + 1] - own_sample[iv_first]
-    iv_cell_i = np.where(iv_side == 0, iv_n, np.where(iv_side == 1, ku[iv_piece] - 1, np.where(iv_side == 2, iv_n, 0)))
-    iv_cell_j = np.where(iv_side == 0, 0, np.where(iv_side == 1, iv_n, np.where(iv_side == 2, kv[iv_piece] - 1, iv_n)))
-    iv_cell = coff[iv_piece] + iv_cell_i * kv[iv_piece] + iv_cell_j
-    side_count = np.ones((n_cell, 4), dtype=np.int64)
-    side_count[iv_cell, iv_side] = iv_count
-    extra = side_count > 1
-    # apex: the first corner whose two sides carry no extra node, else the cell centre
-    free = ~(extra | np.roll(extra, 1, axis=1))  # corner c touches sides c and c-1
-    has_free = free.any(axis=1)
-    apex_corner = np.where(has_free, np.argmax(free, axis=1), -1)
-    centre_cells = np.flatnonzero(~has_free)
-    base_centre = base_interior + i_owner.size
-    apex_vid = np.where(
-        has_free, corner_vid[np.arange(n_cell), np.maximum(apex_corner, 0)], -1
-    )
-    apex_vid[centre_cells] = base_centre + np.arange(centre_cells.size)
-    n_vert = base_centre + centre_cells.size
-    n_tris = int(side_count.sum() - 2 * has_free.sum())
+    n_tris = ring.shape[0] + 2 * c_piece.size
     if max_triangles is not None and n_tris > max_triangles:
         raise InvalidInput(
             f"the mesh would have {n_tris} triangles, over the budget of {max_triangles};"
@@ -752,7 +789,13 @@ def mesh_patches(
     v_piece = np.empty(n_vert, dtype=np.int64)
     v_s = np.empty(n_vert)
     v_t = np.empty(n_vert)
-    # samples (corners included): evaluate on an adjacent piece
+    for pt in pts:
+        a, b = np.meshgrid(np.arange(pt.na + 1), np.arange(pt.nb + 1), indexing="ij")
+        ids = pt.corner0 + a * (pt.nb + 1) + b
+        v_piece[ids] = pt.piece0 + np.minimum(a, pt.na - 1) * pt.nb + np.minimum(b, pt.nb - 1)
+        v_s[ids] = np.where(a == pt.na, 1.0, 0.0)
+        v_t[ids] = np.where(b == pt.nb, 1.0, 0.0)
+    # edge samples: evaluate on an adjacent piece
     edge_piece = np.empty(n_edge, dtype=np.int64)
     edge_is_u = np.zeros(n_edge, dtype=bool)
     edge_fixed = np.empty(n_edge)
@@ -766,18 +809,26 @@ def mesh_patches(
         ids = pt.vedge0 + a * pt.nb + b
         edge_piece[ids] = pt.piece0 + np.minimum(a, pt.na - 1) * pt.nb + b
         edge_fixed[ids] = np.where(a == pt.na, 1.0, 0.0)
+    s_edge, s_n = _ragged(ekmax - 1)
+    s_f = (s_n + 1) / ekmax[s_edge]
+    s_vid = n_corner + np.arange(s_edge.size)
     v_piece[s_vid] = edge_piece[s_edge]
     v_s[s_vid] = np.where(edge_is_u[s_edge], s_f, edge_fixed[s_edge])
     v_t[s_vid] = np.where(edge_is_u[s_edge], edge_fixed[s_edge], s_f)
-    iv_ids = base_interior + np.arange(i_owner.size)
-    v_piece[iv_ids] = i_owner
-    v_s[iv_ids] = i_i / ku[i_owner]
-    v_t[iv_ids] = i_j / kv[i_owner]
-    cc = centre_cells
-    v_piece[base_centre + np.arange(cc.size)] = c_piece[cc]
-    v_s[base_centre + np.arange(cc.size)] = (c_i[cc] + 0.5) / ku[c_piece[cc]]
-    v_t[base_centre + np.arange(cc.size)] = (c_j[cc] + 0.5) / kv[c_piece[cc]]
+    n_owner, n_local = _ragged(icount)
+    n_i = 1 + n_local // np.maximum(kv[n_owner] - 1, 1)
+    n_j = 1 + n_local % np.maximum(kv[n_owner] - 1, 1)
+    iv_ids = base_interior + np.arange(n_owner.size)
+    v_piece[iv_ids] = n_owner
+    v_s[iv_ids] = n_i / ku[n_owner]
+    v_t[iv_ids] = n_j / kv[n_owner]
     # ---------------------------------------------------------------- evaluation
+    piece_box = np.empty((n_piece, 4))
+    for pt in pts:
+        a_, b_ = np.arange(pt.na * pt.nb) // pt.nb, np.arange(pt.na * pt.nb) % pt.nb
+        piece_box[pt.piece0 : pt.piece0 + pt.na * pt.nb] = np.stack(
+            [pt.ub[a_], pt.ub[a_ + 1], pt.vb[b_], pt.vb[b_ + 1]], axis=1
+        )
     xyz = np.empty((n_vert, 3))
     nrm = np.zeros((n_vert, 3))
     nscale = np.zeros(n_vert)
@@ -811,47 +862,15 @@ def mesh_patches(
         uv[sel, 0] = np.where(s_ == 1.0, u1, u0 + (u1 - u0) * s_)
         uv[sel, 1] = np.where(t_ == 1.0, v1, v0 + (v1 - v0) * t_)
     # ---------------------------------------------------------------- triangles
-    # cells without extra nodes: split along the shorter diagonal (apex BL -> BL-TR, apex BR -> BR-TL)
-    regular = ~extra.any(axis=1)
-    p = xyz[corner_vid]
-    d02 = ((p[:, 0] - p[:, 2]) ** 2).sum(axis=1)
-    d13 = ((p[:, 1] - p[:, 3]) ** 2).sum(axis=1)
-    # cells with extra nodes: the free corner farthest from the others (never a collapsed pole corner)
-    apex_corner = np.where(regular, np.where(d13 < d02, 1, 0), apex_corner)
-    fan = np.flatnonzero(~regular & has_free)
-    pf = p[fan]
-    spread = np.sqrt(((pf[:, :, None, :] - pf[:, None, :, :]) ** 2).sum(axis=-1)).sum(axis=2)
-    apex_corner[fan] = np.argmax(np.where(free[fan], spread, -1.0), axis=1)
-    apex_vid = np.where(apex_corner >= 0, corner_vid[np.arange(n_cell), np.maximum(apex_corner, 0)], apex_vid)
-    # segments: interior sides use the cell corners; boundary sides expand their intervals
-    seg_cell: list[np.ndarray] = []
-    seg_side: list[np.ndarray] = []
-    seg_a: list[np.ndarray] = []
-    seg_b: list[np.ndarray] = []
-    ar = np.arange(n_cell)
-    on_boundary = np.stack(
-        [c_j == 0, c_i == ku[c_piece] - 1, c_j == kv[c_piece] - 1, c_i == 0], axis=1
-    )
-    for s in range(4):
-        cells = ar[~on_boundary[:, s]]
-        seg_cell.append(cells)
-        seg_side.append(np.full(cells.size, s))
-        seg_a.append(corner_vid[cells, s])
-        seg_b.append(corner_vid[cells, (s + 1) % 4])
-    o, loc = _ragged(iv_count)
-    smp = own_sample[iv_first][o] + loc
-    fwd = (iv_side[o] == 0) | (iv_side[o] == 1)
-    va, vb = s_vid[smp], s_vid[smp + 1]
-    seg_cell.append(iv_cell[o])
-    seg_side.append(iv_side[o])
-    seg_a.append(np.where(fwd, va, vb))
-    seg_b.append(np.where(fwd, vb, va))
-    sc, ss = np.concatenate(seg_cell), np.concatenate(seg_side)
-    sa, sb = np.concatenate(seg_a), np.concatenate(seg_b)
-    ac = apex_corner[sc]
-    keep = (ac < 0) | ((ss != ac) & (ss != (ac + 3) % 4))
-    tris = np.stack([apex_vid[sc[keep]], sa[keep], sb[keep]], axis=1)
-    tri_piece = c_piece[sc[keep]]
+    # inner cells: split along the shorter diagonal (BL-TR or BR-TL)
+    p4 = xyz[corner_vid]
+    d02 = ((p4[:, 0] - p4[:, 2]) ** 2).sum(axis=1)
+    d13 = ((p4[:, 1] - p4[:, 3]) ** 2).sum(axis=1)
+    alt = (d13 < d02)[:, None]
+    t1 = np.where(alt, corner_vid[:, [1, 2, 3]], corner_vid[:, [0, 1, 2]])
+    t2 = np.where(alt, corner_vid[:, [1, 3, 0]], corner_vid[:, [0, 2, 3]])
+    tris = np.concatenate([ring, t1, t2])
+    tri_piece = np.concatenate([ring_piece, c_piece, c_piece])
     # ---------------------------------------------------------------- weld patch-boundary vertices
     on_pb = np.zeros(n_vert, dtype=bool)
     for pt in pts:
@@ -865,7 +884,7 @@ def mesh_patches(
         rim_u[pt.uedge0 + pt.nb * pt.na + ar_a] = True
         rim_u[pt.vedge0 + ar_b] = True
         rim_u[pt.vedge0 + pt.na * pt.nb + ar_b] = True
-    on_pb[s_vid[rim_u[s_edge]]] = True
+    on_pb[s_vid[rim_u[s_edge]]] = True  # samples of edges on a patch's rim
     remap = np.arange(n_vert)
     cand = np.flatnonzero(on_pb)
     if cand.size:
@@ -873,6 +892,16 @@ def mesh_patches(
         key = np.floor((xyz[cand] - lo) / weld_tol).astype(np.int64)
         _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
         remap[cand] = cand[first[inv.ravel()]]
+    # the certified bound, triangle by triangle: the parameter box of each triangle (within one piece) in
+    # the piece's [0, 1]² parameters, with that piece's second-derivative bounds (dropped slivers included)
+    cst = np.concatenate(consts)
+    cuv = uv[tris]
+    span = piece_box[tri_piece]  # (m, 4): u0, u1, v0, v1
+    ws = (cuv[:, :, 0].max(axis=1) - cuv[:, :, 0].min(axis=1)) / (span[:, 1] - span[:, 0])
+    wt = (cuv[:, :, 1].max(axis=1) - cuv[:, :, 1].min(axis=1)) / (span[:, 3] - span[:, 2])
+    ct = cst[tri_piece]
+    tri_bound = (ct[:, 0] * ws * ws + 2.0 * ct[:, 1] * ws * wt + ct[:, 2] * wt * wt) / 8.0
+    bound = float(tri_bound.max()) * (1.0 + 1e-12) + _ABS_MARGIN * size + weld_tol * math.sqrt(3.0)
     pre = tris
     tris = remap[tris]
     # welded duplicates and collapsed edges leave triangles of (near) zero area: drop them
@@ -902,7 +931,4 @@ def mesh_patches(
             nrm[bad] = acc[bad]
         ln = np.linalg.norm(nrm, axis=1)
         vnormals = nrm / np.where(ln > 0, ln, 1.0)[:, None]
-    # ---------------------------------------------------------------- the certified bound
-    cst = np.concatenate(consts)
-    bound = float(_cell_bound(cst, k.astype(np.float64)).max()) + _ABS_MARGIN * size + weld_tol * math.sqrt(3.0)
     return Mesh(xyz, tris, uv, pp[tri_piece], vnormals, bound, d, n_piece, corner_uv)
