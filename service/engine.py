@@ -208,6 +208,38 @@ def _mesh_params(surface: Surface, mesh: Mapping[str, Any] | None, settings: Set
     return lin, ang, relative
 
 
+def export_check(
+    surface: Surface, conv: Any, occt: Any, samples: int, geoms: list[Any] | None = None
+) -> tuple[float, bool]:
+    """The export's cross-check: native points vs OCCT's on the patches written, on a uniform
+    ``samples`` x ``samples`` grid of the construction's domain (boundaries included), and the surface's
+    closed forms on both; the full report (derivatives, normals, knot lines, operations) is
+    POST /v1/crosscheck.
+
+    Args:
+        geoms: the patches' OCCT surfaces (``occt.to_geom``) when already built.
+
+    Returns:
+        (max |native - OCCT|, passed): passed when the deviation and every closed-form residual are within
+        the cross-check's default tolerance (1e-9 x the model size).
+    """
+    from converters.crosscheck import DEFAULT_RELATIVE_TOLERANCE
+
+    u, v = surface.grid(samples, samples)
+    native = surface.derivatives(u, v, 0)[:, 0, 0]
+    idx, pu, pv = (np.asarray(a) for a in conv.param_map(u, v))
+    theirs = np.empty_like(native)
+    for k in np.unique(idx):
+        sel = idx == k
+        patch = conv.patches[int(k)] if geoms is None else geoms[int(k)]
+        theirs[sel] = occt.evaluate(patch, pu[sel], pv[sel], 0)[:, 0, 0]
+    deviation = float(np.linalg.norm(native - theirs, axis=-1).max())
+    tol = DEFAULT_RELATIVE_TOLERANCE * surface.size()
+    residuals = [r for pts in (native, theirs) for _, r in surface.closed_form(pts, u, v)]
+    passed = deviation <= tol and all(float(np.abs(r).max()) <= tol for r in residuals)
+    return deviation, passed
+
+
 def export(
     surface: Surface,
     fmt: str,
@@ -230,11 +262,12 @@ def export(
     media, ext, is_mesh = EXPORT_FORMATS[fmt]
     conv = surface.to_bspline()
     headers: dict[str, str] = {"X-Surfbridge-Exact": str(conv.exact).lower()}
+    geoms = [occt.to_geom(p) for p in conv.patches]  # built once: checked, then written
     if run_check:
-        report = crosscheck(surface, occt, samples=settings.export_check_samples, operations_check=False)
-        headers["X-Surfbridge-Max-Deviation"] = repr(report.max_point_deviation)
-        headers["X-Surfbridge-Check-Passed"] = str(report.passed).lower()
-    shape = occt.make_shape(conv.patches, sew=solid or is_mesh)
+        deviation, passed = export_check(surface, conv, occt, settings.export_check_samples, geoms)
+        headers["X-Surfbridge-Max-Deviation"] = repr(deviation)
+        headers["X-Surfbridge-Check-Passed"] = str(passed).lower()
+    shape = occt.make_shape(conv.patches, sew=solid or is_mesh, geoms=geoms)
     if solid:
         try:
             shape = occt.make_solid(shape)

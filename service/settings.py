@@ -45,8 +45,8 @@ class Settings:
     max_total_poles: int = 62_500
     #: Bezier patches one extraction may produce.
     max_patches: int = 2_500
-    #: samples per direction of the cross-check an export runs (knot lines added); 2..max_check_samples.
-    export_check_samples: int = 5
+    #: samples per direction of the cross-check an export runs (native vs OCCT points + closed forms).
+    export_check_samples: int = 9
     #: worker processes for geometry jobs (0: run jobs in the server process, no isolation).
     workers: int = 2
     #: hard deadline of one job, seconds (504 beyond; the worker is killed and replaced).

@@ -112,7 +112,8 @@ def write_step(shape: Any, schema: str = "AP214") -> bytes:
     data = buf.getvalue()
     if not ok or not data:
         raise KernelError("STEP write failed", code="step_write_failed")
-    _check_finite(_STEP_STRING.sub(b"''", data), "STEP")
+    if _may_hold_nonfinite(data):  # only then pay for the string-aware scan
+        _check_finite(_STEP_STRING.sub(b"''", data), "STEP")
     return data
 
 
@@ -168,6 +169,12 @@ def write_brep(shape: Any) -> bytes:
         raise KernelError("BREP write produced no bytes", code="brep_write_failed")
     _check_finite(data, "BREP")
     return data
+
+
+def _may_hold_nonfinite(data: bytes) -> bool:
+    """False when no spelling of NaN / infinity can occur in ``data`` (a fast substring test)."""
+    low = data.lower()
+    return b"nan" in low or b"inf" in low or b"1.#" in low
 
 
 def _check_finite(data: bytes, what: str) -> None:

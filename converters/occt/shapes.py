@@ -13,6 +13,7 @@ from OCP.BRep import BRep_Builder
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing
 from OCP.BRepCheck import BRepCheck_Analyzer, BRepCheck_NoError, BRepCheck_Shell
 from OCP.BRepLib import BRepLib
+from OCP.Geom import Geom_BSplineSurface
 from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_FACE, TopAbs_SHELL
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Face, TopoDS_Shape, TopoDS_Shell, TopoDS_Solid
@@ -30,7 +31,7 @@ SEWING_TOLERANCE = 1e-6
 
 
 @occt_door
-def make_face(s: BSplineSurface, tol_degen: float = 1e-7) -> TopoDS_Face:
+def make_face(s: BSplineSurface, tol_degen: float = 1e-7, geom: Geom_BSplineSurface | None = None) -> TopoDS_Face:
     """A face bounded by the surface's natural parameter domain (``BRepBuilderAPI_MakeFace``).
 
     Edges shorter than ``tol_degen`` (a row of equal poles, e.g. a sphere's pole) become degenerate
@@ -39,6 +40,7 @@ def make_face(s: BSplineSurface, tol_degen: float = 1e-7) -> TopoDS_Face:
     Args:
         s: the surface.
         tol_degen: absolute tolerance under which a boundary edge counts as degenerate (> 0).
+        geom: ``to_geom(s)`` when the caller already built it (it is used as is, not copied).
 
     Returns:
         A face that ``BRepCheck_Analyzer`` reports valid.
@@ -50,7 +52,9 @@ def make_face(s: BSplineSurface, tol_degen: float = 1e-7) -> TopoDS_Face:
     """
     if not (np.isfinite(tol_degen) and tol_degen > 0.0):
         raise InvalidInput("tol_degen must be finite and > 0", code="bad_tolerance", field=("tol_degen",))
-    maker = BRepBuilderAPI_MakeFace(to_geom(s), float(tol_degen))
+    if geom is not None and not isinstance(geom, Geom_BSplineSurface):
+        raise InvalidInput("geom must be a Geom_BSplineSurface", code="bad_type", field=("geom",))
+    maker = BRepBuilderAPI_MakeFace(to_geom(s) if geom is None else geom, float(tol_degen))
     if not maker.IsDone():
         raise KernelError(f"BRepBuilderAPI_MakeFace failed (error {maker.Error()})", code="face_not_done")
     face = maker.Face()
@@ -61,7 +65,10 @@ def make_face(s: BSplineSurface, tol_degen: float = 1e-7) -> TopoDS_Face:
 
 @occt_door
 def make_shape(
-    patches: BSplineSurface | Sequence[BSplineSurface], sewing_tolerance: float | None = None, sew: bool = False
+    patches: BSplineSurface | Sequence[BSplineSurface],
+    sewing_tolerance: float | None = None,
+    sew: bool = False,
+    geoms: Sequence[Geom_BSplineSurface] | None = None,
 ) -> TopoDS_Shape:
     """One face, or the faces of several patches sewn into a shell (a compound if sewing fails).
 
@@ -70,6 +77,7 @@ def make_shape(
         sewing_tolerance: absolute sewing tolerance; default ``SEWING_TOLERANCE`` x the patches' size.
         sew: sew a single patch too (closes the seams of a patch that closes on itself, e.g. a
             one-patch sphere, so that it bounds a solid and meshes watertight).
+        geoms: the patches' ``to_geom`` surfaces when the caller already built them (one per patch).
 
     Returns:
         A face for one patch; otherwise the sewn shape (a shell, or a compound of shells for
@@ -81,7 +89,9 @@ def make_shape(
         KernelError: a face could not be built (see ``make_face``).
     """
     items = _patch_list(patches)
-    faces = [make_face(p) for p in items]
+    if geoms is not None and len(geoms) != len(items):
+        raise InvalidInput(f"{len(geoms)} geoms for {len(items)} patches", code="length_mismatch", field=("geoms",))
+    faces = [make_face(p, geom=None if geoms is None else geoms[i]) for i, p in enumerate(items)]
     if len(faces) == 1 and not sew:
         return faces[0]
     if sewing_tolerance is None:
