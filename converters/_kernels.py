@@ -27,10 +27,12 @@ __all__ = [
 
 #: every kernel: compiled once per machine (cached), GIL released, IEEE arithmetic (no fast-math).
 _JIT = njit(cache=True, nogil=True, fastmath=False)
-#: per-point helpers taking arrays: inlined by numba into the loops that call them (no call and no
-#: reference counting per point).
+#: inlined by numba before compilation: the evaluation passes (one copy per constant ``mode``: a mode
+#: tested at run time inside the point loop costs 2-3x), the per-point stores and the tables the loops
+#: read (seen as local arrays, they stay out of the stores' way). Measured: 24 ms vs 36 ms for 1M points
+#: with first derivatives and normals.
 _INLINE = njit(cache=True, nogil=True, fastmath=False, inline="always")
-#: helpers inlined by LLVM (scalar helpers; the passes specialized on a constant ``mode``).
+#: inlined by LLVM: as fast for these helpers and much cheaper to compile than numba's inlining.
 _FORCE = njit(cache=True, nogil=True, fastmath=False, forceinline=True)
 #: knot vectors with at most this many candidate spans are searched by counting, longer ones by bisection.
 _LINEAR_SPANS = 32
