@@ -351,8 +351,6 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
         pair = np.stack([kv_b, ku_b] if swap else [ku_b, kv_b], axis=1)
         better = pair[:, 0] * pair[:, 1] < best[:, 0] * best[:, 1]
         best[better] = pair[better]
-    # at least 2 x 2 cells per piece (the ring triangulation needs an inner node)
-    best = np.maximum(best, 2.0)
     # rounding in the root: step k_v up until the bound holds exactly
     for _ in range(8):
         over = _cell_bound(m, best) > deflection
@@ -577,6 +575,116 @@ def free_edges(triangles: np.ndarray) -> tuple[int, int]:
     return int((counts == 1).sum()), int((counts > 2).sum())
 
 
+def _strips(
+    sel: np.ndarray,
+    ku: np.ndarray,
+    kv: np.ndarray,
+    o_piece: np.ndarray,
+    o_side: np.ndarray,
+    o_n: np.ndarray,
+    x: np.ndarray,
+    o_vid: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Triangles of the pieces one cell across (k_u = 1 or k_v = 1): a merge of two chains from the
+    bottom-left to the top-right corner, A = bottom + right sides and B = left + top sides (reversed),
+    along the long direction; the short sides (caps) fan to the other chain's first / last node.
+
+    Returns:
+        (triangles (m, 3), their pieces (m,)).
+    """
+    keep = sel[o_piece]
+    if not keep.any():
+        return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
+    op, osd, on, ox, ov = o_piece[keep], o_side[keep], o_n[keep], x[keep], o_vid[keep]
+    s_ = np.select([osd == 0, osd == 1, osd == 2], [ox, np.ones_like(ox), 1.0 - ox], 0.0)
+    t_ = np.select([osd == 0, osd == 1, osd == 2], [np.zeros_like(ox), ox, np.ones_like(ox)], 1.0 - ox)
+    vertical = ku[op] == 1  # merge along v (else along u)
+    # chain A: sides 0, 1 in loop order, then TR (side 2, first node); chain B: BL, side 3 and side 2 reversed
+    a_sel = osd <= 1
+    tr = (osd == 2) & (on == 0)
+    bl = (osd == 0) & (on == 0)
+    b_sel = osd >= 2
+    a_nodes = np.concatenate([np.flatnonzero(a_sel), np.flatnonzero(tr)])
+    a_grp = np.concatenate([osd[a_sel], np.full(int(tr.sum()), 2)])
+    a_ord = a_nodes[np.lexsort((on[a_nodes], a_grp, op[a_nodes]))]
+    b_nodes = np.concatenate([np.flatnonzero(bl), np.flatnonzero(b_sel)])
+    b_grp = np.concatenate([np.zeros(int(bl.sum()), dtype=np.int64), 4 - osd[b_sel]])  # BL, side 3, side 2
+    b_ord = b_nodes[np.lexsort((-on[b_nodes], b_grp, op[b_nodes]))]
+    eps = 1e-9
+
+    def starts(order: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        pc = op[order]
+        f = np.ones(order.size, dtype=bool)
+        f[1:] = pc[1:] != pc[:-1]
+        st = np.flatnonzero(f)
+        ln = np.diff(np.append(st, order.size))
+        return st, ln, np.arange(order.size) - np.repeat(st, ln)
+
+    a_st, a_ln, a_i = starts(a_ord)
+    b_st, b_ln, b_i = starts(b_ord)
+    rep_a = np.repeat(np.arange(a_st.size), a_ln)
+    rep_b = np.repeat(np.arange(b_st.size), b_ln)
+    va, vb = vertical[a_ord], vertical[b_ord]
+    sa, ta, sb, tb = s_[a_ord], t_[a_ord], s_[b_ord], t_[b_ord]
+    sda, sdb = osd[a_ord], osd[b_ord]
+    na_, nb_ = on[a_ord], on[b_ord]
+    # caps fan to a reference node of the other chain: they take its final key + eps, computed in the order
+    # the references are reached (vertical: B_1 -> A's bottom cap ... A_-2 -> B's top cap; horizontal:
+    # A_1 -> B's left cap ... B_-2 -> A's right cap); keys never decrease along a chain
+    a_cap_v = (sda == 0) | ((sda == 1) & (na_ == 0))  # bottom side and BR
+    b_cap_v = sdb == 2  # the top side (TL stays on the main chain: it is B_1 when the left side has no node)
+    a_cap_h = (sda == 1) & (na_ >= 1)  # the right side above BR
+    b_cap_h = sdb == 3  # the left side
+    ka = np.where(va, ta, sa)
+    kb = np.where(vb, tb, sb)
+    ka[a_st], kb[b_st] = -1.0, -1.0
+    ka[a_st + a_ln - 1] = 3.0  # TR closes chain A last
+    kb_v = _group_cummax(np.where(b_cap_v, -1.0, kb), b_st, b_ln)  # B's main keys (vertical)
+    ka = np.where(va & a_cap_v, kb_v[b_st + 1][rep_a] + eps, ka)
+    ka_h = _group_cummax(np.where(a_cap_h, -1.0, ka), a_st, a_ln)  # A's main keys (horizontal)
+    kb = np.where(~vb & b_cap_h, ka_h[a_st + 1][rep_b] + eps, kb)
+    ka = _group_cummax(ka, a_st, a_ln)
+    kb = _group_cummax(np.where(vb & b_cap_v, -1.0, kb), b_st, b_ln)
+    kb = np.where(vb & b_cap_v, ka[a_st + a_ln - 2][rep_b] + eps, kb)
+    kb = _group_cummax(kb, b_st, b_ln)
+    ka = np.where(~va & a_cap_h, kb[b_st + b_ln - 2][rep_a] + eps, ka)
+    ka[a_st + a_ln - 1] = 3.0
+    ka = _group_cummax(ka, a_st, a_ln)
+    # events: A_j and B_j for j >= 1, merged by key within each piece
+    ea = np.flatnonzero(a_i >= 1)
+    eb = np.flatnonzero(b_i >= 1)
+    ev_p = np.concatenate([rep_a[ea], rep_b[eb]])
+    ev_k = np.concatenate([ka[ea], kb[eb]])
+    ev_t = np.concatenate([np.zeros(ea.size, dtype=np.int64), np.ones(eb.size, dtype=np.int64)])
+    ev_j = np.concatenate([a_i[ea], b_i[eb]])
+    o = np.lexsort((ev_j, ev_t, ev_k, ev_p))
+    ev_p, ev_t, ev_j = ev_p[o], ev_t[o], ev_j[o]
+    f = np.ones(o.size, dtype=bool)
+    f[1:] = ev_p[1:] != ev_p[:-1]
+    st = np.flatnonzero(f)
+    ln = np.diff(np.append(st, o.size))
+    isb = ev_t == 1
+    cb, ca = np.cumsum(isb), np.cumsum(~isb)
+    b_before = cb - isb - np.repeat(cb[st] - isb[st], ln)
+    a_before = ca - (~isb) - np.repeat(ca[st] - (~isb)[st], ln)
+    av, bv = ov[a_ord], ov[b_ord]
+    tri = np.empty((o.size, 3), dtype=np.int64)
+    ia, ib = np.flatnonzero(~isb), np.flatnonzero(isb)
+    tri[ia, 0] = av[a_st[ev_p[ia]] + ev_j[ia] - 1]
+    tri[ia, 1] = av[a_st[ev_p[ia]] + ev_j[ia]]
+    tri[ia, 2] = bv[b_st[ev_p[ia]] + b_before[ia]]
+    tri[ib, 0] = av[a_st[ev_p[ib]] + a_before[ib]]
+    tri[ib, 1] = bv[b_st[ev_p[ib]] + ev_j[ib]]
+    tri[ib, 2] = bv[b_st[ev_p[ib]] + ev_j[ib] - 1]
+    return tri, op[a_ord[a_st]][ev_p]
+
+
+def _group_cummax(k: np.ndarray, st: np.ndarray, ln: np.ndarray) -> np.ndarray:
+    """Running maximum restarted at every group start (groups contiguous)."""
+    offset = np.repeat(np.arange(st.size) * 10.0, ln)  # keys lie in [-1, 3]: groups do not interact
+    return np.maximum.accumulate(k + offset) - offset
+
+
 # ============================================================ the mesher
 def mesh_patches(
     patches: Sequence[BSplineSurface],
@@ -721,7 +829,8 @@ def mesh_patches(
     within = np.arange(og.size) - np.repeat(grp_start, c_count)
     seq[seq_off[og] + 1 + within] = ovid
     # ---------------------------------------------------------------- inner rectangle sides (corner to corner)
-    in_len = np.stack([ku - 1, kv - 1, ku - 1, kv - 1], axis=1).ravel()
+    is_ring = (ku >= 2) & (kv >= 2)  # the other pieces (one cell across) are a strip between two chains
+    in_len = (np.stack([ku - 1, kv - 1, ku - 1, kv - 1], axis=1) * is_ring[:, None]).ravel()
     i_owner, i_n = _ragged(in_len)
     ip, iside = i_owner // 4, i_owner % 4
     kup, kvp = ku[ip], kv[ip]
@@ -732,10 +841,11 @@ def mesh_patches(
     in_off = np.cumsum(in_len) - in_len
     # ---------------------------------------------------------------- the ring: a merge of both sequences per chunk
     # events: outer node j >= 1 of a chunk (advance outer) and inner node j >= 1 (advance inner)
-    ev_chunk = np.concatenate([og, i_owner[i_n >= 1]])
-    ev_kap = np.concatenate([okap, ikap[i_n >= 1]])
-    ev_type = np.concatenate([np.zeros(og.size, dtype=np.int64), np.ones(int((i_n >= 1).sum()), dtype=np.int64)])
-    ev_idx = np.concatenate([1 + within, i_n[i_n >= 1]])
+    ro = is_ring[og // 4]
+    ev_chunk = np.concatenate([og[ro], i_owner[i_n >= 1]])
+    ev_kap = np.concatenate([okap[ro], ikap[i_n >= 1]])
+    ev_type = np.concatenate([np.zeros(int(ro.sum()), dtype=np.int64), np.ones(int((i_n >= 1).sum()), dtype=np.int64)])
+    ev_idx = np.concatenate([(1 + within)[ro], i_n[i_n >= 1]])
     eo = np.lexsort((ev_idx, ev_type, ev_kap, ev_chunk))
     ev_chunk, ev_type, ev_idx = ev_chunk[eo], ev_type[eo], ev_idx[eo]
     ev_first = np.ones(eo.size, dtype=bool)
@@ -763,6 +873,9 @@ def mesh_patches(
     ring_c[ie] = ivid[io[ie] + ev_idx[ie] - 1]
     ring = np.stack([ring_a, ring_b, ring_c], axis=1)
     ring_piece = ev_chunk // 4
+    chain, chain_piece = _strips(~is_ring, ku, kv, o_piece, o_side, o_n, x, o_vid)
+    ring = np.concatenate([ring, chain])
+    ring_piece = np.concatenate([ring_piece, chain_piece])
     # ---------------------------------------------------------------- inner cells
     ccount = np.maximum(ku - 2, 0) * np.maximum(kv - 2, 0)
     c_piece, c_local = _ragged(ccount)
