@@ -32,6 +32,7 @@ dropped.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -170,6 +171,7 @@ def _binom(n: int) -> np.ndarray:
     return np.array([math.comb(n, i) for i in range(n + 1)], dtype=np.float64)
 
 
+@functools.lru_cache(maxsize=64)
 def _subdivision(n: int, k: int) -> np.ndarray:
     """(k, n+1, n+1): Bézier coefficients of a degree-n polynomial on [i/k, (i+1)/k] from those on [0, 1].
 
@@ -181,6 +183,15 @@ def _subdivision(n: int, k: int) -> np.ndarray:
         a, b = np.array([i / k]), np.array([(i + 1) / k])
         for r in range(n + 1):
             out[i, r] = np.convolve(_bernstein(r, b)[0], _bernstein(n - r, a)[0])
+    out.setflags(write=False)  # cached: shared read-only
+    return out
+
+
+@functools.lru_cache(maxsize=64)
+def _collocation_map(n: int, k: int) -> np.ndarray:
+    """(k (n+1), n+1): values at ``_cheb(n + 1)`` -> Bernstein coefficients on each of k sub-intervals."""
+    out = (_subdivision(n, k) @ np.linalg.inv(_bernstein(n, _cheb(n + 1)))).reshape(-1, n + 1)
+    out.setflags(write=False)
     return out
 
 
@@ -284,8 +295,7 @@ def chord_constants(
         (ww * G[0, 2], (-2.0 * w0 * wt) * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
     )
     # every N and D = w³ as a polynomial of degree (3p, 3q): one map from grid values to sub-cell coefficients
-    lu = (_subdivision(3 * p, k) @ np.linalg.inv(_bernstein(3 * p, su))).reshape(-1, nu)
-    lv = (_subdivision(3 * q, k) @ np.linalg.inv(_bernstein(3 * q, sv))).reshape(-1, nv)
+    lu, lv = _collocation_map(3 * p, k), _collocation_map(3 * q, k)
     vals = np.concatenate([sum(t[1:], t[0]) for t in terms] + [ww * w0], axis=2)  # (nu, nv, 10, N)
     sub = (lu @ vals.reshape(nu, -1)).reshape(lu.shape[0], nv, -1)
     sub = np.matmul(lv, sub).reshape(k, 3 * p + 1, k, 3 * q + 1, 10, n_p)
@@ -336,7 +346,7 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
     """
     m = np.asarray(constants, dtype=np.float64)
     budget = np.full(m.shape[0], 8.0 * deflection)
-    factors = np.concatenate((np.linspace(1.0, 2.0, 21), np.linspace(2.1, 4.0, 12)))
+    factors = np.concatenate((np.linspace(1.0, 2.0, 11), np.linspace(2.25, 4.0, 8)))
     best = np.full((m.shape[0], 2), np.inf)
     for swap in (False, True):
         mm = m[:, ::-1] if swap else m
@@ -543,7 +553,7 @@ def _match_edges(
         return []
     x = pts[live].reshape(live.size, -1)
     xr = pts[live][:, ::-1].reshape(live.size, -1)
-    pairs = []
+    pairs: list[tuple[int, int, bool]] = []
     for c in range(0, live.size, 256):
         blk = x[c : c + 256]
         fwd = np.abs(blk[:, None, :] - x[None, :, :]).max(axis=2) <= tol
@@ -627,7 +637,7 @@ def _strips(
     va, vb = vertical[a_ord], vertical[b_ord]
     sa, ta, sb, tb = s_[a_ord], t_[a_ord], s_[b_ord], t_[b_ord]
     sda, sdb = osd[a_ord], osd[b_ord]
-    na_, nb_ = on[a_ord], on[b_ord]
+    na_ = on[a_ord]
     # caps fan to a reference node of the other chain: they take its final key + eps, computed in the order
     # the references are reached (vertical: B_1 -> A's bottom cap ... A_-2 -> B's top cap; horizontal:
     # A_1 -> B's left cap ... B_-2 -> A's right cap); keys never decrease along a chain
@@ -777,7 +787,8 @@ def mesh_patches(
     np.maximum.at(ekmax, side_edge.ravel(), side_k.ravel())
     weld_tol = WELD_TOLERANCE * size
     be = [_boundary_edge_points(pt) for pt in pts]
-    for e1, _p1, _s1, e2, _p2, _s2, _rev in _match_edges(*(np.concatenate([b[i] for b in be]) for i in range(4)), weld_tol):
+    b_eid, b_piece, b_side, b_pts = (np.concatenate([b[i] for b in be]) for i in range(4))
+    for e1, _p1, _s1, e2, _p2, _s2, _rev in _match_edges(b_eid, b_piece, b_side, b_pts, weld_tol):
         ekmax[e1] = ekmax[e2] = max(ekmax[e1], ekmax[e2])  # uniform samples: the same set either way round
     esoff = np.cumsum(ekmax - 1) - (ekmax - 1)
     n_esamples = int((ekmax - 1).sum())
@@ -956,11 +967,16 @@ def mesh_patches(
         s_, t_ = v_s[sel], v_t[sel]
         p, q = pt.nets.shape[1] - 1, pt.nets.shape[2] - 1
         bu, bv = _bernstein(p, s_), _bernstein(q, t_)
-        rows = np.einsum("na,nabc->nbc", bu, pt.nets[local], optimize=True)
+        net = pt.nets[local].reshape(sel.size, p + 1, (q + 1) * 4)
+        if normals:
+            rows2 = np.matmul(np.stack([bu, _bernstein_d1(p, s_)], axis=1), net).reshape(sel.size, 2, q + 1, 4)
+            rows = rows2[:, 0]
+        else:
+            rows = np.matmul(bu[:, None, :], net).reshape(sel.size, q + 1, 4)
         hpt = np.einsum("nb,nbc->nc", bv, rows)
         xyz[sel] = hpt[:, :3] / hpt[:, 3:4]
         if normals:
-            hs = np.einsum("nb,nbc->nc", bv, np.einsum("na,nabc->nbc", _bernstein_d1(p, s_), pt.nets[local]))
+            hs = np.einsum("nb,nbc->nc", bv, rows2[:, 1])
             ht = np.einsum("nb,nbc->nc", _bernstein_d1(q, t_), rows)
             pnt = xyz[sel]
             ds = hs[:, :3] - hs[:, 3:4] * pnt
