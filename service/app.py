@@ -52,7 +52,7 @@ from .schemas import (
     TSplineRefineResponse,
     VersionResponse,
 )
-from .settings import Settings, get_settings
+from .settings import Settings, get_settings, limits_summary
 from .uploads import UploadLimits, check_upload
 from .viewer import mount_viewer
 
@@ -232,7 +232,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             "Classical CAGD surface constructions evaluated natively (numpy), converted exactly to OCCT "
             "B-spline surfaces, cross-checked against OCCT, and exported as STEP, IGES, BREP, STL, OBJ, GLB "
             "or PLY. Errors are application/problem+json with a machine-readable `code` and the offending "
-            "`field`."
+            "`field`.\n\n" + limits_summary(settings)
         ),
     )
     app.dependency_overrides[get_settings] = lambda: settings

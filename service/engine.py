@@ -262,6 +262,11 @@ def export(
     media, ext, is_mesh = EXPORT_FORMATS[fmt]
     conv = surface.to_bspline()
     headers: dict[str, str] = {"X-Surfbridge-Exact": str(conv.exact).lower()}
+    if is_mesh:  # the mesh parameters and the triangle budget are refused before any kernel work
+        from .budget import check_mesh
+
+        lin, ang, relative = _mesh_params(surface, mesh, settings)
+        check_mesh(surface, lin, ang, relative, settings)
     geoms = [occt.to_geom(p) for p in conv.patches]  # built once: checked, then written
     if run_check:
         deviation, passed = export_check(surface, conv, occt, settings.export_check_samples, geoms)
@@ -281,10 +286,6 @@ def export(
         data = occt.write_brep(shape)
     else:
         assert is_mesh
-        lin, ang, relative = _mesh_params(surface, mesh, settings)
-        from .budget import check_mesh
-
-        check_mesh(surface, lin, ang, relative, settings)
         m = occt.mesh(shape, lin, ang, relative)
         if m.triangles.shape[0] > settings.max_triangles:
             raise InvalidInput(

@@ -8,7 +8,7 @@ from functools import lru_cache
 
 from converters import limits
 
-__all__ = ["Settings", "get_settings"]
+__all__ = ["Settings", "get_settings", "SETTINGS_DOC", "GEOMETRY_LIMITS", "limits_markdown", "limits_summary"]
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,7 @@ class Settings:
     #: poles of the converted surface (all patches) for kernel work: conversion, files, checks, operations.
     max_total_poles: int = 62_500
     #: Bezier patches one extraction may produce.
-    max_patches: int = 2_500
+    max_patches: int = 400
     #: samples per direction of the cross-check an export runs (native vs OCCT points + closed forms).
     export_check_samples: int = 9
     #: worker processes for geometry jobs (0: run jobs in the server process, no isolation).
@@ -96,3 +96,127 @@ class Settings:
 def get_settings() -> Settings:
     """The process's settings, read once from the environment (a FastAPI dependency)."""
     return Settings.from_env()
+
+
+#: every Settings field -> (what it bounds, the problem code a violation answers). The README, the OpenAPI
+#: description and docs/limits.md are made from this table (a test keeps docs/limits.md in step).
+SETTINGS_DOC: dict[str, tuple[str, str]] = {
+    "host": ("address the service binds to (loopback unless told otherwise)", "-"),
+    "port": ("TCP port", "-"),
+    "max_body_bytes": ("request body (JSON or upload), bytes", "413 payload_too_large"),
+    "max_eval_points": ("parameter pairs (params or nu x nv grid) of one evaluation; vertices of an FFD mesh",
+                        "422 too_many_points"),
+    "max_check_samples": ("samples per direction of a cross-check, analysis or refinement check",
+                          "422 schema_less_than_equal"),
+    "min_relative_deflection": ("smallest linear deflection, x the model size (bounding-box diagonal)",
+                                "422 deflection_too_small"),
+    "default_relative_deflection": ("default linear deflection, x the model size", "-"),
+    "min_angular_deflection": ("smallest angular deflection, radians (BRepMesh hangs at 1e-3)",
+                               "422 angular_deflection_out_of_range"),
+    "max_angular_deflection": ("largest angular deflection, radians", "422 angular_deflection_out_of_range"),
+    "default_angular_deflection": ("default angular deflection, radians", "-"),
+    "max_triangles": ("triangles of one mesh: 1.5 x the curvature estimate before meshing, the count after",
+                      "422 triangle_budget"),
+    "max_mesh_work": ("estimated triangles x sqrt((p+1)(q+1)) (BRepMesh slows with the degree)",
+                      "422 triangle_budget"),
+    "max_response_values": ("numbers in one evaluation answer: points x (3 per returned vector) + params",
+                            "422 too_expensive"),
+    "max_eval_work": ("basis products of one evaluation (points x (p+1)(q+1) x derivative terms); also the "
+                      "analysis, isocurve and refinement checks", "422 too_expensive"),
+    "max_check_points": ("cross-check samples (the grid merged with the knot lines)", "422 too_expensive"),
+    "max_total_poles": ("poles of the converted surface, or of an operation's result, for kernel work",
+                        "422 too_expensive"),
+    "max_patches": ("Bezier patches of one extraction", "422 too_expensive"),
+    "export_check_samples": ("samples per direction of the point check every export runs", "-"),
+    "workers": ("worker processes (0: jobs run in the server process, no isolation)", "-"),
+    "job_timeout": ("hard deadline of one job, seconds; the worker is killed and replaced",
+                    "504 job_timeout"),
+    "max_jobs_per_worker": ("jobs before a worker is recycled", "-"),
+    "max_worker_rss_mb": ("resident memory (MiB) above which a worker is recycled after its job", "-"),
+    "worker_memory_limit_mb": ("address-space limit of a worker (MiB); an allocation beyond fails",
+                               "422 out_of_memory"),
+    "max_step_entities": ("entity instances in an uploaded STEP file", "422 step_too_complex"),
+    "max_step_depth": ("parenthesis nesting in an uploaded STEP file (OCCT's parser crashes near 100,000)",
+                       "422 step_too_complex"),
+    "max_iges_entities": ("directory entries in an uploaded IGES file", "422 iges_too_complex"),
+    "cors_origins": ("allowed CORS origins, comma-separated (empty: CORS off)", "-"),
+}
+
+#: the geometry layer's fixed rules (converters/limits.py): name -> (value, what, code).
+GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
+    "MAX_DEGREE": (limits.MAX_DEGREE, "degree in each direction, 1..25 (OCCT's maximum)", "degree_out_of_range"),
+    "MAX_POLES_PER_DIRECTION": (limits.MAX_POLES_PER_DIRECTION, "poles along one direction", "too_many_poles"),
+    "MAX_POLES": (limits.MAX_POLES, "poles of one surface", "too_many_poles"),
+    "MAX_COORDINATE": (limits.MAX_COORDINATE, "|coordinate| of any pole or point", "coordinate_too_large"),
+    "MIN_WEIGHT": (limits.MIN_WEIGHT, "smallest weight (weights must be > 0)", "weight_not_positive"),
+    "MAX_WEIGHT_RATIO": (limits.MAX_WEIGHT_RATIO, "max(weight) / min(weight)", "weight_ratio_too_large"),
+    "MIN_KNOT_SPACING": (limits.MIN_KNOT_SPACING, "distinct knots closer than this x the knot range",
+                         "knots_too_close"),
+    "MAX_DERIVATIVE_ORDER": (limits.MAX_DERIVATIVE_ORDER, "derivative order of /v1/evaluate",
+                             "schema_less_than_equal"),
+    "MIN_MODEL_SIZE": (limits.MIN_MODEL_SIZE, "model size (bounding-box diagonal) sent to OCCT",
+                       "model_too_small"),
+    "MIN_LENGTH": (limits.MIN_LENGTH, "radius / semi-axis of the analytic kinds", "length_too_small"),
+}
+
+
+def limits_summary(settings: Settings) -> str:
+    """One paragraph of the limits (the OpenAPI description): ``name=value`` for every limit setting."""
+    parts = [f"{f.name}={getattr(settings, f.name)}" for f in fields(Settings) if SETTINGS_DOC[f.name][1] != "-"]
+    return (
+        "Limits (each a SURFBRIDGE_* environment variable; docs/limits.md gives the answer each violation gets): "
+        + ", ".join(parts)
+        + ". Requests over a cost budget are refused with 422 too_expensive / triangle_budget before any work."
+    )
+
+
+def limits_markdown(settings: Settings | None = None) -> str:
+    """docs/limits.md: every Settings field (env var, default, code) and the fixed geometry rules."""
+    settings = settings or Settings()
+    out = [
+        "# Limits",
+        "",
+        "Every limit the service enforces, its environment variable, its default and the problem code a "
+        "violation answers (application/problem+json with `code` and the offending `field`). Generated from "
+        "`service/settings.py` (`SETTINGS_DOC`, `GEOMETRY_LIMITS`); `tests/test_hostile.py` keeps this file "
+        "in step.",
+        "",
+        "## Service settings (`Settings`, overridable by environment variables)",
+        "",
+        "| setting | environment variable | default | bounds | answer |",
+        "|---|---|---|---|---|",
+    ]
+    for f in fields(Settings):
+        what, code = SETTINGS_DOC[f.name]
+        value = getattr(settings, f.name)
+        if isinstance(value, tuple):
+            shown = ",".join(value)
+        elif isinstance(value, int) and not isinstance(value, bool) and value >= 10_000:
+            shown = f"{value:_}"
+        else:
+            shown = str(value)
+        out.append(f"| `{f.name}` | `SURFBRIDGE_{f.name.upper()}` | `{shown}` | {what} | {code} |")
+    out += [
+        "",
+        "## Geometry rules (`converters/limits.py`, fixed)",
+        "",
+        "| constant | value | bounds | code |",
+        "|---|---|---|---|",
+    ]
+    for name, (value, what, code) in GEOMETRY_LIMITS.items():
+        out.append(f"| `{name}` | `{value:g}` | {what} | 422 {code} |")
+    out += [
+        "",
+        "## Failures that are not the request's fault",
+        "",
+        "| status | code | when |",
+        "|---|---|---|",
+        "| 500 | worker_crashed | a geometry worker died on a JSON request (a missing validation rule: please "
+        "report it); the worker is replaced and other requests are unaffected |",
+        "| 422 | unreadable_file | a worker died of a fault signal while reading an uploaded file that passed "
+        "the layout checks: the file is what crashed the reader |",
+        "| 503 | service_unavailable | no worker became free in time, or the pool is shutting down; retry |",
+        "| 504 | job_timeout | the job outlived `job_timeout`; the worker was killed and replaced |",
+        "",
+    ]
+    return "\n".join(out)

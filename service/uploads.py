@@ -7,7 +7,8 @@ the kernel, against the limits in ``Settings``: a violation answers 422 naming `
 STEP (ISO 10303-21): the ``ISO-10303-21;`` start, a ``HEADER;`` section and a ``DATA;`` section each
 closed by ``ENDSEC;``, the ``END-ISO-10303-21;`` end, at most ``max_step_entities`` instances and
 parentheses nested at most ``max_step_depth`` deep (strings and comments excluded), balanced.
-IGES: 80-column records, section letters S, G, D, P, T in order, the T record's counts, and at most
+IGES: 80-column records (section letter in column 73, sequence number in 74-80), section letters S, G,
+D, P, T in order, the T record's counts, and at most
 ``max_iges_entities`` directory entries.
 """
 
@@ -122,8 +123,11 @@ def check_iges(data: bytes, limits: UploadLimits) -> None:
         lines = [data[i : i + 80] for i in range(0, len(data), 80)]
     while lines and not lines[-1].strip():
         lines.pop()
-    if not lines or any(len(line) < 73 or len(line) > 82 for line in lines):
-        raise _refuse("IGES records must be 80 columns (section letter in column 73)", "malformed_iges")
+    if not lines or any(len(line) != 80 for line in lines):
+        raise _refuse(
+            "IGES records must be 80 columns (section letter in column 73, sequence number in 74-80)",
+            "malformed_iges",
+        )
     letters = bytes(line[72] for line in lines)
     if b"C" in letters:
         raise _refuse("compressed IGES is not supported", "malformed_iges")

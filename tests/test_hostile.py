@@ -291,3 +291,19 @@ def test_service_still_answers_after_every_trigger(client: TestClient) -> None:
     assert r.status_code == 200 and r.content.startswith(b"ISO-10303-21")
     assert r.headers["x-surfbridge-check-passed"] == "true"
     assert pool.stats["timeouts"] == 0
+
+
+def test_every_limit_is_documented() -> None:
+    """docs/limits.md is generated from the one table of settings and names every Settings field."""
+    from dataclasses import fields
+    from pathlib import Path
+
+    from service.settings import SETTINGS_DOC, limits_markdown
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "limits.md").read_text(encoding="utf-8")
+    assert text == limits_markdown(), "docs/limits.md drifted: regenerate it from service.settings.limits_markdown()"
+    names = [f.name for f in fields(Settings)]
+    assert sorted(SETTINGS_DOC) == sorted(names)
+    for name in names:
+        assert f"`{name}` | `SURFBRIDGE_{name.upper()}`" in text, name
+    assert Settings.from_env({"SURFBRIDGE_MAX_TRIANGLES": "123"}).max_triangles == 123
