@@ -559,10 +559,10 @@ def _match_edges(
         fwd = np.abs(blk[:, None, :] - x[None, :, :]).max(axis=2) <= tol
         rev = np.abs(blk[:, None, :] - xr[None, :, :]).max(axis=2) <= tol
         for kind, hit in ((False, fwd), (True, rev)):
-            i, j = np.nonzero(hit)
-            i = i + c
-            keep = j > i
-            pairs.extend(zip(i[keep].tolist(), j[keep].tolist(), [kind] * int(keep.sum()), strict=True))
+            ii, jj = np.nonzero(hit)
+            ii = ii + c
+            keep = jj > ii
+            pairs.extend(zip(ii[keep].tolist(), jj[keep].tolist(), [kind] * int(keep.sum()), strict=True))
     used: set[int] = set()
     out = []
     for i, j, kind in sorted(pairs):

@@ -129,6 +129,48 @@ def test_bezier_pieces_reproduce_the_patch() -> None:
             np.testing.assert_allclose(h[..., :3] / h[..., 3:], s.derivatives_grid(u, v, 0)[:, :, 0, 0], atol=1e-13)
 
 
+@pytest.mark.parametrize(
+    "name, poles",
+    [("nurbs_wave", False), ("periodic_tube", False), ("sphere_octants", True), ("hemisphere_bezier", True)],
+)
+def test_parameter_triangles_tile_each_patch(name: str, poles: bool) -> None:
+    """Every triangle is counter-clockwise in its patch's parameters and their areas add up to the
+    domain's: with shared edges, the triangles tile each parameter domain exactly once."""
+    patches, size = _patches(name)
+    m = mesher.mesh_patches(patches, 2e-3 * size)
+    assert m.corner_uv is not None and m.face_index is not None
+    cu = m.corner_uv
+    area = 0.5 * (
+        (cu[:, 1, 0] - cu[:, 0, 0]) * (cu[:, 2, 1] - cu[:, 0, 1])
+        - (cu[:, 1, 1] - cu[:, 0, 1]) * (cu[:, 2, 0] - cu[:, 0, 0])
+    )
+    assert area.min() > 0.0
+    for k, s in enumerate(patches):
+        (u0, u1), (v0, v1) = s.domain()
+        total = float(area[m.face_index == k].sum())
+        full = (u1 - u0) * (v1 - v0)
+        assert total <= full * (1 + 1e-12)
+        # triangles dropped at collapsed edges (zero 3-D area) are the only missing parameter area
+        assert total >= full * (0.9 if poles else 1 - 1e-12), (name, k, total)
+
+
+def test_random_nurbs_tiling_is_exact() -> None:
+    rng = np.random.default_rng(31)
+    for rational in (True, False):
+        s = random_nurbs(rng, 3, 2, rational=rational, spans=3)
+        m = mesher.mesh_patches([s], 3e-3 * _size([s]))
+        cu = m.corner_uv
+        assert cu is not None
+        area = 0.5 * (
+            (cu[:, 1, 0] - cu[:, 0, 0]) * (cu[:, 2, 1] - cu[:, 0, 1])
+            - (cu[:, 1, 1] - cu[:, 0, 1]) * (cu[:, 2, 0] - cu[:, 0, 0])
+        )
+        (u0, u1), (v0, v1) = s.domain()
+        assert area.min() > 0.0
+        assert abs(area.sum() - (u1 - u0) * (v1 - v0)) <= 1e-12
+        assert mesher.free_edges(m.triangles)[1] == 0
+
+
 # ------------------------------------------------------------------ watertight, degenerate edges, normals
 @pytest.mark.parametrize(
     "name, euler", [("sphere_octants", 2), ("sphere_hemispheres", 2), ("sphere_revolution", 2), ("torus_9", 0)]
@@ -139,7 +181,8 @@ def test_closed_surfaces_are_watertight(name: str, euler: int) -> None:
     patches, size = _patches(name)
     m = mesher.mesh_patches(patches, 1e-3 * size)
     assert mesher.free_edges(m.triangles) == (0, 0)
-    edges = np.unique(np.sort(np.concatenate([m.triangles[:, [0, 1]], m.triangles[:, [1, 2]], m.triangles[:, [2, 0]]]), 1), axis=0)
+    t = m.triangles
+    edges = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), 1), axis=0)
     assert m.vertices.shape[0] - edges.shape[0] + m.triangles.shape[0] == euler
     tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.triangles), process=False)
     assert tm.is_watertight and tm.is_winding_consistent
@@ -240,8 +283,17 @@ def test_budget_refused_before_building() -> None:
     assert exc.value.code == "triangle_budget"
 
 
-@pytest.mark.parametrize("bad, code", [(0.0, "bad_deflection"), (-1e-3, "bad_deflection"), (float("nan"), "bad_deflection"),
-                                       (float("inf"), "bad_deflection"), ("x", "bad_type"), (None, "bad_type")])
+@pytest.mark.parametrize(
+    "bad, code",
+    [
+        (0.0, "bad_deflection"),
+        (-1e-3, "bad_deflection"),
+        (float("nan"), "bad_deflection"),
+        (float("inf"), "bad_deflection"),
+        ("x", "bad_type"),
+        (None, "bad_type"),
+    ],
+)
 def test_bad_deflection(bad: object, code: str) -> None:
     patches, _ = _patches("hemisphere")
     with pytest.raises(InvalidInput) as exc:
@@ -266,4 +318,62 @@ def test_mesh_bytes_accepts_the_native_mesh() -> None:
     for fmt in ("stl", "ply", "obj", "glb"):
         data = occt.mesh_bytes(m, fmt)  # type: ignore[arg-type]
         back = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-        assert len(back.faces) == m.triangles.shape[0]
+        assert len(back.faces) == m.triangles.shape[0]  # type: ignore[union-attr]
+
+
+def _closest_deviation(s: BSplineSurface, vertices: np.ndarray, triangles: np.ndarray, corner_uv: np.ndarray) -> float:
+    """Max distance from lattice points of every triangle to the surface: Newton projections on
+    |S - x|² started from the interpolated parameters and from the nearest point of a dense grid."""
+    from scipy.spatial import cKDTree
+
+    lam = _lattice(4)
+    lam = lam[lam.max(axis=1) < 1.0]
+    x = np.einsum("pi,tic->tpc", lam, vertices[triangles]).reshape(-1, 3)
+    uv0 = np.einsum("pi,tic->tpc", lam, corner_uv).reshape(-1, 2)
+    (u0, u1), (v0, v1) = s.domain()
+    g = 300
+    us, vs = np.linspace(u0, u1, g), np.linspace(v0, v1, g)
+    _, idx = cKDTree(s.derivatives_grid(us, vs, 0)[:, :, 0, 0].reshape(-1, 3)).query(x)
+    best = np.full(x.shape[0], np.inf)
+    for u, v in ((uv0[:, 0].copy(), uv0[:, 1].copy()), (us[idx // g], vs[idx % g])):
+        for _ in range(8):
+            d = s.derivatives(u, v, 1)
+            r = d[:, 0, 0] - x
+            best = np.minimum(best, np.linalg.norm(r, axis=1))
+            su, sv = d[:, 1, 0], d[:, 0, 1]
+            a, b, c = (su * su).sum(1), (su * sv).sum(1), (sv * sv).sum(1)
+            g1, g2 = (su * r).sum(1), (sv * r).sum(1)
+            det = np.maximum(a * c - b * b, 1e-300)
+            u = np.clip(u - (c * g1 - b * g2) / det, u0, u1)
+            v = np.clip(v - (a * g2 - b * g1) / det, v0, v1)
+        best = np.minimum(best, np.linalg.norm(s.derivatives(u, v, 0)[:, 0, 0] - x, axis=1))
+    return float(best.max())
+
+
+def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
+    """The issue's reference (bicubic rational, 20 x 20 poles): BRepMesh at 1e-3, its max deviation
+    measured by closest-point projection; the native mesh at a deflection whose measured deviation is no
+    larger has no more triangles (its certified bound is stated on top)."""
+    pytest.importorskip("scipy")
+    from converters import occt
+
+    rng = np.random.default_rng(7)
+    n = 20
+    knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
+    mults = [4] + [1] * (n - 4) + [4]
+    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
+    s = BSplineSurface(3, 3, knots, mults, knots, mults, poles, rng.uniform(0.5, 2.0, (n, n)))
+    bm = occt.mesh(occt.make_shape([s]), 1e-3, 0.5)
+    assert bm.uv is not None
+    dev_b = _closest_deviation(s, bm.vertices, bm.triangles, bm.uv[bm.triangles])
+    native = mesher.mesh_patches([s], 1e-3)
+    assert native.corner_uv is not None
+    dev_n = _closest_deviation(s, native.vertices, native.triangles, native.corner_uv)
+    assert dev_n <= native.bound <= 1e-3
+    # one rescale towards BRepMesh's measured deviation (the chord error scales with the deflection)
+    scaled = mesher.mesh_patches([s], 1e-3 * dev_b / dev_n * 0.97)
+    assert scaled.corner_uv is not None
+    dev_s = _closest_deviation(s, scaled.vertices, scaled.triangles, scaled.corner_uv)
+    assert dev_s <= dev_b, (dev_s, dev_b)
+    assert scaled.triangles.shape[0] <= bm.triangles.shape[0], (scaled.triangles.shape[0], bm.triangles.shape[0])
