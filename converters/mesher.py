@@ -1,33 +1,37 @@
 """Native certified triangulation of B-spline patches: Bézier pieces, a rigorous chord bound, watertight grids.
 
-What is guaranteed. Every triangle lies in the parameter rectangle of one grid cell of one Bézier
-piece; its 3-D points are the affine image of its parameter triangle (vertex i -> S(x_i)). For a
+What is guaranteed. Every triangle lies inside one piece (a Bézier piece of a patch, or a sub-piece
+of it); its 3-D points are the affine image of its parameter triangle (vertex i -> S(x_i)). For a
 point x of a parameter triangle with barycentric weights λ, Taylor's formula with integral
 remainder gives ``S(x) - Σ λ_i S(x_i) = -Σ λ_i R_i`` with
 ``|R_i| <= ½ (M_ss du_i² + 2 M_st |du_i dv_i| + M_tt dv_i²)``, ``d_i = x_i - x`` and ``M`` bounds on
-the second partial derivatives over the cell. ``Σ λ_i du_i²`` is the variance of a distribution
-on an interval of length h_s, at most h_s²/4 (and Cauchy-Schwarz for the cross term), so::
+the second partial derivatives over the piece. ``Σ λ_i du_i²`` is the variance of a distribution
+on an interval of length W_s (the triangle's parameter box), at most W_s²/4 (and Cauchy-Schwarz for
+the cross term), so::
 
-    |S(x) - T(x)| <= (M_ss h_s² + 2 M_st h_s h_t + M_tt h_t²) / 8      (Filip, Magedson & Markot 1986)
+    |S(x) - T(x)| <= (M_ss W_s² + 2 M_st W_s W_t + M_tt W_t²) / 8      (Filip, Magedson & Markot 1986)
 
-for every point T(x) of the mesh and the surface point S(x) at the same parameters. The triangles
-cover each patch's parameter domain exactly once, so this figure (``Mesh.bound``) bounds from above
-the distance from every mesh point to the surface and from every surface point to the mesh (the
-two-sided Hausdorff distance).
+for every point T(x) of the mesh and the surface point S(x) at the same parameters. ``Mesh.bound``
+is the maximum of this figure over the triangles (plus rounding and weld allowances). The triangles
+tile each patch's parameter domain, so it bounds from above the distance from every mesh point to
+the surface and from every surface point to the mesh (the two-sided Hausdorff distance).
 
-The derivative bounds come from control nets (convex hull of Bernstein coefficients), on sub-cells
-obtained by subdivision. Polynomial pieces: the second-difference nets of the Bézier net. Rational
-pieces S = G / w: ``w³ S_ss = w² G_ss - 2 w w_s G_s + (2 w_s² - w w_ss) G`` (and the analogues for
-S_st, S_tt) are polynomials whose Bernstein coefficients are computed exactly by products; so
-``|S_ss| <= max|coefficients| / min(weights)³`` on each sub-cell (weights are positive). A relative
-margin covers floating-point rounding.
+The derivative bounds come from control nets (the convex hull of Bernstein coefficients), on
+sub-cells obtained by subdivision. Polynomial pieces: the second-difference nets. Rational pieces
+S = G / w: ``w³ S_ss = w² G_ss - 2 w w_s G_s + (2 w_s² - w w_ss) G`` (and the analogues for S_st,
+S_tt) and ``w³`` are polynomials; with both in Bernstein form of one degree, ``S_ss`` is a convex
+combination of the coefficient ratios, so ``|S_ss| <= max_k |n_k| / d_k`` (tight: within a few
+percent of the sampled maximum). Relative and absolute margins cover floating-point rounding.
 
-Watertight: neighbouring pieces share one vertex set on their common edge (the union of both
-sides' grid nodes); a cell with extra nodes on its sides is fanned from a free corner (or its
-centre). Edges on patch boundaries that coincide with another patch boundary (same points, same
-parametrization up to reversal) share their samples too, and those vertices are welded by
-position, which also collapses degenerate edges (sphere poles); triangles left with zero area are
-dropped.
+Grids: each piece gets k_u x k_v cells, the fewest with a bound <= the deflection; each piece may
+first be cut into sub-pieces (per patch, the split with the fewest triangles), so the grid adapts
+inside knot spans. Watertight: the edge shared by two pieces carries the finer side's uniform nodes;
+each piece triangulates its inner grid regularly and the ring between its inner grid and its
+boundary nodes by a merge along each side (pieces one cell across: a merge of two chains), every
+triangle staying within a parameter box of one cell. Patch-boundary edges that coincide with another
+(same points, same parametrization up to reversal) carry the same nodes, and those vertices are
+welded by position, which also collapses degenerate edges (sphere poles); triangles left with zero
+area are dropped.
 """
 
 from __future__ import annotations

@@ -318,7 +318,7 @@ def test_mesh_bytes_accepts_the_native_mesh() -> None:
     for fmt in ("stl", "ply", "obj", "glb"):
         data = occt.mesh_bytes(m, fmt)  # type: ignore[arg-type]
         back = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-        assert len(back.faces) == m.triangles.shape[0]  # type: ignore[union-attr]
+        assert len(back.faces) == m.triangles.shape[0]  # type: ignore[attr-defined]
 
 
 def _closest_deviation(s: BSplineSurface, vertices: np.ndarray, triangles: np.ndarray, corner_uv: np.ndarray) -> float:
@@ -360,7 +360,7 @@ def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
     rng = np.random.default_rng(7)
     n = 20
     knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
-    mults = [4] + [1] * (n - 4) + [4]
+    mults = np.array([4] + [1] * (n - 4) + [4])
     i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
     poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
     s = BSplineSurface(3, 3, knots, mults, knots, mults, poles, rng.uniform(0.5, 2.0, (n, n)))
