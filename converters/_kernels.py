@@ -215,12 +215,16 @@ def rational_quotient(h: np.ndarray, nder: int, out: np.ndarray) -> None:  # pra
 def _normal(
     a0: float, a1: float, a2: float, b0: float, b1: float, b2: float, eps: float
 ) -> tuple[float, float, float]:  # pragma: no cover - compiled
-    """``a x b`` normalized; the zero vector where it is not longer than ``eps |a| |b|`` (undefined)."""
+    """``a x b`` normalized; the zero vector where it is not longer than ``eps max(|a|, |b|)²`` (undefined).
+
+    Measured against the longer tangent, a tangent that vanishes up to rounding (a collapsed edge, where
+    the other tangent is of the surface's size) gives no normal, instead of the direction of its noise.
+    """
     n0 = a1 * b2 - a2 * b1
     n1 = a2 * b0 - a0 * b2
     n2 = a0 * b1 - a1 * b0
     length = np.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
-    scale = np.sqrt((a0 * a0 + a1 * a1 + a2 * a2) * (b0 * b0 + b1 * b1 + b2 * b2))
+    scale = max(a0 * a0 + a1 * a1 + a2 * a2, b0 * b0 + b1 * b1 + b2 * b2)
     if length > eps * max(scale, 1e-300):
         il = 1.0 / length
         return n0 * il, n1 * il, n2 * il

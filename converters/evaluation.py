@@ -42,7 +42,7 @@ def rational_quotient(h: np.ndarray, nder: int) -> np.ndarray:
 def unit_normals(du: np.ndarray, dv: np.ndarray, rel_eps: float = NORMAL_EPS) -> np.ndarray:
     """``du x dv`` normalized; the zero vector where the normal is undefined (collapsed edge).
 
-    Undefined means ``|du x dv| <= rel_eps |du| |dv|`` (compiled; the surface kernels apply the same rule).
+    Undefined means ``|du x dv| <= rel_eps max(|du|, |dv|)²`` (compiled; the surface kernels apply the same rule).
     """
     du, dv = np.broadcast_arrays(np.asarray(du, dtype=np.float64), np.asarray(dv, dtype=np.float64))
     shape = du.shape

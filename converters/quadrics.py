@@ -477,7 +477,9 @@ class SphereSurface(_SpherePiece):
             scale = np.full(3, self.radius)
             patches = tuple(_affine(p, self.center, scale) for p in _sphere_patches(lon, lat))
             pmap, scales = grid_param_map(lon.segment_breaks, lat.segment_breaks)
-            self._cache["conversion"] = Conversion(patches, True, 0.0, pmap, f"sphere_{self.method}", scales)
+            self._cache["conversion"] = Conversion(
+                patches, True, 0.0, pmap, f"sphere_{self.method}", scales, separable=True
+            )
         return self._cache["conversion"]  # type: ignore[no-any-return]
 
     def knot_lines(self) -> tuple[np.ndarray, np.ndarray]:

@@ -779,7 +779,9 @@ class RevolutionSurface(Surface):
                 self.scheme.segments, local, gen.weights, gen.degree, gen.knots, gen.mults, self.axis_origin, self.frame
             )
             pmap, scales = grid_param_map(self.scheme.segment_breaks, (0.0, 1.0))
-            self._cache["conversion"] = Conversion(patches, True, 0.0, pmap, f"revolution_{self.scheme.name}", scales)
+            self._cache["conversion"] = Conversion(
+                patches, True, 0.0, pmap, f"revolution_{self.scheme.name}", scales, separable=True
+            )
         return self._cache["conversion"]  # type: ignore[no-any-return]
 
     def knot_lines(self) -> tuple[np.ndarray, np.ndarray]:

@@ -52,6 +52,9 @@ class Conversion:
             ``J[:, a, b] = d(construction param b) / d(patch param a)``; the native derivatives are
             carried into the patches' parameters, and normals are skipped where that pair is degenerate.
             Takes precedence over ``jacobian`` and ``scales``.
+        separable: the map is a product of two one-dimensional maps (patch row and ``u`` of the patch
+            from ``u`` alone, patch column and ``v`` from ``v`` alone, scales likewise), so that a grid of
+            the construction is a grid on every patch.
     """
 
     patches: tuple[BSplineSurface, ...]
@@ -62,6 +65,7 @@ class Conversion:
     scales: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None
     jacobian: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
     inverse_jacobian: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None
+    separable: bool = False
 
 
 @dataclass(frozen=True)
@@ -285,6 +289,8 @@ def _pieces_on_grid(
     d/du = s_u d/ds, d2/du2 = s_u^2 d2/ds2, d2/dudv = s_u s_v d2/dsdt; normals flip with sign(s_u s_v).
     Returns None when some patch's share is not such a sub-grid.
     """
+    if conv.separable:
+        return _separable_on_grid(conv, us, vs, nder, normals)
     uu, vv = np.meshgrid(us, vs, indexing="ij")
     shape = (us.size, vs.size)
     idx, pu, pv = (np.asarray(a).reshape(shape) for a in conv.param_map(uu.ravel(), vv.ravel()))
@@ -308,6 +314,41 @@ def _pieces_on_grid(
             if name not in out:
                 out[name] = np.empty(shape + values.shape[2:])
             out[name][block] = values * _scale_factor(name, float(bsu[0, 0]), float(bsv[0, 0]))
+    return out
+
+
+def _separable_on_grid(
+    conv: Conversion, us: np.ndarray, vs: np.ndarray, nder: int, normals: bool
+) -> dict[str, np.ndarray]:
+    """``_pieces_on_grid`` for a product map: the map applied along each axis once (grid lines only)."""
+    nu, nv = us.size, vs.size
+    row_k, pu, _ = (np.asarray(a) for a in conv.param_map(us, np.full(nu, vs[0])))
+    col_k, _, pv = (np.asarray(a) for a in conv.param_map(np.full(nv, us[0]), vs))
+    if conv.scales is None:
+        su, sv = np.ones(nu), np.ones(nv)
+    else:
+        su = np.asarray(conv.scales(us, np.full(nu, vs[0]))[0], dtype=np.float64)
+        sv = np.asarray(conv.scales(np.full(nv, us[0]), vs)[1], dtype=np.float64)
+    out: dict[str, np.ndarray] = {}
+    for a in np.unique(row_k):
+        rows = np.flatnonzero(row_k == a)
+        for b in np.unique(col_k):
+            cols = np.flatnonzero(col_k == b)
+            k = int(np.asarray(conv.param_map(us[rows[:1]], vs[cols[:1]])[0])[0])
+            res = conv.patches[k].evaluate_grid(pu[rows], pv[cols], nder, normals)
+            block = np.ix_(rows, cols)
+            for name, values in res.items():
+                if name not in out:
+                    out[name] = np.empty((nu, nv) + values.shape[2:])
+                f = {"du": su[rows, None], "dv": sv[None, cols]}.get(name)
+                if name in ("duu", "duv", "dvv", "normals"):
+                    f = {
+                        "duu": su[rows, None] ** 2,
+                        "duv": su[rows, None] * sv[None, cols],
+                        "dvv": sv[None, cols] ** 2,
+                        "normals": np.sign(su[rows, None] * sv[None, cols]),
+                    }[name]
+                out[name][block] = values if f is None else values * f[..., None]
     return out
 
 
