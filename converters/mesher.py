@@ -58,6 +58,7 @@ __all__ = [
     "mesh_patches",
     "free_edges",
     "SUBCELLS",
+    "DEFAULT_MAX_TRIANGLES",
 ]
 
 #: sub-cells per direction of each Bézier piece on which the derivative bounds are taken (at least).
@@ -71,6 +72,8 @@ _ABS_MARGIN = 1e-12
 #: vertices on patch boundaries closer than this (relative to the model size) are welded.
 WELD_TOLERANCE = 1e-9
 _FIELD = ("mesh", "linear_deflection")
+#: the triangle budget when the caller gives none (memory stays bounded whatever the deflection).
+DEFAULT_MAX_TRIANGLES = 20_000_000
 
 
 def _ro(a: np.ndarray) -> np.ndarray:
@@ -415,16 +418,21 @@ def _plan(
         # k (a divisor of kc) is the one with the fewest triangles (every sub-piece has at least 2 x 2 cells)
         best = None
         divisors = [m for m in (1, 2, 4, 8) if m <= kc and kc % m == 0]
+        cands = []
         for ka in divisors:
             for kb in divisors:
                 gu, gv = kc // ka, kc // kb
                 scale = np.array([gu * gu, gu * gv, gv * gv], dtype=np.float64)  # to sub-piece parameters
                 ck = c.reshape(a, b, ka, gu, kb, gv, 3).max(axis=(3, 5)) * scale
-                ck = ck.transpose(0, 2, 1, 3, 4).reshape(a * ka * b * kb, 3)
-                cnt = _smooth(grid_counts(ck, target), a * ka, b * kb)
-                est = float((cnt[:, 0] * cnt[:, 1]).sum())
-                if best is None or est < best[0]:
-                    best = (est, ka, kb, ck, cnt)
+                cands.append((ka, kb, ck.transpose(0, 2, 1, 3, 4).reshape(a * ka * b * kb, 3)))
+        allc = grid_counts(np.concatenate([x[2] for x in cands]), target)  # one call for every split
+        start = 0
+        for ka, kb, ck in cands:
+            cnt = _smooth(allc[start : start + ck.shape[0]], a * ka, b * kb)
+            start += ck.shape[0]
+            est = float((cnt[:, 0] * cnt[:, 1]).sum())
+            if best is None or est < best[0]:
+                best = (est, ka, kb, ck, cnt)
         assert best is not None
         _, ka, kb, ck, cnt = best
         p1, q1 = pc.nets.shape[2], pc.nets.shape[3]
@@ -704,7 +712,7 @@ def mesh_patches(
     patches: Sequence[BSplineSurface],
     linear_deflection: float,
     *,
-    max_triangles: int | None = None,
+    max_triangles: int | None = DEFAULT_MAX_TRIANGLES,
     normals: bool = True,
 ) -> Mesh:
     """Triangulate B-spline patches with a certified chord bound (see the module docstring).
@@ -712,7 +720,9 @@ def mesh_patches(
     Args:
         patches: the conversion's patches (rational or not, periodic or not).
         linear_deflection: the guaranteed maximum deviation, model units (> 0).
-        max_triangles: refuse (before building) when the mesh would have more triangles.
+        max_triangles: refuse when the mesh would have more triangles: first from the grid counts
+            alone (before anything is allocated), then from the exact count (before evaluation).
+            None lifts the limit.
         normals: compute unit vertex normals.
 
     Returns:
