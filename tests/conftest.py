@@ -8,6 +8,13 @@ import pytest
 from converters.bspline import BSplineSurface
 
 
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """Compile (or load from the cache) the evaluation kernels once, before any test or spawned worker."""
+    from converters import _kernels
+
+    _kernels.warm()
+
+
 def random_knots(rng: np.random.Generator, degree: int, n_spans: int, repeated: bool) -> tuple[list[float], list[int]]:
     """Clamped knots on [0, 1] with n_spans spans; some interior knots repeated (<= degree)."""
     inner = np.sort(rng.uniform(0.05, 0.95, n_spans - 1))
