@@ -4,15 +4,15 @@
 
 Cases: the reference of the performance issue (bicubic rational NURBS, 20 x 20 poles, deflection
 1e-3), the rational hemisphere, the 9-point torus and the 8-patch sphere (deflection 1e-3 x size).
-For each mesher: wall time (median / min / max of --repeat runs), triangles, the stated bound
-(native only) and the max deviation measured independently: every triangle is sampled on a
-barycentric lattice and each sample is projected onto the exact patch by Newton's method on the
-squared distance, started from the sample's interpolated (u, v) (OCCT's UV nodes for BRepMesh);
-and again from the nearest point of a dense 400 x 400 grid of the patch (scipy's KD-tree); the
-figure, the smaller of the two, is an upper bound of the true distance (local projections). The native mesher is also
-run at the deflection whose measured deviation equals BRepMesh's (rescaled once from the first
-run), which is the triangle comparison of the issue. Prints a markdown table; ``run(quick)``
-returns the rows for a bench runner.
+For each mesher: wall time (median / min / max of --repeat runs; both meshers timed alternately in
+one loop, so they share the machine's load), triangles, the stated bound (native only) and the max
+deviation measured independently: every triangle is sampled on a barycentric lattice and each
+sample is projected onto the exact patch by Newton's method on the squared distance, started from
+the sample's interpolated (u, v) (OCCT's UV nodes for BRepMesh) and again from the nearest point of
+a dense 400 x 400 grid of the patch (scipy's KD-tree); the smaller figure is kept, an upper bound
+of the true distance. The native mesher is also run at the deflection whose measured deviation is
+no larger than BRepMesh's (rescaled from the first run), which is the triangle comparison of the
+issue. Prints a markdown table; ``run(quick)`` returns the rows for a bench runner.
 """
 
 from __future__ import annotations
@@ -191,20 +191,31 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
     rows: list[dict[str, Any]] = []
     for case, patches, defl in cases(quick):
         shape = occt.make_shape(patches, sew=True)
-        bm, t_b = timed(lambda: occt.mesh(shape, defl, 0.5), max(1, repeat // 2))  # noqa: B023
+        t_b: list[float] = []
+        t_n: list[float] = []
+        bm = nm = None
+        for _ in range(repeat):  # interleaved: both meshers see the same machine load
+            res, t = timed(lambda: occt.mesh(shape, defl, 0.5), 1)  # noqa: B023
+            bm, t_b = res, t_b + t
+            res, t = timed(lambda: mesher.mesh_patches(patches, defl), 1)  # noqa: B023
+            nm, t_n = res, t_n + t
+        assert bm is not None and nm is not None
         bpatch = _face_patches(patches, bm)
         dev_b = deviation(patches, bm.vertices, bm.triangles, bpatch, bm.uv[bm.triangles], lattice)
         fe_b = mesher.free_edges(bm.triangles)
         rows.append(_row(case, "brepmesh", defl, t_b, int(bm.triangles.shape[0]), None, dev_b, f"{fe_b[0]}"))
-        nm, t_n = timed(lambda: mesher.mesh_patches(patches, defl), repeat)  # noqa: B023
         dev_n = deviation(patches, nm.vertices, nm.triangles, nm.face_index, nm.corner_uv, lattice)
         rows.append(_row(case, "native", defl, t_n, int(nm.triangles.shape[0]), nm.bound, dev_n,
                          f"{mesher.free_edges(nm.triangles)[0]}"))
-        # the native mesher at BRepMesh's measured deviation
-        scaled = defl * dev_b["closest"] / max(dev_n["closest"], 1e-300)
-        nm2, t_n2 = timed(lambda: mesher.mesh_patches(patches, scaled), repeat)  # noqa: B023
-        dev_n2 = deviation(patches, nm2.vertices, nm2.triangles, nm2.face_index, nm2.corner_uv, lattice)
-        rows.append(_row(case, "native @ brepmesh's measured deviation", scaled, t_n2, int(nm2.triangles.shape[0]),
+        # the native mesher at BRepMesh's measured deviation: rescale the deflection (chord error ~ deflection)
+        scaled = defl * dev_b["closest"] / max(dev_n["closest"], 1e-300) * 0.97
+        for _ in range(3):
+            nm2, t_n2 = timed(lambda: mesher.mesh_patches(patches, scaled), repeat)  # noqa: B023
+            dev_n2 = deviation(patches, nm2.vertices, nm2.triangles, nm2.face_index, nm2.corner_uv, lattice)
+            if dev_n2["closest"] <= dev_b["closest"]:
+                break
+            scaled *= 0.95 * dev_b["closest"] / dev_n2["closest"]
+        rows.append(_row(case, "native at brepmesh's measured deviation", scaled, t_n2, int(nm2.triangles.shape[0]),
                          nm2.bound, dev_n2, f"{mesher.free_edges(nm2.triangles)[0]}"))
     return rows
 
