@@ -428,7 +428,7 @@ def _plan(
         allc = grid_counts(np.concatenate([x[2] for x in cands]), target)  # one call for every split
         start = 0
         for ka, kb, ck in cands:
-            cnt = _smooth(allc[start : start + ck.shape[0]], a * ka, b * kb)
+            cnt = allc[start : start + ck.shape[0]]
             start += ck.shape[0]
             est = float((cnt[:, 0] * cnt[:, 1]).sum())
             if best is None or est < best[0]:
@@ -447,33 +447,6 @@ def _plan(
         consts.append(ck)
         counts.append(cnt)
     return fine, counts, consts, size
-
-
-#: neighbouring pieces whose counts along their common edge differ by at most this ratio take the larger
-#: count (one vertex set without transition fans costs fewer triangles than the fans).
-SMOOTH_RATIO = 1.2
-
-
-def _smooth(k: np.ndarray, na: int, nb: int, ratio: float | None = None) -> np.ndarray:
-    """Raise per-piece counts to their neighbours' where they are close (the bound only improves)."""
-    r = SMOOTH_RATIO if ratio is None else ratio
-    k = k.reshape(na, nb, 2).copy()
-    for _ in range(3):
-        ku, kv = k[..., 0], k[..., 1]
-        # k_u is shared across edges between (a, b) and (a, b + 1); k_v between (a, b) and (a + 1, b)
-        if nb > 1:
-            lo, hi = ku[:, :-1], ku[:, 1:]
-            m = np.maximum(lo, hi)
-            close = m <= r * np.minimum(lo, hi)
-            ku[:, :-1] = np.where(close, m, lo)
-            ku[:, 1:] = np.where(close, np.maximum(ku[:, 1:], m), ku[:, 1:])
-        if na > 1:
-            lo, hi = kv[:-1], kv[1:]
-            m = np.maximum(lo, hi)
-            close = m <= r * np.minimum(lo, hi)
-            kv[:-1] = np.where(close, m, lo)
-            kv[1:] = np.where(close, np.maximum(kv[1:], m), kv[1:])
-    return k.reshape(na * nb, 2)
 
 
 def estimate_triangles(patches: Sequence[BSplineSurface], linear_deflection: float) -> int:
@@ -565,16 +538,26 @@ def _match_edges(
         return []
     x = pts[live].reshape(live.size, -1)
     xr = pts[live][:, ::-1].reshape(live.size, -1)
+    # candidates: edges whose midpoints fall in the same cell of a grid much coarser than tol (a straddle
+    # of a cell face would need the two copies of a point 1e-16 apart to sit on it: far below tol)
+    cell = np.floor(pts[live][:, 2] / (64.0 * tol)).astype(np.int64)
+    _, grp = np.unique(cell, axis=0, return_inverse=True)
+    grp = grp.ravel()
+    order = np.argsort(grp, kind="stable")
+    gs = grp[order]
+    bounds = np.flatnonzero(np.diff(gs)) + 1
     pairs: list[tuple[int, int, bool]] = []
-    for c in range(0, live.size, 256):
-        blk = x[c : c + 256]
-        fwd = np.abs(blk[:, None, :] - x[None, :, :]).max(axis=2) <= tol
-        rev = np.abs(blk[:, None, :] - xr[None, :, :]).max(axis=2) <= tol
+    for members in np.split(order, bounds):
+        if members.size < 2:
+            continue
+        blk, blk_r = x[members], xr[members]
+        fwd = np.abs(blk[:, None, :] - blk[None, :, :]).max(axis=2) <= tol
+        rev = np.abs(blk[:, None, :] - blk_r[None, :, :]).max(axis=2) <= tol
         for kind, hit in ((False, fwd), (True, rev)):
             ii, jj = np.nonzero(hit)
-            ii = ii + c
-            keep = jj > ii
-            pairs.extend(zip(ii[keep].tolist(), jj[keep].tolist(), [kind] * int(keep.sum()), strict=True))
+            keep = members[jj] > members[ii]
+            first, second = members[ii[keep]].tolist(), members[jj[keep]].tolist()
+            pairs.extend(zip(first, second, [kind] * len(first), strict=True))
     used: set[int] = set()
     out = []
     for i, j, kind in sorted(pairs):
