@@ -307,3 +307,43 @@ def test_every_limit_is_documented() -> None:
     for name in names:
         assert f"`{name}` | `SURFBRIDGE_{name.upper()}`" in text, name
     assert Settings.from_env({"SURFBRIDGE_MAX_TRIANGLES": "123"}).max_triangles == 123
+
+
+def _grid_bspline(n: int, degree: int, zig: float = 0.0) -> dict[str, Any]:
+    """An n x n clamped uniform B-spline on the unit square (z alternates by ``zig``: a wildly curved net)."""
+    k = n - degree
+    knots = [i / k for i in range(k + 1)]
+    mults = [degree + 1] + [1] * (k - 1) + [degree + 1]
+    poles = [[[i / (n - 1), j / (n - 1), zig * (-1) ** (i + j)] for j in range(n)] for i in range(n)]
+    return {"kind": "bspline", "u_degree": degree, "v_degree": degree, "u_knots": knots, "u_mults": mults,
+            "v_knots": knots, "v_mults": mults, "poles": poles}
+
+
+#: (name, path, body, code, field): valid requests whose cost is over a budget of SETTINGS.
+EXPENSIVE: list[tuple[str, str, dict[str, Any], str, str]] = [
+    ("evaluate 10^6 points with derivatives", "/v1/evaluate",
+     {"surface": _grid_bspline(20, 3), "grid": {"nu": 1000, "nv": 1000}, "derivatives": 2}, "too_expensive", "grid"),
+    ("cross-check on 200 samples + 97 knot lines", "/v1/crosscheck",
+     {"surface": _grid_bspline(100, 3), "samples": 200}, "too_expensive", "samples"),
+    ("convert 260 x 260 poles", "/v1/convert", {"surface": _grid_bspline(260, 3)}, "too_expensive", "surface"),
+    ("mesh a wildly curved net at the finest deflection", "/v1/export/stl",
+     {"surface": _grid_bspline(100, 3, zig=0.05), "mesh": {"linear_deflection": 2e-4, "angular_deflection": 0.02}},
+     "triangle_budget", "mesh.linear_deflection"),
+    ("elevate 30 x 30 bicubic by 22", "/v1/operations/elevate",
+     {"surface": _grid_bspline(30, 3), "u_increase": 22, "v_increase": 22}, "too_expensive", "u_increase"),
+    ("extract 35 x 35 spans of degree 25", "/v1/operations/extract-bezier",
+     {"surface": _grid_bspline(60, 25)}, "too_expensive", "surface"),
+    ("analyze 15 x 15 spans of degree 25", "/v1/operations/analyze",
+     {"surface": _grid_bspline(40, 25)}, "too_expensive", "grid"),
+    ("isocurve checks on 75 pieces of degree 25", "/v1/operations/isocurve",
+     {"surface": _grid_bspline(100, 25), "direction": "u", "at": 0.5, "samples": 1000}, "too_expensive", "samples"),
+]
+
+
+@pytest.mark.parametrize(("name", "path", "body", "code", "field"), EXPENSIVE, ids=[t[0] for t in EXPENSIVE])
+def test_expensive_requests_are_refused_before_the_work(
+    client: TestClient, name: str, path: str, body: dict[str, Any], code: str, field: str
+) -> None:
+    r = client.post(path, json=body)
+    assert r.status_code == 422, (name, r.status_code, r.text[:300])
+    assert (r.json()["code"], r.json()["field"]) == (code, field), (name, r.json())
