@@ -309,7 +309,15 @@ def chord_constants(
     # rounding of the coefficients: (value error) x (the map's infinity norms)
     eps = np.finfo(np.float64).eps
     amp = np.abs(lu).sum(axis=1).max() * np.abs(lv).sum(axis=1).max() * 4.0 * (p + q + 8) * eps
-    mags = [sum((np.abs(x) for x in t[1:]), np.abs(t[0])).max(axis=(0, 1, 2)) * amp for t in terms]
+    # sum of the terms' magnitudes, bounded per piece by products of per-piece maxima (cheap, from above)
+    mx = {key: np.abs(v).max(axis=(0, 1, 2)) for key, v in val.items()}
+    m00, m10, m01 = mx[0, 0], mx[1, 0], mx[0, 1]  # |G| and |W| share the maxima (conservative)
+    m20, m11, m02 = mx[2, 0], mx[1, 1], mx[0, 2]
+    mags = [
+        (m00 * m00 * m20 + 2.0 * m00 * m10 * m10 + (2.0 * m10 * m10 + m00 * m20) * m00) * amp,
+        (m00 * m00 * m11 + m00 * m01 * m10 + m00 * m10 * m01 + (2.0 * m10 * m01 + m00 * m11) * m00) * amp,
+        (m00 * m00 * m02 + 2.0 * m00 * m01 * m01 + (2.0 * m01 * m01 + m00 * m02) * m00) * amp,
+    ]
     den = sub[:, :, :, :, 9] - (w0[:, :, 0] ** 3).max(axis=(0, 1)) * amp
     if not np.all(den > 0.0):  # pragma: no cover - weights are positive; a failure means extreme rounding
         raise InvalidInput("weights too close to zero to bound the mesh", code="bad_weights", field=("weights",))
@@ -696,7 +704,7 @@ def mesh_patches(
     linear_deflection: float,
     *,
     max_triangles: int | None = DEFAULT_MAX_TRIANGLES,
-    normals: bool = True,
+    normals: bool = False,
 ) -> Mesh:
     """Triangulate B-spline patches with a certified chord bound (see the module docstring).
 
@@ -706,7 +714,7 @@ def mesh_patches(
         max_triangles: refuse when the mesh would have more triangles: first from the grid counts
             alone (before anything is allocated), then from the exact count (before evaluation).
             None lifts the limit.
-        normals: compute unit vertex normals.
+        normals: also compute unit vertex normals (``Mesh.normals``; not needed for STL/OBJ/GLB/PLY bytes).
 
     Returns:
         The mesh; ``bound <= linear_deflection`` is the certified two-sided deviation.
@@ -1022,21 +1030,27 @@ def mesh_patches(
     # the piece's [0, 1]² parameters, with that piece's second-derivative bounds (dropped slivers included)
     cst = np.concatenate(consts)
     cuv = uv[tris]
+    u_a, u_b, u_c = cuv[:, 0, 0], cuv[:, 1, 0], cuv[:, 2, 0]
+    v_a, v_b, v_c = cuv[:, 0, 1], cuv[:, 1, 1], cuv[:, 2, 1]
     span = piece_box[tri_piece]  # (m, 4): u0, u1, v0, v1
-    ws = (cuv[:, :, 0].max(axis=1) - cuv[:, :, 0].min(axis=1)) / (span[:, 1] - span[:, 0])
-    wt = (cuv[:, :, 1].max(axis=1) - cuv[:, :, 1].min(axis=1)) / (span[:, 3] - span[:, 2])
+    ws = (np.maximum(np.maximum(u_a, u_b), u_c) - np.minimum(np.minimum(u_a, u_b), u_c)) / (span[:, 1] - span[:, 0])
+    wt = (np.maximum(np.maximum(v_a, v_b), v_c) - np.minimum(np.minimum(v_a, v_b), v_c)) / (span[:, 3] - span[:, 2])
     ct = cst[tri_piece]
     tri_bound = (ct[:, 0] * ws * ws + 2.0 * ct[:, 1] * ws * wt + ct[:, 2] * wt * wt) / 8.0
     bound = float(tri_bound.max()) * (1.0 + 1e-12) + _ABS_MARGIN * size + weld_tol * math.sqrt(3.0)
-    pre = tris
-    tris = remap[tris]
+    if cand.size:
+        tris = remap[tris]
     # welded duplicates and collapsed edges leave triangles of (near) zero area: drop them
-    c0 = xyz[tris[:, 0]]
-    fn = np.cross(xyz[tris[:, 1]] - c0, xyz[tris[:, 2]] - c0)
+    p0, p1, p2 = xyz[tris[:, 0]], xyz[tris[:, 1]], xyz[tris[:, 2]]
+    e1, e2 = p1 - p0, p2 - p0
+    fn = np.empty_like(e1)
+    fn[:, 0] = e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1]
+    fn[:, 1] = e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2]
+    fn[:, 2] = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
     ok = np.einsum("ij,ij->i", fn, fn) > (1e-13 * size) ** 4
+    corner_uv = cuv
     if not ok.all():
-        pre, tris, tri_piece, fn = pre[ok], tris[ok], tri_piece[ok], fn[ok]
-    corner_uv = uv[pre]
+        tris, tri_piece, fn, corner_uv = tris[ok], tri_piece[ok], fn[ok], cuv[ok]
     used = np.zeros(n_vert, dtype=bool)
     used[tris.ravel()] = True
     if not used.all():

@@ -192,7 +192,7 @@ def test_sphere_vertices_normals_and_no_degenerate_triangles() -> None:
     spec = example("sphere_octants")
     center, radius = np.array(spec["center"]), float(spec["radius"])
     patches, size = _patches("sphere_octants")
-    m = mesher.mesh_patches(patches, 1e-3 * size)
+    m = mesher.mesh_patches(patches, 1e-3 * size, normals=True)
     r = np.linalg.norm(m.vertices - center, axis=1)
     assert np.abs(r - radius).max() <= 1e-12 * size
     assert m.normals is not None
@@ -218,7 +218,7 @@ def test_sphere_vertices_normals_and_no_degenerate_triangles() -> None:
 def test_collapsed_pole_rows_leave_a_fan() -> None:
     """hemisphere_bezier has two pole rows: the pole is one vertex, no triangle has zero area."""
     patches, size = _patches("hemisphere_bezier")
-    m = mesher.mesh_patches(patches, 1e-3 * size)
+    m = mesher.mesh_patches(patches, 1e-3 * size, normals=True)
     for pole in ([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]):
         hits = np.flatnonzero(np.linalg.norm(m.vertices - np.array(pole), axis=1) < 1e-12)
         assert hits.size == 1
