@@ -296,14 +296,21 @@ def chord_constants(
     W = {key: v[:, :, 3:] for key, v in val.items()}
     w0, ws, wt = W[0, 0], W[1, 0], W[0, 1]
     ww = w0 * w0
-    terms = (
-        (ww * G[2, 0], (-2.0 * w0 * ws) * G[1, 0], (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]),
-        (ww * G[1, 1], (-w0 * wt) * G[1, 0], (-w0 * ws) * G[0, 1], (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]),
-        (ww * G[0, 2], (-2.0 * w0 * wt) * G[0, 1], (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]),
-    )
     # every N and D = w³ as a polynomial of degree (3p, 3q): one map from grid values to sub-cell coefficients
     lu, lv = _collocation_map(3 * p, k), _collocation_map(3 * q, k)
-    vals = np.concatenate([sum(t[1:], t[0]) for t in terms] + [ww * w0], axis=2)  # (nu, nv, 10, N)
+    vals = np.empty((nu, nv, 10, n_p))
+    n_ss, n_st, n_tt = vals[:, :, 0:3], vals[:, :, 3:6], vals[:, :, 6:9]
+    np.multiply(ww, G[2, 0], out=n_ss)
+    n_ss -= (2.0 * w0 * ws) * G[1, 0]
+    n_ss += (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]
+    np.multiply(ww, G[1, 1], out=n_st)
+    n_st -= (w0 * wt) * G[1, 0]
+    n_st -= (w0 * ws) * G[0, 1]
+    n_st += (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]
+    np.multiply(ww, G[0, 2], out=n_tt)
+    n_tt -= (2.0 * w0 * wt) * G[0, 1]
+    n_tt += (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]
+    np.multiply(ww, w0, out=vals[:, :, 9:10])
     sub = (lu @ vals.reshape(nu, -1)).reshape(lu.shape[0], nv, -1)
     sub = np.matmul(lv, sub).reshape(k, 3 * p + 1, k, 3 * q + 1, 10, n_p)
     # rounding of the coefficients: (value error) x (the map's infinity norms)
@@ -361,7 +368,7 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
     """
     m = np.asarray(constants, dtype=np.float64)
     budget = np.full(m.shape[0], 8.0 * deflection)
-    factors = np.concatenate((np.linspace(1.0, 2.0, 11), np.linspace(2.25, 4.0, 8)))
+    factors = np.array([1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.65, 1.8, 2.0, 2.3, 2.7, 3.2, 4.0])
     best = np.full((m.shape[0], 2), np.inf)
     for swap in (False, True):
         mm = m[:, ::-1] if swap else m
@@ -689,7 +696,10 @@ def _strips(
     tri[ib, 0] = av[a_st[ev_p[ib]] + a_before[ib]]
     tri[ib, 1] = bv[b_st[ev_p[ib]] + ev_j[ib]]
     tri[ib, 2] = bv[b_st[ev_p[ib]] + ev_j[ib] - 1]
-    return tri, op[a_ord[a_st]][ev_p]
+    pieces = op[a_ord[a_st]][ev_p]
+    # the chains share their first and last nodes: those two events close nothing
+    keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 2] != tri[:, 0])
+    return tri[keep], pieces[keep]
 
 
 def _group_cummax(k: np.ndarray, st: np.ndarray, ln: np.ndarray) -> np.ndarray:
