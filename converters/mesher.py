@@ -730,12 +730,15 @@ def mesh_patches(
         The mesh; ``bound <= linear_deflection`` is the certified two-sided deviation.
 
     Raises:
-        InvalidInput: ``bad_deflection`` (not finite or <= 0), ``triangle_budget`` (over
-            ``max_triangles``), ``no_patches``; field ``("mesh", "linear_deflection")``.
+        InvalidInput: ``bad_deflection`` (not finite or <= 0) or ``triangle_budget`` (over
+            ``max_triangles``), field ``("mesh", "linear_deflection")``; ``no_patches``, ``bad_type``.
     """
     d = _check_deflection(linear_deflection)
     if len(patches) == 0:
         raise InvalidInput("there are no patches to mesh", code="no_patches", field=("surface",))
+    for i, s in enumerate(patches):
+        if not isinstance(s, BSplineSurface):
+            raise InvalidInput(f"patch {i} is not a BSplineSurface", code="bad_type", field=("patches", i))
     pieces, counts, consts, size = _plan(patches, d)
     estimate = sum(float((2.0 * k[:, 0] * k[:, 1]).sum()) for k in counts)
     if max_triangles is not None and estimate > max_triangles:

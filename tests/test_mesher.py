@@ -301,10 +301,13 @@ def test_bad_deflection(bad: object, code: str) -> None:
     assert exc.value.code == code and exc.value.field == ("mesh", "linear_deflection")
 
 
-def test_no_patches() -> None:
+def test_no_patches_or_not_patches() -> None:
     with pytest.raises(InvalidInput) as exc:
         mesher.mesh_patches([], 1e-3)
     assert exc.value.code == "no_patches"
+    with pytest.raises(InvalidInput) as exc:
+        mesher.mesh_patches([build(example("hemisphere"))], 1e-3)  # type: ignore[list-item]
+    assert exc.value.code == "bad_type" and exc.value.field == ("patches", 0)
 
 
 # ------------------------------------------------------------------ export and BRepMesh
