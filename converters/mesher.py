@@ -421,7 +421,8 @@ def _plan(
     pieces = [bezier_pieces(s) for s in patches]
     size = _model_size(pieces)
     margin = _ABS_MARGIN * size
-    target = deflection - margin - WELD_TOLERANCE * size * math.sqrt(3.0)
+    # the stated bound adds these allowances (and a 1e-12 relative one) back: it stays <= the deflection
+    target = (deflection - margin - WELD_TOLERANCE * size * math.sqrt(3.0)) * (1.0 - 1e-11)
     if target <= 0.0:
         target = 0.5 * deflection
     consts, fine, counts = [], [], []
