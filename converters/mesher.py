@@ -424,7 +424,11 @@ def _plan(
     # the stated bound adds these allowances (and a 1e-12 relative one) back: it stays <= the deflection
     target = (deflection - margin - WELD_TOLERANCE * size * math.sqrt(3.0)) * (1.0 - 1e-11)
     if target <= 0.0:
-        target = 0.5 * deflection
+        raise InvalidInput(
+            f"linear_deflection {deflection:g} is below what floating point can certify for a model of size {size:.3g}",
+            code="bad_deflection",
+            field=_FIELD,
+        )
     consts, fine, counts = [], [], []
     for pc in pieces:
         a, b = pc.nets.shape[:2]
