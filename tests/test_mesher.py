@@ -274,8 +274,12 @@ def test_smaller_deflection_more_triangles_and_estimate_is_a_lower_bound() -> No
 def test_budget_refused_before_building() -> None:
     patches, size = _patches("torus_9")
     with pytest.raises(InvalidInput) as exc:
-        mesher.mesh_patches(patches, 1e-9 * size, max_triangles=2_000_000)
+        mesher.mesh_patches(patches, 1e-7 * size, max_triangles=2_000_000)
     assert exc.value.code == "triangle_budget" and exc.value.field == ("mesh", "linear_deflection")
+    # below the rounding allowances nothing can be certified
+    with pytest.raises(InvalidInput) as exc:
+        mesher.mesh_patches(patches, 1e-10 * size, max_triangles=None)
+    assert exc.value.code == "bad_deflection" and exc.value.field == ("mesh", "linear_deflection")
     m = mesher.mesh_patches(patches, 1e-2 * size, max_triangles=2_000_000)
     assert 0 < m.triangles.shape[0] <= 2_000_000
     with pytest.raises(InvalidInput, match="budget") as exc:
