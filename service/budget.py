@@ -24,6 +24,7 @@ from converters.surface import Surface
 from .settings import Settings
 
 __all__ = [
+    "check_spec",
     "eval_terms",
     "check_evaluate",
     "check_samples",
@@ -36,6 +37,28 @@ __all__ = [
 
 #: the triangle estimate is multiplied by this before it is compared with the budget.
 TRIANGLE_MARGIN = 1.5
+#: in relative mode the deflection is estimated as this x the relative value x the model size ...
+RELATIVE_DEFLECTION_SCALE = 0.25
+#: ... and each triangle as this many times dearer (measured: 95k triangles in 26 s relative, 35k in 0.9 s
+#: absolute, on the same skinned surface).
+RELATIVE_MESH_COST = 20.0
+
+
+def check_spec(spec: Mapping[str, Any], settings: Settings) -> None:
+    """Refuse a surface object whose construction alone is over budget (before building it).
+
+    Raises:
+        InvalidInput: ``too_expensive`` naming ``surface.vertices`` (a T-mesh over ``max_tspline_vertices``).
+    """
+    if not isinstance(spec, Mapping):
+        return
+    vertices = spec.get("vertices")
+    if spec.get("kind") == "tspline" and isinstance(vertices, list) and len(vertices) > settings.max_tspline_vertices:
+        raise _too_expensive(
+            f"the T-mesh has {len(vertices)} vertices, over the limit of {settings.max_tspline_vertices} for one "
+            "request (its conversion grows with the vertex count)",
+            ("surface", "vertices"),
+        )
 
 
 def _too_expensive(message: str, field: Sequence[str | int], code: str = "too_expensive") -> InvalidInput:
@@ -89,6 +112,16 @@ def check_samples(surface: Surface, samples: int, settings: Settings, field: str
     Raises:
         InvalidInput: ``too_expensive`` naming ``samples``.
     """
+    data = getattr(surface, "points", None)
+    if surface.kind == "interpolation" and isinstance(data, np.ndarray):
+        count = int(np.prod(data.shape[:-1]))
+        if count > settings.max_interpolation_check_points:
+            # OCCT's own approximation of the data (an oracle of the cross-check) grows as count^2
+            raise _too_expensive(
+                f"the cross-check of an interpolation runs OCCT's approximation of the {count} data points, over "
+                f"the limit of {settings.max_interpolation_check_points}",
+                ("surface", "points"),
+            )
     u, _ = surface.samples(samples)
     n = int(u.size)
     if n > settings.max_check_points:
@@ -201,7 +234,8 @@ def estimate_triangles(patches: Sequence[BSplineSurface], deflection: float, ang
     segments for deflection ``d`` is ``integral of sqrt(|S''| / (8 d))``; the angular limit adds the turning
     angle over ``angle``. Each patch needs about ``2 N_u N_v`` triangles.
     """
-    d = deflection * (size if relative else 1.0)
+    # relative mode: OCCT scales the deflection by each edge's box (times 0.5..2), not the model's
+    d = deflection * (RELATIVE_DEFLECTION_SCALE * size if relative else 1.0)
     total = 0.0
     for p in patches:
         (u0, u1), (v0, v1) = p.domain()
@@ -240,7 +274,7 @@ def check_mesh(surface: Surface, deflection: float, angle: float, relative: bool
             code="triangle_budget",
         )
     # BRepMesh's time per triangle grows with the degree (measured: ~25 us at degree 2, ~500 us at 25)
-    work = estimate * float(np.sqrt(_basis_size(patches)))
+    work = estimate * float(np.sqrt(_basis_size(patches))) * (RELATIVE_MESH_COST if relative else 1.0)
     if work > settings.max_mesh_work:
         raise _too_expensive(
             f"meshing would cost about {work:.3g} units (estimated triangles x sqrt((p+1)(q+1))), over the budget "

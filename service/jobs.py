@@ -20,8 +20,14 @@ def _settings(kw: dict[str, Any]) -> Settings:
     return got if isinstance(got, Settings) else Settings()
 
 
+def _surface(kw: dict[str, Any]) -> Any:
+    """The request's surface, built after the construction-cost check."""
+    budget.check_spec(kw["surface"], _settings(kw))
+    return engine.build_surface(kw["surface"])
+
+
 def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     params, grid = kw.get("params"), kw.get("grid")
     nder, normals = kw.get("derivatives", 0), kw.get("normals", False)
     if params is not None and grid is None:
@@ -40,13 +46,13 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
 
 
 def _convert(kw: dict[str, Any]) -> dict[str, Any]:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     budget.check_poles(s, _settings(kw))
     return engine.convert(s)
 
 
 def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     budget.check_poles(s, _settings(kw))
     budget.check_samples(s, kw.get("samples", 21), _settings(kw))
     rep = engine.check(
@@ -61,7 +67,7 @@ def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
 
 
 def _export(kw: dict[str, Any]) -> engine.Export:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     settings = _settings(kw)
     budget.check_poles(s, settings)
     return engine.export(
@@ -84,13 +90,13 @@ def _ffd_mesh(kw: dict[str, Any]) -> engine.Export:
 
 
 def _isocurve_file(kw: dict[str, Any]) -> engine.Export:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     budget.check_poles(s, _settings(kw))
     return engine.isocurve_file(s, kw["direction"], kw["at"], kw["format"])
 
 
 def _operation(kw: dict[str, Any]) -> dict[str, Any]:
-    s = engine.build_surface(kw["surface"])
+    s = _surface(kw)
     body = kw.get("body", {})
     budget.check_operation(kw["op"], s, body, _settings(kw))
     return engine.operation(kw["op"], s, body)

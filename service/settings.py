@@ -45,6 +45,10 @@ class Settings:
     max_total_poles: int = 62_500
     #: Bezier patches one extraction may produce.
     max_patches: int = 400
+    #: vertices of one T-mesh (its conversion grows with the count).
+    max_tspline_vertices: int = 5_000
+    #: data points of an interpolation the cross-check hands to OCCT's approximation (cost ~ count^2).
+    max_interpolation_check_points: int = 1_200
     #: samples per direction of the cross-check an export runs (native vs OCCT points + closed forms).
     export_check_samples: int = 9
     #: worker processes for geometry jobs (0: run jobs in the server process, no isolation).
@@ -127,6 +131,9 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     "max_total_poles": ("poles of the converted surface, or of an operation's result, for kernel work",
                         "422 too_expensive"),
     "max_patches": ("Bezier patches of one extraction", "422 too_expensive"),
+    "max_tspline_vertices": ("vertices of one T-mesh", "422 too_expensive"),
+    "max_interpolation_check_points": ("data points of an interpolation whose cross-check runs OCCT's "
+                                       "approximation of them (cost grows as count^2)", "422 too_expensive"),
     "export_check_samples": ("samples per direction of the point check every export runs", "-"),
     "workers": ("worker processes (0: jobs run in the server process, no isolation)", "-"),
     "job_timeout": ("hard deadline of one job, seconds; the worker is killed and replaced",

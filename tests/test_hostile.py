@@ -319,6 +319,14 @@ def _grid_bspline(n: int, degree: int, zig: float = 0.0) -> dict[str, Any]:
             "v_knots": knots, "v_mults": mults, "poles": poles}
 
 
+def _tgrid(n: int) -> dict[str, Any]:
+    """A full n x n T-mesh (every vertex on a regular grid)."""
+    vertices = [{"s": float(i), "t": float(j), "point": [float(i), float(j), 0.0]} for i in range(n) for j in range(n)]
+    edges = [[i * n + j, (i + 1) * n + j] for i in range(n - 1) for j in range(n)]
+    edges += [[i * n + j, i * n + j + 1] for i in range(n) for j in range(n - 1)]
+    return {"kind": "tspline", "vertices": vertices, "edges": edges}
+
+
 #: (name, path, body, code, field): valid requests whose cost is over a budget of SETTINGS.
 EXPENSIVE: list[tuple[str, str, dict[str, Any], str, str]] = [
     ("evaluate 10^6 points with derivatives", "/v1/evaluate",
@@ -335,6 +343,11 @@ EXPENSIVE: list[tuple[str, str, dict[str, Any], str, str]] = [
      {"surface": _grid_bspline(60, 25)}, "too_expensive", "surface"),
     ("analyze 15 x 15 spans of degree 25", "/v1/operations/analyze",
      {"surface": _grid_bspline(40, 25)}, "too_expensive", "grid"),
+    ("cross-check of a 50 x 50 interpolation (OCCT's approximation oracle)", "/v1/crosscheck",
+     {"surface": {"kind": "interpolation", "method": "bspline",
+                  "points": [[[i, j, (i * j % 7) / 7] for j in range(50)] for i in range(50)]}},
+     "too_expensive", "surface.points"),
+    ("a T-mesh of 5,041 vertices", "/v1/convert", {"surface": _tgrid(71)}, "too_expensive", "surface.vertices"),
     ("isocurve checks on 75 pieces of degree 25", "/v1/operations/isocurve",
      {"surface": _grid_bspline(100, 25), "direction": "u", "at": 0.5, "samples": 1000}, "too_expensive", "samples"),
 ]
