@@ -328,7 +328,9 @@ def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:
 MESH_FORMATS: dict[str, str] = {"stl": "model/stl", "obj": "model/obj", "ply": "application/ply"}
 
 
-def ffd_mesh(data: bytes, fmt: str, lattice: Mapping[str, Any], max_vertices: int) -> Export:
+def ffd_mesh(
+    data: bytes, fmt: str, lattice: Mapping[str, Any], max_vertices: int, max_work: int | None = None
+) -> Export:
     """Deform an uploaded mesh's vertices by a lattice; the answer is the mesh in the same format."""
     import io
 
@@ -366,6 +368,14 @@ def ffd_mesh(data: bytes, fmt: str, lattice: Mapping[str, Any], max_vertices: in
         )
     if not np.all(np.isfinite(vertices)):
         raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
+    work = int(vertices.shape[0]) * int(np.prod([d + 1 for d in lat.degrees]))
+    if max_work is not None and work > max_work:
+        raise InvalidInput(
+            f"deforming {vertices.shape[0]} vertices by a lattice of degrees {list(lat.degrees)} would cost "
+            f"{work:.3g} basis products, over the budget of {max_work:.3g}; send fewer vertices or lower degrees",
+            code="too_expensive",
+            field=("file",),
+        )
     moved = deform_points(lat, vertices)
     out = trimesh.Trimesh(vertices=moved, faces=faces, process=False).export(file_type=fmt)
     payload = out.encode() if isinstance(out, str) else bytes(out)

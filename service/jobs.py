@@ -86,7 +86,8 @@ def _import(kw: dict[str, Any]) -> dict[str, Any]:
 
 
 def _ffd_mesh(kw: dict[str, Any]) -> engine.Export:
-    return engine.ffd_mesh(kw["data"], kw["format"], kw["lattice"], kw["settings"].max_eval_points)
+    settings = _settings(kw)
+    return engine.ffd_mesh(kw["data"], kw["format"], kw["lattice"], settings.max_eval_points, settings.max_eval_work)
 
 
 def _isocurve_file(kw: dict[str, Any]) -> engine.Export:

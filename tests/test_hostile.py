@@ -360,3 +360,17 @@ def test_expensive_requests_are_refused_before_the_work(
     r = client.post(path, json=body)
     assert r.status_code == 422, (name, r.status_code, r.text[:300])
     assert (r.json()["code"], r.json()["field"]) == (code, field), (name, r.json())
+
+
+def test_ffd_of_a_large_mesh_by_a_high_degree_lattice_is_refused(client: TestClient) -> None:
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=6)  # 40,962 vertices
+    data = sphere.export(file_type="ply")
+    lattice = {"origin": [-1, -1, -1], "axes": [[2, 0, 0], [0, 2, 0], [0, 0, 2]], "degrees": [25, 25, 25]}
+    r = client.post("/v1/ffd/mesh", files={"file": ("s.ply", data)}, data={"lattice": json.dumps(lattice)})
+    assert r.status_code == 422, r.text[:300]
+    assert (r.json()["code"], r.json()["field"]) == ("too_expensive", "file")
+    small = {**lattice, "degrees": [1, 1, 1]}
+    ok = client.post("/v1/ffd/mesh", files={"file": ("s.ply", data)}, data={"lattice": json.dumps(small)})
+    assert ok.status_code == 200 and ok.headers["x-surfbridge-vertices"] == str(len(sphere.vertices))
