@@ -348,6 +348,18 @@ EXPENSIVE: list[tuple[str, str, dict[str, Any], str, str]] = [
                   "points": [[[i, j, (i * j % 7) / 7] for j in range(50)] for i in range(50)]}},
      "too_expensive", "surface.points"),
     ("a T-mesh of 5,041 vertices", "/v1/convert", {"surface": _tgrid(71)}, "too_expensive", "surface.vertices"),
+    # found by fuzzing: 95k triangles in 26 s (relative mode scales the deflection by each edge's box)
+    ("relative-mode mesh of a folded skin at angular 0.05", "/v1/export/stl",
+     {"surface": {"kind": "skinning", "u_degree": 3, "parametrization": "chord_length", "sections": [
+         {"kind": "bezier_curve", "poles": [[0, 0, 0], [1, 0, 0.8], [2, 0, 0.6], [-2.999999999999, 0, 0]]},
+         {"kind": "bspline_curve", "degree": 2, "knot_vector": [0, 0, 0, 0.3, 1, 1, 1],
+          "poles": [[0, 1, 0.2], [0.8, 1.1, 1.0], [2.2, 0.9, 1.1], [3, 1, 0.1]]},
+         {"kind": "bspline_curve", "degree": 2, "knots": [0, 1], "mults": [3, 3],
+          "poles": [[0, 2.2, 0], [1.5, 2.2, 1.5], [3, 2.2, 0]], "weights": [1, 0.7071067811865475, 1]},
+         {"kind": "bspline_curve", "degree": 3, "knots": [0, 0.5, 1.2, 2], "mults": [4, 1, 1, 4],
+          "poles": [[0, 3, 0], [0.5, 3.1, 0.4], [1.2, 3, 0.9], [2.0, 2.9, 0.8], [2.6, 3, 0.3], [3, 3, 0]]}]},
+      "mesh": {"relative": True, "linear_deflection": 0.001, "angular_deflection": 0.05}},
+     "triangle_budget", "mesh.linear_deflection"),
     ("isocurve checks on 75 pieces of degree 25", "/v1/operations/isocurve",
      {"surface": _grid_bspline(100, 25), "direction": "u", "at": 0.5, "samples": 1000}, "too_expensive", "samples"),
 ]
