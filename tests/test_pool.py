@@ -60,3 +60,44 @@ def test_service_answers_a_timeout_as_504_and_keeps_serving() -> None:
         app.state.pool.config = PoolConfig(workers=1, job_timeout=60.0)
         ok = c.post("/v1/convert", json={"surface": example("nurbs_wave")})
         assert ok.status_code == 200 and ok.json()["exact"] is True
+
+
+def test_a_worker_killed_mid_request_answers_500_and_the_next_request_is_served() -> None:
+    import os
+    import signal
+    import threading
+    import time
+
+    app = create_app(Settings(workers=1, job_timeout=30.0))
+    with TestClient(app) as c:
+        pool = app.state.pool
+        pool.wait_ready()
+        (pid,) = pool.worker_pids()
+        answers: list[object] = []
+
+        def slow() -> None:
+            try:
+                answers.append(pool.run("_selftest", {"mode": "hang"}))
+            except WorkerCrashed as exc:
+                answers.append(exc)
+
+        t = threading.Thread(target=slow)
+        t.start()
+        time.sleep(0.5)  # the job is running in the worker
+        os.kill(pid, signal.SIGKILL)
+        t.join(timeout=20)
+        (crash,) = answers
+        assert isinstance(crash, WorkerCrashed) and crash.exitcode == -signal.SIGKILL
+        assert not crash.kernel_fault  # killed from outside: not the input's fault
+        ok = c.post("/v1/convert", json={"surface": example("nurbs_wave")})
+        assert ok.status_code == 200 and ok.json()["exact"] is True
+        assert pool.worker_pids() != [pid]
+
+
+def test_kernel_faults_are_told_from_outside_kills() -> None:
+    import signal
+
+    for code, fault in ((-signal.SIGSEGV, True), (-signal.SIGABRT, True), (-signal.SIGKILL, False), (1, False)):
+        err = WorkerCrashed("x")
+        err.exitcode = code
+        assert err.kernel_fault is fault, code
