@@ -368,6 +368,18 @@ def ffd_mesh(
         )
     if not np.all(np.isfinite(vertices)):
         raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
+    from converters import limits
+
+    if np.abs(vertices).max() > limits.MAX_COORDINATE:
+        raise InvalidInput(
+            f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
+            code="coordinate_too_large",
+            field=("file",),
+        )
+    if faces.min() < 0 or faces.max() >= vertices.shape[0]:
+        raise InvalidInput(
+            f"a face refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file", field=("file",)
+        )
     work = int(vertices.shape[0]) * int(np.prod([d + 1 for d in lat.degrees]))
     if max_work is not None and work > max_work:
         raise InvalidInput(

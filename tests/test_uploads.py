@@ -160,3 +160,34 @@ def test_layout_checks_directly() -> None:
         check_step(ok.replace(b"ENDSEC;\nEND", b"#3=C();\n#4=D();\nENDSEC;\nEND"), limits)
     with pytest.raises(InvalidInput, match="IGES records must be 80 columns"):
         check_iges(b"short\n", limits)
+
+
+LATTICE = '{"origin": [0, 0, 0], "axes": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "degrees": [1, 1, 1]}'
+#: malformed meshes for POST /v1/ffd/mesh -> the expected code (all name ``file``); the last two were
+#: answered 200 with garbage before (found by fuzzing the upload).
+MESHES: dict[str, tuple[str, bytes, str]] = {
+    "obj face index out of range": ("a.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 999\n", "bad_file"),
+    "obj NaN vertex": ("a.obj", b"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "not_finite"),
+    "stl lying triangle count": ("a.stl", b"\x00" * 80 + (2**31).to_bytes(4, "little") + b"\x00" * 50, "bad_file"),
+    "ply lying vertex count": (
+        "a.ply",
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+        b"property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" + b"\x00" * 100,
+        "bad_file",
+    ),
+    "obj coordinates 1e308": ("a.obj", b"v 1e308 0 0\nv 1e308 1e308 0\nv 0 1 0\nf 1 2 3\n", "coordinate_too_large"),
+    "ply face index out of range": (
+        "a.ply",
+        b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+        "bad_file",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(MESHES))
+def test_malformed_meshes_for_ffd_are_refused(client: TestClient, name: str) -> None:
+    filename, data, code = MESHES[name]
+    r = client.post("/v1/ffd/mesh", files={"file": (filename, data)}, data={"lattice": LATTICE})
+    assert r.status_code == 422, (name, r.status_code, r.text[:200])
+    assert (r.json()["code"], r.json()["field"]) == (code, "file"), name
