@@ -77,7 +77,14 @@ ExportFormat = Enum("ExportFormat", {k: k for k in engine.EXPORT_FORMATS}, type=
 
 
 def make_pool(settings: Settings) -> WorkerPool | InlinePool:
-    """The job runner the settings ask for (supervised processes, or inline when workers = 0)."""
+    """The job runner the settings ask for (supervised processes, or inline when workers = 0).
+
+    The compiled evaluation kernels are compiled (first run on a machine, ~25 s) or loaded from their
+    cache here, once, before any worker starts: the workers then load them from the cache.
+    """
+    from converters import _kernels
+
+    _kernels.warm()
     if settings.workers <= 0:
         return InlinePool()
     return WorkerPool(
@@ -277,7 +284,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.post("/v1/evaluate", tags=["geometry"], responses=ERRORS, response_model=EvaluateResponse)
     def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
-        """Native evaluation: points, derivatives up to order 2 and unit normals, vectorized."""
+        """Points, derivatives up to order 2 and unit normals, vectorized: by the construction's own evaluator
+        or, by default where exact, by the compiled B-spline evaluator on its converted patches (``evaluator``)."""
         out = pool.run(
             "evaluate",
             {
@@ -288,6 +296,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "derivatives": req.derivatives,
                 "normals": req.normals,
                 "clamp": req.clamp,
+                "evaluator": req.evaluator,
             },
         )
         return _fast_json(out)

@@ -82,8 +82,9 @@ def eval_terms(derivatives: int, normals: bool) -> int:
     return 1 + (2 if derivatives >= 1 else 0) + (3 if derivatives >= 2 else 0) + (1 if normals else 0)
 
 
-def check_evaluate(surface: Surface, points: int, derivatives: int, normals: bool, settings: Settings,
-                   field: str) -> None:
+def check_evaluate(
+    surface: Surface, points: int, derivatives: int, normals: bool, settings: Settings, field: str
+) -> None:
     """Refuse an evaluation whose answer or work is over budget.
 
     Raises:
@@ -142,8 +143,7 @@ def check_poles(surface: Surface, settings: Settings, field: Sequence[str | int]
     n = _poles(_patches(surface))
     if n > settings.max_total_poles:
         raise _too_expensive(
-            f"the converted surface has {n} poles in all, over the limit of {settings.max_total_poles} for "
-            "kernel work",
+            f"the converted surface has {n} poles in all, over the limit of {settings.max_total_poles} for kernel work",
             field,
         )
     return n
@@ -226,8 +226,9 @@ def check_operation(op: str, surface: Surface, body: Mapping[str, Any], settings
             )
 
 
-def estimate_triangles(patches: Sequence[BSplineSurface], deflection: float, angle: float, relative: bool,
-                       size: float, grid: int = 24) -> float:
+def estimate_triangles(
+    patches: Sequence[BSplineSurface], deflection: float, angle: float, relative: bool, size: float, grid: int = 24
+) -> float:
     """BRepMesh's triangle count, estimated from the patches' curvature on a sample grid.
 
     Along each iso-line a chord of length ``h`` deviates ``h^2 |S''| / 8`` from an arc: the number of

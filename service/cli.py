@@ -182,9 +182,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--host", default=None, help="default: SURFBRIDGE_HOST or 127.0.0.1 (loopback only)")
     s.add_argument("--port", type=int, default=None, help="default: SURFBRIDGE_PORT or 8000")
     s.add_argument("--log-level", default="info")
-    s.add_argument(
-        "--log-format", default="json", choices=["json", "text"], help="request log lines (default: json)"
-    )
+    s.add_argument("--log-format", default="json", choices=["json", "text"], help="request log lines (default: json)")
     s.set_defaults(func=_cmd_serve)
 
     c = sub.add_parser("convert", help="one construction to a file, with the cross-check report")

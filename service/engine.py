@@ -89,8 +89,9 @@ def evaluate(
     derivatives: int = 0,
     normals: bool = False,
     clamp: bool = False,
+    evaluator: str = "auto",
 ) -> dict[str, Any]:
-    """Native evaluation at params or on a grid, all points at once."""
+    """Evaluation at params or on a grid, all points at once (``evaluator``: see ``Surface.evaluate_grid``)."""
     if (params is None) == (grid is None):
         raise InvalidInput("give exactly one of params or grid", code="params_or_grid", field=("params",))
     if params is not None:
@@ -120,7 +121,7 @@ def evaluate(
                 )
             uv = np.stack(to_uv(uv), axis=1)
         u, v = surface.check_params(uv[:, 0], uv[:, 1], clamp=clamp, field="params")
-        res = surface.evaluate(u, v, derivatives, normals)
+        res = surface.evaluate(u, v, derivatives, normals, evaluator)
         out: dict[str, Any] = {"params": np.stack([u, v], axis=1)}
     else:
         assert grid is not None
@@ -134,12 +135,13 @@ def evaluate(
         if surface.tensor_domain:
             (u0, u1), (v0, v1) = surface.domain()
             us, vs = _grid_values(u0, u1, nu), _grid_values(v0, v1, nv)
-            res = {k: a.reshape(-1, 3) for k, a in surface.evaluate_grid(us, vs, derivatives, normals).items()}
+            grid_res = surface.evaluate_grid(us, vs, derivatives, normals, evaluator)
+            res = {k: a.reshape(-1, 3) for k, a in grid_res.items()}
             uu, vv = np.meshgrid(us, vs, indexing="ij")
             gu, gv = uu.ravel(), vv.ravel()
         else:
             gu, gv = surface.grid(nu, nv)
-            res = surface.evaluate(gu, gv, derivatives, normals)
+            res = surface.evaluate(gu, gv, derivatives, normals, evaluator)
         out = {"params": np.stack([gu, gv], axis=1), "grid": {"nu": nu, "nv": nv}}
     out.update(res)
     return out
@@ -208,6 +210,31 @@ def _mesh_params(surface: Surface, mesh: Mapping[str, Any] | None, settings: Set
     return lin, ang, relative
 
 
+def _mesher(mesh: Mapping[str, Any] | None, relative: bool) -> str:
+    """The mesher a request gets: ``auto`` is native unless BRepMesh-only options are given."""
+    mesh = mesh or {}
+    chosen = str(mesh.get("mesher") or "auto")
+    brep_only = [
+        k
+        for k, given in (("angular_deflection", mesh.get("angular_deflection") is not None), ("relative", relative))
+        if given
+    ]
+    if chosen == "auto":
+        return "brepmesh" if brep_only else "native"
+    if chosen == "native" and brep_only:
+        raise InvalidInput(
+            f"{brep_only[0]} is a BRepMesh option; the native mesher is driven by linear_deflection alone"
+            ' (use "mesher": "brepmesh")',
+            code="unsupported_option",
+            field=("mesh", brep_only[0]),
+        )
+    if chosen not in ("native", "brepmesh"):
+        raise InvalidInput(
+            f"mesher must be auto, native or brepmesh; got {chosen!r}", code="bad_value", field=("mesh", "mesher")
+        )
+    return chosen
+
+
 def export_check(
     surface: Surface, conv: Any, occt: Any, samples: int, geoms: list[Any] | None = None
 ) -> tuple[float, bool]:
@@ -262,16 +289,40 @@ def export(
     media, ext, is_mesh = EXPORT_FORMATS[fmt]
     conv = surface.to_bspline()
     headers: dict[str, str] = {"X-Surfbridge-Exact": str(conv.exact).lower()}
+    native = False
     if is_mesh:  # the mesh parameters and the triangle budget are refused before any kernel work
         from .budget import check_mesh
 
         lin, ang, relative = _mesh_params(surface, mesh, settings)
-        check_mesh(surface, lin, ang, relative, settings)
+        native = _mesher(mesh, relative) == "native"
+        if not native:
+            check_mesh(surface, lin, ang, relative, settings)
     geoms = [occt.to_geom(p) for p in conv.patches]  # built once: checked, then written
     if run_check:
         deviation, passed = export_check(surface, conv, occt, settings.export_check_samples, geoms)
         headers["X-Surfbridge-Max-Deviation"] = repr(deviation)
         headers["X-Surfbridge-Check-Passed"] = str(passed).lower()
+    if native:
+        from converters.mesher import free_edges, mesh_patches
+
+        nm = mesh_patches(conv.patches, lin, max_triangles=settings.max_triangles)
+        boundary = free_edges(nm.triangles)[0]
+        if solid and boundary:
+            raise InvalidInput(
+                f"the mesh has {boundary} boundary edges: the surface is not closed, so it bounds no solid",
+                code="not_closed",
+                field=("solid",),
+            )
+        headers.update(
+            {
+                "X-Surfbridge-Mesher": "native",
+                "X-Surfbridge-Mesh-Bound": repr(float(nm.bound)),
+                "X-Surfbridge-Mesh-Free-Edges": str(boundary),
+                "X-Surfbridge-Triangles": str(int(nm.triangles.shape[0])),
+                "X-Surfbridge-Linear-Deflection": repr(lin),
+            }
+        )
+        return Export(occt.mesh_bytes(nm, fmt), media, f"{name}.{ext}", headers)
     shape = occt.make_shape(conv.patches, sew=solid or is_mesh, geoms=geoms)
     if solid:
         try:
@@ -295,6 +346,7 @@ def export(
                 field=("mesh", "linear_deflection"),
             )
         data = occt.mesh_bytes(m, fmt)
+        headers["X-Surfbridge-Mesher"] = "brepmesh"
         headers["X-Surfbridge-Triangles"] = str(int(m.triangles.shape[0]))
         headers["X-Surfbridge-Linear-Deflection"] = repr(lin)
     return Export(data, media, f"{name}.{ext}", headers)

@@ -42,6 +42,7 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
         derivatives=kw.get("derivatives", 0),
         normals=kw.get("normals", False),
         clamp=kw.get("clamp", False),
+        evaluator=kw.get("evaluator", "auto"),
     )
 
 
@@ -139,7 +140,9 @@ def run(name: str, kwargs: dict[str, Any]) -> Any:
 
 
 def warm_up() -> None:
-    """Import the kernel once at worker start so the first request does not pay for it."""
-    from converters import occt
+    """Import OCCT and load the compiled evaluation kernels once at worker start, so that the first
+    request pays for neither (the kernels come from the cache the server filled before spawning)."""
+    from converters import _kernels, occt
 
     occt.occt_version()
+    _kernels.warm()

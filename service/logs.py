@@ -49,9 +49,7 @@ class TextFormatter(logging.Formatter):
     """A human-readable line: ts level message key=value ..."""
 
     def format(self, record: logging.LogRecord) -> str:
-        extras = " ".join(
-            f"{k}={getattr(record, k)}" for k in REQUEST_FIELDS if getattr(record, k, None) is not None
-        )
+        extras = " ".join(f"{k}={getattr(record, k)}" for k in REQUEST_FIELDS if getattr(record, k, None) is not None)
         line = f"{_ts(record)} {record.levelname.lower():7s} {record.getMessage()}"
         line = f"{line} {extras}" if extras else line
         if record.exc_info:

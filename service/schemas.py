@@ -413,6 +413,14 @@ class EvaluateRequest(_Model):
     derivatives: int = Field(0, ge=0, le=limits.MAX_DERIVATIVE_ORDER, description="0, 1 or 2")
     normals: bool = False
     clamp: bool = Field(False, description="clamp parameters into the domain instead of refusing them (422)")
+    evaluator: Literal["auto", "native", "patches"] = Field(
+        "auto",
+        description='"native": the construction\'s own defining evaluator (de Casteljau, the Boolean sum, the '
+        'blending-function sum ...); "patches": the compiled B-spline evaluator on the exact converted patches '
+        "(the construction's parameters mapped onto each patch; 422 no_exact_patches where there is no exact "
+        'conversion with constant per-patch parameter scales); "auto" (default): the patches where they apply, '
+        "else native. Both agree to rounding (the cross-check measures it).",
+    )
 
 
 class EvaluateResponse(BaseModel):
@@ -488,7 +496,15 @@ class MeshOptions(_Model):
     )
     angular_deflection: float | None = Field(None, gt=0, description="radians, 0.02..1.0; default 0.5")
     relative: bool = Field(False, description="linear_deflection is relative to each edge's size (BRepMesh)")
-    mesher: Literal["brepmesh"] = "brepmesh"
+    mesher: Literal["auto", "native", "brepmesh"] = Field(
+        "auto",
+        description='"native": the certified mesher on the exact B-spline patches: every mesh point lies within '
+        "the reported bound (X-Surfbridge-Mesh-Bound, <= linear_deflection) of the surface and every surface "
+        "point within it of the mesh; watertight across patches and seams. "
+        '"brepmesh": OCCT BRepMesh_IncrementalMesh (honours angular_deflection and relative, states no bound). '
+        '"auto" (default): native, unless angular_deflection or relative is given (then brepmesh). The '
+        "X-Surfbridge-Mesher header names the mesher used.",
+    )
 
 
 class ExportRequest(_Model):

@@ -483,3 +483,56 @@ def test_geometry_the_kernel_refuses_is_422_not_500(client: TestClient) -> None:
     spec = {"kind": "torus", "major_radius": 9e8, "minor_radius": 1e-5}
     body = _problem(client.post("/v1/export/step", json={"surface": spec}), 422)
     assert body["field"] == "surface" and body["code"].startswith(("invalid_", "occt_", "mesh_"))
+
+
+def _stl_vertices(data: bytes) -> np.ndarray:
+    import trimesh
+
+    m = trimesh.load(io.BytesIO(data), file_type="stl", process=False)
+    return np.asarray(m.vertices, dtype=np.float64)
+
+
+def test_export_mesh_native_by_default_with_its_certified_bound(client: TestClient) -> None:
+    spec = {"kind": "sphere", "radius": 2.0, "center": [1.0, -0.5, 0.25], "method": "octants"}
+    r = client.post("/v1/export/stl", json={"surface": spec, "mesh": {"linear_deflection": 0.01}})
+    assert r.status_code == 200, r.text
+    assert r.headers["X-Surfbridge-Mesher"] == "native"
+    bound = float(r.headers["X-Surfbridge-Mesh-Bound"])
+    assert 0.0 < bound <= 0.01
+    assert r.headers["X-Surfbridge-Mesh-Free-Edges"] == "0"  # a closed sphere: watertight
+    pts = _stl_vertices(r.content)
+    radius = np.linalg.norm(pts - np.array([1.0, -0.5, 0.25]), axis=1)
+    assert np.abs(radius - 2.0).max() <= 1e-6  # STL stores float32
+    # chord midpoints (inside the sphere) stay within the bound of it
+    tri = pts.reshape(-1, 3, 3)
+    mid = 0.5 * (tri[:, 0] + tri[:, 1])
+    sag = 2.0 - np.linalg.norm(mid - np.array([1.0, -0.5, 0.25]), axis=1)
+    assert sag.max() <= bound + 1e-6 and sag.max() > 0.1 * bound
+    assert int(r.headers["X-Surfbridge-Triangles"]) == tri.shape[0]
+
+
+def test_export_mesh_mesher_choice(client: TestClient) -> None:
+    spec = example("hemisphere_bezier")
+    r = client.post("/v1/export/stl", json={"surface": spec, "mesh": {"angular_deflection": 0.3}})
+    assert r.status_code == 200 and r.headers["X-Surfbridge-Mesher"] == "brepmesh"
+    assert "X-Surfbridge-Mesh-Bound" not in r.headers
+    r = client.post("/v1/export/stl", json={"surface": spec, "mesh": {"mesher": "brepmesh"}})
+    assert r.status_code == 200 and r.headers["X-Surfbridge-Mesher"] == "brepmesh"
+    bad = client.post("/v1/export/stl", json={"surface": spec, "mesh": {"mesher": "native", "relative": True}})
+    _problem(bad, 422, "unsupported_option", "mesh.relative")
+    open_solid = client.post("/v1/export/stl", json={"surface": spec, "solid": True, "mesh": {"mesher": "native"}})
+    _problem(open_solid, 422, "not_closed", "solid")
+
+
+def test_evaluate_evaluator_choice(client: TestClient) -> None:
+    spec = example("torus_7")
+    body = {"surface": spec, "grid": {"nu": 9, "nv": 7}, "derivatives": 1, "normals": True}
+    auto = client.post("/v1/evaluate", json=body).json()
+    native = client.post("/v1/evaluate", json={**body, "evaluator": "native"}).json()
+    for key in ("points", "du", "dv", "normals"):
+        a, b = np.asarray(auto[key]), np.asarray(native[key])
+        assert a.shape == b.shape == (63, 3)
+        assert np.abs(a - b).max() <= 1e-12 * max(1.0, float(np.abs(b).max())), key
+    tri = example("triangular_convexity_counterexample")
+    r = client.post("/v1/evaluate", json={"surface": tri, "params": [[0.2, 0.3]], "evaluator": "patches"})
+    _problem(r, 422, "no_exact_patches", "evaluator")
