@@ -154,16 +154,10 @@ def section(args: argparse.Namespace) -> str:
 
 def replace_section(path: Path, text: str) -> None:
     """Put ``text`` (starting with HEADING) in place of the file's section of that heading, or append it."""
-    old = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n\n"
-    lines = old.splitlines(keepends=True)
-    start = next((i for i, line in enumerate(lines) if line.rstrip("\n") == HEADING), None)
-    if start is None:
-        body = old if old.endswith("\n\n") else old.rstrip("\n") + "\n\n"
-        path.write_text(body + text, encoding="utf-8")
-        return
-    end = next((i for i in range(start + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
-    tail = "".join(lines[end:])
-    path.write_text("".join(lines[:start]) + text + ("\n" + tail if tail else ""), encoding="utf-8")
+    sys.path.insert(0, str(ROOT / "bench"))
+    from run_all import replace_section as replace
+
+    replace(path, HEADING, text)
 
 
 def main() -> None:
