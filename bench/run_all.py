@@ -152,11 +152,16 @@ def table(rows: list[dict[str, Any]]) -> list[str]:
     return lines
 
 
-def replace_section(path: Path, heading: str, text: str) -> None:
-    """Put ``text`` (starting with ``heading``) in place of that section of ``path``, or append it."""
+def replace_section(path: Path, heading: str, text: str, first: bool = False) -> None:
+    """Put ``text`` (starting with ``heading``) in place of that section of ``path``, or add it: at the end,
+    or right after the title when ``first``."""
     old = path.read_text(encoding="utf-8") if path.exists() else "# Benchmarks\n\n"
     lines = old.splitlines(keepends=True)
     start = next((i for i, line in enumerate(lines) if line.rstrip("\n") == heading), None)
+    if start is None and first:
+        at = next((i for i, line in enumerate(lines) if line.startswith("## ")), len(lines))
+        path.write_text("".join(lines[:at]) + text + "\n" + "".join(lines[at:]), encoding="utf-8")
+        return
     if start is None:
         body = old if old.endswith("\n\n") else old.rstrip("\n") + "\n\n"
         path.write_text(body + text, encoding="utf-8")
@@ -177,11 +182,13 @@ def main() -> None:
     if unknown:
         ap.error(f"unknown section(s): {', '.join(unknown)}")
     a.out.parent.mkdir(parents=True, exist_ok=True)
-    command = "python bench/run_all.py" + (" --quick" if a.quick else "") + (f" --only {a.only}" if a.only else "")
+    only = "" if wanted == list(SECTIONS) else f" --only {','.join(wanted)}"
+    command = ".venv/bin/python bench/run_all.py" + (" --quick" if a.quick else "") + only
     replace_section(
         a.out,
         "## Machine",
         "\n".join(["## Machine", "", *machine(), f"- command: `{command}`", ""]) + "\n",
+        first=True,
     )
     for name in wanted:
         heading, about = SECTIONS[name]
