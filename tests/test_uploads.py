@@ -6,8 +6,8 @@ from __future__ import annotations
 import random
 import re
 from collections.abc import Iterator
+from typing import Any
 
-import httpx
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
@@ -37,13 +37,13 @@ def files(client: TestClient) -> dict[str, bytes]:
     return out
 
 
-def _post(c: TestClient, data: bytes, multipart: bool = False) -> httpx.Response:
+def _post(c: TestClient, data: bytes, multipart: bool = False) -> Any:
     if multipart:
         return c.post("/v1/import", files={"file": ("upload.bin", data, "application/octet-stream")})
     return c.post("/v1/import", content=data, headers={"content-type": "application/octet-stream"})
 
 
-def _assert_answered(r: httpx.Response, what: str) -> dict:  # type: ignore[type-arg]
+def _assert_answered(r: Any, what: str) -> dict:  # type: ignore[type-arg]
     assert r.status_code in (200, 422), (what, r.status_code, r.text[:300])
     body = r.json()
     if r.status_code == 422:
