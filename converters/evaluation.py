@@ -12,7 +12,8 @@ from . import _kernels
 
 __all__ = ["rational_quotient", "unit_normals", "named", "NAMES", "NORMAL_EPS"]
 
-#: a normal is undefined where ``|du x dv| <= NORMAL_EPS |du| |dv|``.
+#: a normal is undefined where ``|du x dv| <= NORMAL_EPS max(|du|, |dv|)²`` (a rounding-noise tangent
+#: at a collapsed edge gives no normal; parametrizations with |du|/|dv| beyond ~1e14 count as degenerate).
 NORMAL_EPS = 1e-14
 
 #: (k, l) -> the field name used by the API.

@@ -260,8 +260,12 @@ class Surface(ABC):
             out = self._grid_through_patches(us, vs, nder, normals)
             if out is not None:
                 return out
-            if evaluator == "patches":
-                raise _no_patches(self.kind)
+            if evaluator == "patches":  # a map that does not keep the grid a grid: the points one by one
+                uu, vv = np.meshgrid(us, vs, indexing="ij")
+                flat = self._points_through_patches(uu.ravel(), vv.ravel(), nder, normals)
+                if flat is None:
+                    raise _no_patches(self.kind)
+                return {k: a.reshape((us.size, vs.size) + a.shape[1:]) for k, a in flat.items()}
         d = self.derivatives_grid(us, vs, max(nder, 1 if normals else 0))
         return named(d, nder, normals)
 

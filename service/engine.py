@@ -297,7 +297,8 @@ def export(
         native = _mesher(mesh, relative) == "native"
         if not native:
             check_mesh(surface, lin, ang, relative, settings)
-    geoms = [occt.to_geom(p) for p in conv.patches]  # built once: checked, then written
+    # built once: checked, then written (the native mesher writes no OCCT shape)
+    geoms = [occt.to_geom(p) for p in conv.patches] if run_check or not native else None
     if run_check:
         deviation, passed = export_check(surface, conv, occt, settings.export_check_samples, geoms)
         headers["X-Surfbridge-Max-Deviation"] = repr(deviation)
@@ -316,7 +317,8 @@ def export(
         headers.update(
             {
                 "X-Surfbridge-Mesher": "native",
-                "X-Surfbridge-Mesh-Bound": repr(float(nm.bound)),
+                # against the patches; an approximate conversion adds its own measured error
+                "X-Surfbridge-Mesh-Bound": repr(float(nm.bound) + (0.0 if conv.exact else float(conv.max_error))),
                 "X-Surfbridge-Mesh-Free-Edges": str(boundary),
                 "X-Surfbridge-Triangles": str(int(nm.triangles.shape[0])),
                 "X-Surfbridge-Linear-Deflection": repr(lin),

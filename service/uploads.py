@@ -24,8 +24,9 @@ from converters.errors import InvalidInput
 __all__ = ["UploadLimits", "sniff_format", "check_step", "check_iges", "check_upload"]
 
 #: a STEP string literal ('' escapes a quote inside) and a comment.
-_STEP_STRING = re.compile(rb"'(?:[^']|'')*'", re.S)
-_STEP_COMMENT = re.compile(rb"/\*.*?\*/", re.S)
+#: a string literal or a comment, whichever starts first (one left-to-right pass: an apostrophe inside a
+#: comment starts no string, and ``/*`` inside a string starts no comment).
+_STEP_STRING_OR_COMMENT = re.compile(rb"'(?:[^']|'')*'|/\*.*?\*/", re.S)
 _STEP_ENTITY = re.compile(rb"#\s*\d+\s*=")
 _FIELD = ("file",)
 
@@ -78,7 +79,7 @@ def check_step(data: bytes, limits: UploadLimits) -> None:
     Raises:
         InvalidInput: ``malformed_step`` (layout) or ``step_too_complex`` (entities, nesting), field ``file``.
     """
-    body = _STEP_COMMENT.sub(b" ", _STEP_STRING.sub(b"''", data))
+    body = _STEP_STRING_OR_COMMENT.sub(lambda m: b"''" if m.group(0)[:1] == b"'" else b" ", data)
     text = body.lstrip()
     if not text.startswith(b"ISO-10303-21"):
         raise _refuse("a STEP file starts with ISO-10303-21;", "malformed_step")

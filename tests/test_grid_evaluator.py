@@ -109,3 +109,21 @@ def test_auto_scattered_equals_the_native_evaluator(name: str) -> None:
             assert np.abs(auto[key] - native[key]).max() <= 1e-11 * ref, (name, key)
     defined = np.linalg.norm(native["normals"], axis=-1) > 0.5
     assert np.abs(auto["normals"][defined] - native["normals"][defined]).max() <= 1e-10, name
+
+
+def test_patches_on_a_grid_fall_back_to_point_by_point(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Where the grid shortcut does not apply (here: more patches than it takes), "patches" still answers
+    through the patches, point by point, and agrees with the native evaluator."""
+    import converters.surface as surface_module
+
+    monkeypatch.setattr(surface_module, "MAX_GRID_PIECES", 4)
+    s = build(example("sphere_octants"))
+    assert len(s.to_bspline().patches) == 8
+    us, vs = _grid(s, 9, 7)
+    assert s._grid_through_patches(us, vs, 1, False) is None
+    via = s.evaluate_grid(us, vs, 1, True, "patches")
+    native = s.evaluate_grid(us, vs, 1, True, "native")
+    assert via["points"].shape == (9, 7, 3)
+    assert np.abs(via["points"] - native["points"]).max() <= 1e-13 * s.size()
+    ref = max(float(np.abs(native[k]).max()) for k in ("du", "dv"))
+    assert max(float(np.abs(via[k] - native[k]).max()) for k in ("du", "dv")) <= 1e-11 * ref

@@ -163,6 +163,11 @@ def test_crosscheck_deviation_map(client: TestClient) -> None:
     m = rep["deviation_map"]
     assert len(m["u"]) == len(m["v"]) == len(m["points"]) == len(m["deviation"]) == rep["samples"] >= 81
     assert max(m["deviation"]) == rep["max_point_deviation"]
+    # each deviation is |native - OCCT| at its sample: recomputed here with OCCT on the converted patch
+    patch = build(spec).to_bspline().patches[0]
+    theirs = occt.evaluate(patch, np.asarray(m["u"]), np.asarray(m["v"]), 0)[:, 0, 0]
+    expected = np.linalg.norm(np.asarray(m["points"]) - theirs, axis=1)
+    assert np.array_equal(np.asarray(m["deviation"]), expected)
     pts = np.asarray(m["points"])
     # the hemisphere of the example is centred at the origin: every native sample is at the same distance
     r = np.linalg.norm(pts, axis=1)
@@ -533,6 +538,10 @@ def test_evaluate_evaluator_choice(client: TestClient) -> None:
         a, b = np.asarray(auto[key]), np.asarray(native[key])
         assert a.shape == b.shape == (63, 3)
         assert np.abs(a - b).max() <= 1e-12 * max(1.0, float(np.abs(b).max())), key
+    patches = client.post("/v1/evaluate", json={**body, "evaluator": "patches"}).json()
+    assert np.abs(np.asarray(patches["points"]) - np.asarray(native["points"])).max() <= 1e-12 * 8
     tri = example("triangular_convexity_counterexample")
+    grid_tri = client.post("/v1/evaluate", json={"surface": tri, "grid": {"nu": 3, "nv": 3}, "evaluator": "patches"})
+    _problem(grid_tri, 422, "no_exact_patches", "evaluator")
     r = client.post("/v1/evaluate", json={"surface": tri, "params": [[0.2, 0.3]], "evaluator": "patches"})
     _problem(r, 422, "no_exact_patches", "evaluator")

@@ -191,3 +191,16 @@ def test_malformed_meshes_for_ffd_are_refused(client: TestClient, name: str) -> 
     r = client.post("/v1/ffd/mesh", files={"file": (filename, data)}, data={"lattice": LATTICE})
     assert r.status_code == 422, (name, r.status_code, r.text[:200])
     assert (r.json()["code"], r.json()["field"]) == (code, "file"), name
+
+
+def test_comments_with_apostrophes_and_strings_with_comment_marks(client: TestClient, files: dict[str, bytes]) -> None:
+    """Strings and comments are recognised in one pass: an apostrophe in a comment starts no string and ``/*``
+    in a string starts no comment, so a valid file stays valid (and imports as the same patch)."""
+    step = files["step"]
+    marked = step.replace(b"HEADER;", b"HEADER;\n/* it's a comment with an apostrophe */\n", 1)
+    marked = marked.replace(b"FILE_NAME('", b"FILE_NAME('/* not a comment */ ", 1)
+    assert marked != step
+    check_step(marked, UploadLimits())
+    a, b = _post(client, step), _post(client, marked)
+    assert a.status_code == b.status_code == 200, b.text
+    assert a.json()["patches"] == b.json()["patches"]
