@@ -47,6 +47,7 @@ import numpy as np
 from .bspline import BSplineSurface
 from .errors import InvalidInput
 from .operations import clamp, insert_knot_1d
+from .validate import read_only
 
 __all__ = [
     "Mesh",
@@ -74,12 +75,6 @@ WELD_TOLERANCE = 1e-9
 _FIELD = ("mesh", "linear_deflection")
 #: the triangle budget when the caller gives none (memory stays bounded whatever the deflection).
 DEFAULT_MAX_TRIANGLES = 20_000_000
-
-
-def _ro(a: np.ndarray) -> np.ndarray:
-    a = np.ascontiguousarray(a)
-    a.setflags(write=False)
-    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,16 +110,16 @@ class Mesh:
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        set_(self, "vertices", _ro(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
-        set_(self, "triangles", _ro(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
+        set_(self, "vertices", read_only(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
+        set_(self, "triangles", read_only(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
         if self.uv is not None:
-            set_(self, "uv", _ro(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
+            set_(self, "uv", read_only(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
         if self.face_index is not None:
-            set_(self, "face_index", _ro(np.asarray(self.face_index, dtype=np.int64).ravel()))
+            set_(self, "face_index", read_only(np.asarray(self.face_index, dtype=np.int64).ravel()))
         if self.corner_uv is not None:
-            set_(self, "corner_uv", _ro(np.asarray(self.corner_uv, dtype=np.float64).reshape(-1, 3, 2)))
+            set_(self, "corner_uv", read_only(np.asarray(self.corner_uv, dtype=np.float64).reshape(-1, 3, 2)))
         if self.normals is not None:
-            set_(self, "normals", _ro(np.asarray(self.normals, dtype=np.float64).reshape(-1, 3)))
+            set_(self, "normals", read_only(np.asarray(self.normals, dtype=np.float64).reshape(-1, 3)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,8 +147,12 @@ def bezier_pieces(s: BSplineSurface) -> Pieces:
     """
     p, q = s.u_degree, s.v_degree
     c = s
-    if s.u_periodic or s.v_periodic or s.u_mults[0] != p + 1 or s.u_mults[-1] != p + 1 or (
-        s.v_mults[0] != q + 1 or s.v_mults[-1] != q + 1
+    if (
+        s.u_periodic
+        or s.v_periodic
+        or s.u_mults[0] != p + 1
+        or s.u_mults[-1] != p + 1
+        or (s.v_mults[0] != q + 1 or s.v_mults[-1] != q + 1)
     ):
         c = clamp(s)
     h = c.homogeneous()
@@ -759,8 +758,16 @@ def mesh_patches(
     for i, pc in enumerate(pieces):
         na, nb = pc.nets.shape[:2]
         pts.append(
-            _Patch(i, pc.nets.reshape(na * nb, *pc.nets.shape[2:]), na, nb, pc.u_breaks, pc.v_breaks,
-                   counts[i].astype(np.int64), n_piece)
+            _Patch(
+                i,
+                pc.nets.reshape(na * nb, *pc.nets.shape[2:]),
+                na,
+                nb,
+                pc.u_breaks,
+                pc.v_breaks,
+                counts[i].astype(np.int64),
+                n_piece,
+            )
         )
         n_piece += na * nb
     for pt in pts:

@@ -25,7 +25,15 @@ __all__ = [
     "check_nder",
     "optional_field",
     "frozen",
+    "read_only",
 ]
+
+
+def read_only(a: np.ndarray) -> np.ndarray:
+    """``a`` as a C-contiguous read-only array of its own dtype (copied only when not contiguous)."""
+    out = np.ascontiguousarray(a)
+    out.setflags(write=False)
+    return out
 
 
 def frozen(a: np.ndarray) -> np.ndarray:

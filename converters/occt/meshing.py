@@ -14,6 +14,7 @@ from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
 from ..errors import InvalidInput, KernelError
+from ..validate import read_only
 from . import _compat
 from ._errors import occt_door
 from .shapes import as_shape
@@ -24,12 +25,6 @@ __all__ = ["Mesh", "MESH_FORMATS", "MIN_ANGULAR_DEFLECTION", "mesh", "mesh_bytes
 MESH_FORMATS = {"stl": "stl", "obj": "obj", "glb": "glb", "ply": "ply"}
 #: BRepMesh hangs at an angular deflection of 1e-3 rad or less (measured, see occt-notes.md).
 MIN_ANGULAR_DEFLECTION = 1e-3
-
-
-def _ro(a: np.ndarray) -> np.ndarray:
-    a = np.ascontiguousarray(a)
-    a.setflags(write=False)
-    return a
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,12 +46,12 @@ class Mesh:
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        set_(self, "vertices", _ro(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
-        set_(self, "triangles", _ro(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
+        set_(self, "vertices", read_only(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
+        set_(self, "triangles", read_only(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
         if self.uv is not None:
-            set_(self, "uv", _ro(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
+            set_(self, "uv", read_only(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
         if self.face_index is not None:
-            set_(self, "face_index", _ro(np.asarray(self.face_index, dtype=np.int64).ravel()))
+            set_(self, "face_index", read_only(np.asarray(self.face_index, dtype=np.int64).ravel()))
 
 
 def _check_deflection(value: Any, name: str, minimum: float) -> float:
