@@ -34,21 +34,11 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
     os.environ.setdefault(_var, "1")
 
 import numpy as np  # noqa: E402
+from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
 from converters.bspline import BSplineSurface  # noqa: E402
 
 GRID, SCATTERED, NORMALS = "grid points", "scattered points", "grid points + D1 + normals"
-
-
-def reference_surface() -> BSplineSurface:
-    rng = np.random.default_rng(7)
-    n = 20
-    knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
-    mults = [4] + [1] * (n - 4) + [4]
-    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
-    weights = rng.uniform(0.5, 2.0, (n, n))
-    return BSplineSurface(3, 3, knots, mults, knots, mults, poles, weights)
 
 
 def _times(fn: Callable[[], Any], repeat: int) -> list[float]:

@@ -39,31 +39,10 @@ from urllib.parse import urlparse
 
 import httpx
 import numpy as np
+from reference import reference_surface  # bench/ is on the path
 
 ROOT = Path(__file__).resolve().parents[1]
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
-
-
-def reference_surface(n: int = 20, degree: int = 3, seed: int = 7) -> dict[str, Any]:
-    """A bicubic rational NURBS with n x n poles (uniform clamped knots, a smooth wave, weights 0.5..2)."""
-    rng = np.random.default_rng(seed)
-    k = n - degree
-    knots = [i / k for i in range(k + 1)]
-    mults = [degree + 1] + [1] * (k - 1) + [degree + 1]
-    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    z = 0.3 * np.sin(i / 3.0) * np.cos(j / 4.0)
-    poles = np.stack([i / (n - 1), j / (n - 1), z], axis=-1)
-    return {
-        "kind": "bspline",
-        "u_degree": degree,
-        "v_degree": degree,
-        "u_knots": knots,
-        "u_mults": mults,
-        "v_knots": knots,
-        "v_mults": mults,
-        "poles": poles.tolist(),
-        "weights": rng.uniform(0.5, 2.0, (n, n)).tolist(),
-    }
 
 
 @dataclass(frozen=True)
@@ -78,7 +57,7 @@ class Request:
 
 def workloads(step_bytes: bytes | None = None) -> dict[str, list[Request]]:
     """The named workloads (each a cycle of requests); ``mixed`` is the soak's."""
-    surface = reference_surface()
+    surface = reference_surface().to_spec()
     uv = np.random.default_rng(1).uniform(size=(1000, 2)).tolist()
     evaluate = Request("/v1/evaluate", {"surface": surface, "params": uv})
     convert = Request("/v1/convert", {"surface": surface})
@@ -130,8 +109,18 @@ def served(url: str | None, workers: int = 2, env: dict[str, str] | None = None)
         yield url.rstrip("/"), None
         return
     port = _free_port()
-    cmd = [sys.executable, "-c", "from service.cli import main; raise SystemExit(main())", "serve", "--host",
-           "127.0.0.1", "--port", str(port), "--log-level", "warning"]
+    cmd = [
+        sys.executable,
+        "-c",
+        "from service.cli import main; raise SystemExit(main())",
+        "serve",
+        "--host",
+        "127.0.0.1",
+        "--port",
+        str(port),
+        "--log-level",
+        "warning",
+    ]
     full_env = {**os.environ, "SURFBRIDGE_WORKERS": str(workers), **(env or {})}
     proc = subprocess.Popen(cmd, cwd=ROOT, env=full_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
@@ -177,8 +166,9 @@ def rss_mb(pid: int) -> float:
     return total
 
 
-async def _drive(base: str, cycle: list[Request], concurrency: int, count: int, seconds: float,
-                 on_progress: Any = None) -> dict[str, Any]:
+async def _drive(
+    base: str, cycle: list[Request], concurrency: int, count: int, seconds: float, on_progress: Any = None
+) -> dict[str, Any]:
     """Send ``count`` requests (cycling through ``cycle``) from ``concurrency`` clients, at most ``seconds``."""
     bodies = [(r.path, json.dumps(r.json).encode() if r.json is not None else r.content, r.expect) for r in cycle]
     latencies: list[float] = []
@@ -235,10 +225,13 @@ def load(base: str, names: list[str], concurrencies: list[int], count: int, seco
     return rows
 
 
-def soak(base: str, pid: int | None, count: int = 10_000, concurrency: int = 8,
-         seconds: float = 3600.0) -> dict[str, Any]:
+def soak(
+    base: str, pid: int | None, count: int = 10_000, concurrency: int = 8, seconds: float = 3600.0
+) -> dict[str, Any]:
     """Mixed requests; the service's RSS (server + workers) after the first 1,000 and at the end."""
-    step = httpx.post(f"{base}/v1/export/step", json={"surface": reference_surface(), "crosscheck": False}).content
+    step = httpx.post(
+        f"{base}/v1/export/step", json={"surface": reference_surface().to_spec(), "crosscheck": False}
+    ).content
     cycle = workloads(step)["mixed"]
     samples: dict[str, float] = {}
     first = min(1000, count)

@@ -28,23 +28,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
+from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
 from converters import mesher  # noqa: E402
 from converters.bspline import BSplineSurface  # noqa: E402
 from converters.examples import example  # noqa: E402
 from converters.kinds import build  # noqa: E402
-
-
-def reference_surface() -> BSplineSurface:
-    """The issue's reference: bicubic rational, 20 x 20 poles (same as bench/evaluate.py)."""
-    rng = np.random.default_rng(7)
-    n = 20
-    knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
-    mults = np.array([4] + [1] * (n - 4) + [4])
-    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
-    weights = rng.uniform(0.5, 2.0, (n, n))
-    return BSplineSurface(3, 3, knots, mults, knots, mults, poles, weights)
 
 
 def cases(quick: bool) -> list[tuple[str, list[BSplineSurface], float]]:
@@ -165,8 +154,16 @@ def timed(fn: Callable[[], Any], repeat: int) -> tuple[Any, list[float]]:
     return res, out
 
 
-def _row(case: str, name: str, defl: float, times: list[float], tris: int, bound: float | None, dev: dict[str, float],
-         watertight: str) -> dict[str, Any]:
+def _row(
+    case: str,
+    name: str,
+    defl: float,
+    times: list[float],
+    tris: int,
+    bound: float | None,
+    dev: dict[str, float],
+    watertight: str,
+) -> dict[str, Any]:
     return {
         "case": case,
         "mesher": name,
@@ -205,8 +202,18 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
         fe_b = mesher.free_edges(bm.triangles)
         rows.append(_row(case, "brepmesh", defl, t_b, int(bm.triangles.shape[0]), None, dev_b, f"{fe_b[0]}"))
         dev_n = deviation(patches, nm.vertices, nm.triangles, nm.face_index, nm.corner_uv, lattice)
-        rows.append(_row(case, "native", defl, t_n, int(nm.triangles.shape[0]), nm.bound, dev_n,
-                         f"{mesher.free_edges(nm.triangles)[0]}"))
+        rows.append(
+            _row(
+                case,
+                "native",
+                defl,
+                t_n,
+                int(nm.triangles.shape[0]),
+                nm.bound,
+                dev_n,
+                f"{mesher.free_edges(nm.triangles)[0]}",
+            )
+        )
         # the native mesher at BRepMesh's measured deviation: rescale the deflection (chord error ~ deflection)
         scaled = defl * dev_b["closest"] / max(dev_n["closest"], 1e-300) * 0.97
         for _ in range(3):
@@ -215,14 +222,26 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
             if dev_n2["closest"] <= dev_b["closest"]:
                 break
             scaled *= 0.95 * dev_b["closest"] / dev_n2["closest"]
-        rows.append(_row(case, "native at brepmesh's measured deviation", scaled, t_n2, int(nm2.triangles.shape[0]),
-                         nm2.bound, dev_n2, f"{mesher.free_edges(nm2.triangles)[0]}"))
+        rows.append(
+            _row(
+                case,
+                "native at brepmesh's measured deviation",
+                scaled,
+                t_n2,
+                int(nm2.triangles.shape[0]),
+                nm2.bound,
+                dev_n2,
+                f"{mesher.free_edges(nm2.triangles)[0]}",
+            )
+        )
     return rows
 
 
 def table(rows: list[dict[str, Any]]) -> str:
-    head = ("| case | mesher | deflection | ms median (min-max) | triangles | stated bound | measured max dev "
-            "| same-param dev | free edges |")
+    head = (
+        "| case | mesher | deflection | ms median (min-max) | triangles | stated bound | measured max dev "
+        "| same-param dev | free edges |"
+    )
     out = [head, "|" + "---|" * 9]
     for r in rows:
         bound = "-" if r["bound"] is None else f"{r['bound']:.3e}"

@@ -32,6 +32,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[1]
 BENCH = ROOT / "bench"
+sys.path.insert(0, str(BENCH))  # the bench modules share bench/reference.py
 #: section heading -> (module file, one-paragraph description)
 SECTIONS: dict[str, tuple[str, str]] = {
     "evaluate": (

@@ -230,10 +230,7 @@ class Surface(ABC):
             if np.any(a != a[0]) or np.any(b != b[0]):
                 return None
             res = conv.patches[int(k)].evaluate(pu[sel], pv[sel], nder, normals)
-            for name, values in res.items():
-                if name not in out:
-                    out[name] = np.empty((u.size,) + values.shape[1:])
-                out[name][sel] = values * _scale_factor(name, float(a[0]), float(b[0]))
+            _place(out, (u.size,), sel, res, float(a[0]), float(b[0]))
         return out
 
     def evaluate_grid(
@@ -314,10 +311,7 @@ def _pieces_on_grid(
         if not (separable and np.all(bsu == bsu[0, 0]) and np.all(bsv == bsv[0, 0])):
             return None
         res = conv.patches[int(k)].evaluate_grid(bu[:, 0], bv[0, :], nder, normals)
-        for name, values in res.items():
-            if name not in out:
-                out[name] = np.empty(shape + values.shape[2:])
-            out[name][block] = values * _scale_factor(name, float(bsu[0, 0]), float(bsv[0, 0]))
+        _place(out, shape, block, res, float(bsu[0, 0]), float(bsv[0, 0]))
     return out
 
 
@@ -340,25 +334,22 @@ def _separable_on_grid(
             cols = np.flatnonzero(col_k == b)
             k = int(np.asarray(conv.param_map(us[rows[:1]], vs[cols[:1]])[0])[0])
             res = conv.patches[k].evaluate_grid(pu[rows], pv[cols], nder, normals)
-            block = np.ix_(rows, cols)
-            for name, values in res.items():
-                if name not in out:
-                    out[name] = np.empty((nu, nv) + values.shape[2:])
-                f = {"du": su[rows, None], "dv": sv[None, cols]}.get(name)
-                if name in ("duu", "duv", "dvv", "normals"):
-                    f = {
-                        "duu": su[rows, None] ** 2,
-                        "duv": su[rows, None] * sv[None, cols],
-                        "dvv": sv[None, cols] ** 2,
-                        "normals": np.sign(su[rows, None] * sv[None, cols]),
-                    }[name]
-                out[name][block] = values if f is None else values * f[..., None]
+            _place(out, (nu, nv), np.ix_(rows, cols), res, su[rows, None], sv[None, cols])
     return out
 
 
-def _scale_factor(name: str, a: float, b: float) -> float:
-    """The factor carrying a patch's named derivative to the construction's parameters (a = ds/du, b = dt/dv)."""
-    return {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": float(np.sign(a * b))}.get(name, 1.0)
+def _place(
+    out: dict[str, np.ndarray], shape: tuple[int, ...], where: Any, res: dict[str, np.ndarray], a: Any, b: Any
+) -> None:
+    """Write one patch's named results into ``out`` (arrays of ``shape`` + (3,), made on first use) at
+    ``where``, carried to the construction's parameters by the scales a = ds/du and b = dt/dv (floats, or
+    arrays broadcasting over the block): d/du = a d/ds, d2/du2 = a² d2/ds2, d2/dudv = a b d2/dsdt, and the
+    normals flip with sign(a b)."""
+    for name, values in res.items():
+        if name not in out:
+            out[name] = np.empty(shape + values.shape[-1:])
+        factor = {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": np.sign(a * b)}.get(name, 1.0)
+        out[name][where] = values * np.asarray(factor, dtype=np.float64)[..., None]
 
 
 def _check_evaluator(evaluator: str) -> None:

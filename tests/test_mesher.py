@@ -357,6 +357,21 @@ def _closest_deviation(s: BSplineSurface, vertices: np.ndarray, triangles: np.nd
     return float(best.max())
 
 
+def _bench_reference() -> BSplineSurface:
+    """The benchmarks' reference surface (bench/reference.py), loaded from its file."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "bench" / "reference.py"
+    spec = importlib.util.spec_from_file_location("bench_reference", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    surface = module.reference_surface()
+    assert isinstance(surface, BSplineSurface) and surface.shape == (20, 20)
+    return surface
+
+
 def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
     """The issue's reference (bicubic rational, 20 x 20 poles): BRepMesh at 1e-3, its max deviation
     measured by closest-point projection; the native mesh at a deflection whose measured deviation is no
@@ -364,13 +379,7 @@ def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
     pytest.importorskip("scipy")
     from converters import occt
 
-    rng = np.random.default_rng(7)
-    n = 20
-    knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
-    mults = np.array([4] + [1] * (n - 4) + [4])
-    i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
-    s = BSplineSurface(3, 3, knots, mults, knots, mults, poles, rng.uniform(0.5, 2.0, (n, n)))
+    s = _bench_reference()
     bm = occt.mesh(occt.make_shape([s]), 1e-3, 0.5)
     assert bm.uv is not None
     dev_b = _closest_deviation(s, bm.vertices, bm.triangles, bm.uv[bm.triangles])
