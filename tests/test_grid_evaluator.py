@@ -57,11 +57,15 @@ def test_auto_takes_the_patches_for_exact_grid_preserving_conversions(name: str)
     assert via is not None
     patches = s.evaluate_grid(us, vs, 1, False, "patches")
     assert np.array_equal(via["points"], patches["points"])
-    # the patches are the conversion's: a point of the grid evaluated on its patch directly
+    # the patches are the conversion's: every grid point evaluated on its own patch, one by one
     conv = s.to_bspline()
-    k, pu, pv = conv.param_map(np.array([us[3]]), np.array([vs[4]]))
-    direct = conv.patches[int(k[0])].derivatives(pu, pv, 0)[0, 0, 0]
-    assert np.abs(direct - patches["points"][3, 4]).max() <= 1e-14 * s.size()
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    ks, pu, pv = conv.param_map(uu.ravel(), vv.ravel())
+    direct = np.array(
+        [conv.patches[int(k)].derivatives(pu[i : i + 1], pv[i : i + 1], 0)[0, 0, 0] for i, k in enumerate(ks)]
+    )
+    assert np.abs(direct - patches["points"].reshape(-1, 3)).max() <= 1e-14 * s.size()
+    assert np.ptp(direct, axis=0).max() > 0.1 * s.size()  # a real surface, not a point
 
 
 def test_evaluator_names_and_refusals() -> None:
