@@ -44,9 +44,10 @@ from typing import Any
 
 import numpy as np
 
+from . import _kernels
 from .bspline import BSplineSurface
 from .errors import InvalidInput
-from .operations import clamp, insert_knot_1d
+from .operations import clamp
 from .validate import read_only
 
 __all__ = [
@@ -155,20 +156,17 @@ def bezier_pieces(s: BSplineSurface) -> Pieces:
         or (s.v_mults[0] != q + 1 or s.v_mults[-1] != q + 1)
     ):
         c = clamp(s)
-    h = c.homogeneous()
-    u_flat, v_flat = c.flat_knots()
-    for x, m in zip(c.u_knots[1:-1], c.u_mults[1:-1], strict=True):
-        if m < p:
-            u_flat, h = insert_knot_1d(u_flat, p, h, float(x), int(p - m))
-    h = np.swapaxes(h, 0, 1)
-    for x, m in zip(c.v_knots[1:-1], c.v_mults[1:-1], strict=True):
-        if m < q:
-            v_flat, h = insert_knot_1d(v_flat, q, h, float(x), int(q - m))
-    h = np.swapaxes(h, 0, 1)
+    h = c.homogeneous()  # (nu, nv, 4)
+    u_flat, v_flat = (_kernels.c64(f) for f in c.flat_knots())
     na, nb = c.u_knots.size - 1, c.v_knots.size - 1
-    iu = np.arange(na)[:, None] * p + np.arange(p + 1)[None, :]
-    iv = np.arange(nb)[:, None] * q + np.arange(q + 1)[None, :]
-    nets = h[iu[:, None, :, None], iv[None, :, None, :]]  # (A, B, p+1, q+1, 4)
+    nu, nv = h.shape[:2]
+    seg_u = np.empty((na, p + 1, nv * 4))
+    _kernels.bezier_segments(u_flat, p, _kernels.c64(h.reshape(nu, nv * 4)), seg_u)
+    # along v: the v index first, every u-coefficient and channel as a column
+    hv = _kernels.c64(seg_u.reshape(na * (p + 1), nv, 4).transpose(1, 0, 2).reshape(nv, na * (p + 1) * 4))
+    seg_v = np.empty((nb, q + 1, na * (p + 1) * 4))
+    _kernels.bezier_segments(v_flat, q, hv, seg_v)
+    nets = np.ascontiguousarray(seg_v.reshape(nb, q + 1, na, p + 1, 4).transpose(2, 0, 3, 1, 4))  # (A, B, p+1, q+1, 4)
     return Pieces(nets, np.asarray(c.u_knots, float), np.asarray(c.v_knots, float), c.rational)
 
 
@@ -287,53 +285,34 @@ def chord_constants(
     hg = np.ascontiguousarray(np.concatenate([g, w], axis=-1).transpose(1, 2, 3, 0))  # (p+1, q+1, 4, N)
     bv = [_bernstein_all(q, sv, r) for r in range(3)]
     rows = [(_bernstein_all(p, su, r) @ hg.reshape(p + 1, -1)).reshape(nu, q + 1, -1) for r in range(3)]
-    val = {
-        (a, b): np.matmul(bv[b], rows[a]).reshape(nu, nv, 4, n_p)
-        for a, b in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))
-    }
-    G = {key: v[:, :, :3] for key, v in val.items()}
-    W = {key: v[:, :, 3:] for key, v in val.items()}
-    w0, ws, wt = W[0, 0], W[1, 0], W[0, 1]
-    ww = w0 * w0
-    # every N and D = w³ as a polynomial of degree (3p, 3q): one map from grid values to sub-cell coefficients
+    der = np.empty((6, nu, nv, 4 * n_p))
+    for o, (a, b) in enumerate(((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))):
+        np.matmul(bv[b], rows[a], out=der[o])
+    # N_ss, N_st, N_tt and D = w³ at the samples; all polynomials of degree (3p, 3q)
+    vals = np.empty((nu * nv, 10, n_p))
+    mx = np.empty((7, n_p))
+    _kernels.rational_bound_values(der.reshape(6, nu * nv, 4, n_p), vals, mx)
+    # one map from grid values to sub-cell coefficients
     lu, lv = _collocation_map(3 * p, k), _collocation_map(3 * q, k)
-    vals = np.empty((nu, nv, 10, n_p))
-    n_ss, n_st, n_tt = vals[:, :, 0:3], vals[:, :, 3:6], vals[:, :, 6:9]
-    np.multiply(ww, G[2, 0], out=n_ss)
-    n_ss -= (2.0 * w0 * ws) * G[1, 0]
-    n_ss += (2.0 * ws * ws - w0 * W[2, 0]) * G[0, 0]
-    np.multiply(ww, G[1, 1], out=n_st)
-    n_st -= (w0 * wt) * G[1, 0]
-    n_st -= (w0 * ws) * G[0, 1]
-    n_st += (2.0 * ws * wt - w0 * W[1, 1]) * G[0, 0]
-    np.multiply(ww, G[0, 2], out=n_tt)
-    n_tt -= (2.0 * w0 * wt) * G[0, 1]
-    n_tt += (2.0 * wt * wt - w0 * W[0, 2]) * G[0, 0]
-    np.multiply(ww, w0, out=vals[:, :, 9:10])
     sub = (lu @ vals.reshape(nu, -1)).reshape(lu.shape[0], nv, -1)
-    sub = np.matmul(lv, sub).reshape(k, 3 * p + 1, k, 3 * q + 1, 10, n_p)
+    sub = np.matmul(lv, sub).reshape(lu.shape[0], lv.shape[0], 10, n_p)
     # rounding of the coefficients: (value error) x (the map's infinity norms)
     eps = np.finfo(np.float64).eps
     amp = np.abs(lu).sum(axis=1).max() * np.abs(lv).sum(axis=1).max() * 4.0 * (p + q + 8) * eps
     # sum of the terms' magnitudes, bounded per piece by products of per-piece maxima (cheap, from above)
-    mx = {key: np.abs(v).max(axis=(0, 1, 2)) for key, v in val.items()}
-    m00, m10, m01 = mx[0, 0], mx[1, 0], mx[0, 1]  # |G| and |W| share the maxima (conservative)
-    m20, m11, m02 = mx[2, 0], mx[1, 1], mx[0, 2]
-    mags = [
-        (m00 * m00 * m20 + 2.0 * m00 * m10 * m10 + (2.0 * m10 * m10 + m00 * m20) * m00) * amp,
-        (m00 * m00 * m11 + m00 * m01 * m10 + m00 * m10 * m01 + (2.0 * m10 * m01 + m00 * m11) * m00) * amp,
-        (m00 * m00 * m02 + 2.0 * m00 * m01 * m01 + (2.0 * m01 * m01 + m00 * m02) * m00) * amp,
-    ]
-    den = sub[:, :, :, :, 9] - (w0[:, :, 0] ** 3).max(axis=(0, 1)) * amp
-    if not np.all(den > 0.0):  # pragma: no cover - weights are positive; a failure means extreme rounding
+    m00, m10, m01, m20, m11, m02, w_max = mx  # |G| and |W| share the maxima (conservative)
+    mags = np.stack(
+        [
+            (m00 * m00 * m20 + 2.0 * m00 * m10 * m10 + (2.0 * m10 * m10 + m00 * m20) * m00) * amp,
+            (m00 * m00 * m11 + m00 * m01 * m10 + m00 * m10 * m01 + (2.0 * m10 * m01 + m00 * m11) * m00) * amp,
+            (m00 * m00 * m02 + 2.0 * m00 * m01 * m01 + (2.0 * m01 * m01 + m00 * m02) * m00) * amp,
+        ]
+    )
+    bounds = np.empty((n_p, k, k, 3))
+    # N / D is a convex combination of the ratios of coefficients (D's coefficients are positive)
+    if not _kernels.rational_bound_finish(sub, mags, w_max**3 * amp, k, bounds):  # pragma: no cover - extreme rounding
         raise InvalidInput("weights too close to zero to bound the mesh", code="bad_weights", field=("weights",))
-    out = []
-    for c, mag in enumerate(mags):
-        x = sub[:, :, :, :, 3 * c : 3 * c + 3]
-        num = np.sqrt(np.einsum("abcdkn,abcdkn->abcdn", x, x))
-        # N / D is a convex combination of the ratios of coefficients (D's coefficients are positive)
-        out.append(((num + mag) / den).max(axis=(1, 3)))  # (k, k, N)
-    return _finish(np.stack(out, axis=-1).transpose(2, 0, 1, 3), k, per_subcell)
+    return _finish(bounds, k, per_subcell)
 
 
 def _finish(c: np.ndarray, k: int, per_subcell: bool) -> np.ndarray:
@@ -343,20 +322,16 @@ def _finish(c: np.ndarray, k: int, per_subcell: bool) -> np.ndarray:
 
 
 # ============================================================ grid sizing
-def _kv_for(ku: np.ndarray, m: np.ndarray, budget: np.ndarray) -> np.ndarray:
-    """Smallest k_v (float, inf when none) with (M_ss/ku² + 2 M_st/(ku kv) + M_tt/kv²) <= budget."""
-    a = m[:, 2:3]
-    b = 2.0 * m[:, 1:2] / ku
-    c = m[:, 0:1] / ku**2 - budget[:, None]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        disc = b * b - 4.0 * a * c
-        x = np.where(a > 0, (-b + np.sqrt(np.maximum(disc, 0.0))) / (2.0 * a), np.where(b > 0, -c / b, np.inf))
-        kv = np.where(c >= 0, np.inf, np.maximum(np.ceil(1.0 / x), 1.0))
-    return kv
+#: candidate k_u (k_v) per piece, as multiples of the smallest feasible count (``grid_counts``).
+_GRID_FACTORS = np.array([1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.65, 1.8, 2.0, 2.3, 2.7, 3.2, 4.0])
 
 
 def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
-    """Per piece (k_u, k_v) minimizing k_u k_v with the chord bound <= ``deflection`` (floats).
+    """Per piece (k_u, k_v) with the fewest cells among the candidates and the chord bound <= ``deflection``.
+
+    Candidates: k_u from the smallest feasible count times ``_GRID_FACTORS`` (and the next three
+    counts), each with its smallest k_v (a root of the bound's quadratic), and the same with u and v
+    swapped; k_v is then stepped up until the bound holds in floating point.
 
     Args:
         constants: (N, 3) second-derivative bounds (``chord_constants``).
@@ -365,35 +340,10 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
     Returns:
         (N, 2) float counts (integers; floats so that huge values do not overflow before the budget check).
     """
-    m = np.asarray(constants, dtype=np.float64)
-    budget = np.full(m.shape[0], 8.0 * deflection)
-    factors = np.array([1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.65, 1.8, 2.0, 2.3, 2.7, 3.2, 4.0])
-    best = np.full((m.shape[0], 2), np.inf)
-    for swap in (False, True):
-        mm = m[:, ::-1] if swap else m
-        k0 = np.floor(np.sqrt(mm[:, 0] / budget)) + 1.0
-        cand = np.ceil(k0[:, None] * factors[None, :])
-        cand = np.concatenate((cand, k0[:, None] + np.arange(1, 4)[None, :]), axis=1)
-        kv = _kv_for(cand, mm, budget)
-        prod = cand * kv
-        i = np.argmin(prod, axis=1)
-        r = np.arange(m.shape[0])
-        ku_b, kv_b = cand[r, i], kv[r, i]
-        pair = np.stack([kv_b, ku_b] if swap else [ku_b, kv_b], axis=1)
-        better = pair[:, 0] * pair[:, 1] < best[:, 0] * best[:, 1]
-        best[better] = pair[better]
-    # rounding in the root: step k_v up until the bound holds exactly
-    for _ in range(8):
-        over = _cell_bound(m, best) > deflection
-        if not over.any():
-            break
-        best[over, 1] += 1.0
-    return best
-
-
-def _cell_bound(m: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """(N,) the chord bound of a k_u x k_v grid of each piece."""
-    return (m[:, 0] / k[:, 0] ** 2 + 2.0 * m[:, 1] / (k[:, 0] * k[:, 1]) + m[:, 2] / k[:, 1] ** 2) / 8.0
+    m = _kernels.c64(constants)
+    out = np.empty((m.shape[0], 2))
+    _kernels.grid_counts(m, float(deflection), _GRID_FACTORS, out)
+    return out
 
 
 def _check_deflection(linear_deflection: Any) -> float:
@@ -499,16 +449,6 @@ def _bernstein(n: int, t: np.ndarray) -> np.ndarray:
     return a * b * _binom(n)[None, :]
 
 
-def _bernstein_d1(n: int, t: np.ndarray) -> np.ndarray:
-    if n == 0:
-        return np.zeros((t.size, 1))
-    b = _bernstein(n - 1, t)
-    out = np.zeros((t.size, n + 1))
-    out[:, :-1] -= b
-    out[:, 1:] += b
-    return out * n
-
-
 @dataclass
 class _Patch:
     """Per-patch bookkeeping of the topology (internal)."""
@@ -599,119 +539,6 @@ def free_edges(triangles: np.ndarray) -> tuple[int, int]:
     return int((counts == 1).sum()), int((counts > 2).sum())
 
 
-def _strips(
-    sel: np.ndarray,
-    ku: np.ndarray,
-    kv: np.ndarray,
-    o_piece: np.ndarray,
-    o_side: np.ndarray,
-    o_n: np.ndarray,
-    x: np.ndarray,
-    o_vid: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Triangles of the pieces one cell across (k_u = 1 or k_v = 1): a merge of two chains from the
-    bottom-left to the top-right corner, A = bottom + right sides and B = left + top sides (reversed),
-    along the long direction; the short sides (caps) fan to the other chain's first / last node.
-
-    Returns:
-        (triangles (m, 3), their pieces (m,)).
-    """
-    keep = sel[o_piece]
-    if not keep.any():
-        return np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
-    op, osd, on, ox, ov = o_piece[keep], o_side[keep], o_n[keep], x[keep], o_vid[keep]
-    s_ = np.select([osd == 0, osd == 1, osd == 2], [ox, np.ones_like(ox), 1.0 - ox], 0.0)
-    t_ = np.select([osd == 0, osd == 1, osd == 2], [np.zeros_like(ox), ox, np.ones_like(ox)], 1.0 - ox)
-    vertical = ku[op] == 1  # merge along v (else along u)
-    # chain A: sides 0, 1 in loop order, then TR (side 2, first node); chain B: BL, side 3 and side 2 reversed
-    a_sel = osd <= 1
-    tr = (osd == 2) & (on == 0)
-    bl = (osd == 0) & (on == 0)
-    b_sel = osd >= 2
-    a_nodes = np.concatenate([np.flatnonzero(a_sel), np.flatnonzero(tr)])
-    a_grp = np.concatenate([osd[a_sel], np.full(int(tr.sum()), 2)])
-    a_ord = a_nodes[np.lexsort((on[a_nodes], a_grp, op[a_nodes]))]
-    b_nodes = np.concatenate([np.flatnonzero(bl), np.flatnonzero(b_sel)])
-    b_grp = np.concatenate([np.zeros(int(bl.sum()), dtype=np.int64), 4 - osd[b_sel]])  # BL, side 3, side 2
-    b_ord = b_nodes[np.lexsort((-on[b_nodes], b_grp, op[b_nodes]))]
-    eps = 1e-9
-
-    def starts(order: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        pc = op[order]
-        f = np.ones(order.size, dtype=bool)
-        f[1:] = pc[1:] != pc[:-1]
-        st = np.flatnonzero(f)
-        ln = np.diff(np.append(st, order.size))
-        return st, ln, np.arange(order.size) - np.repeat(st, ln)
-
-    a_st, a_ln, a_i = starts(a_ord)
-    b_st, b_ln, b_i = starts(b_ord)
-    rep_a = np.repeat(np.arange(a_st.size), a_ln)
-    rep_b = np.repeat(np.arange(b_st.size), b_ln)
-    va, vb = vertical[a_ord], vertical[b_ord]
-    sa, ta, sb, tb = s_[a_ord], t_[a_ord], s_[b_ord], t_[b_ord]
-    sda, sdb = osd[a_ord], osd[b_ord]
-    na_ = on[a_ord]
-    # caps fan to a reference node of the other chain: they take its final key + eps, computed in the order
-    # the references are reached (vertical: B_1 -> A's bottom cap ... A_-2 -> B's top cap; horizontal:
-    # A_1 -> B's left cap ... B_-2 -> A's right cap); keys never decrease along a chain
-    a_cap_v = (sda == 0) | ((sda == 1) & (na_ == 0))  # bottom side and BR
-    b_cap_v = sdb == 2  # the top side (TL stays on the main chain: it is B_1 when the left side has no node)
-    a_cap_h = (sda == 1) & (na_ >= 1)  # the right side above BR
-    b_cap_h = sdb == 3  # the left side
-    ka = np.where(va, ta, sa)
-    kb = np.where(vb, tb, sb)
-    ka[a_st], kb[b_st] = -1.0, -1.0
-    ka[a_st + a_ln - 1] = 3.0  # TR closes chain A last
-    kb_v = _group_cummax(np.where(b_cap_v, -1.0, kb), b_st, b_ln)  # B's main keys (vertical)
-    ka = np.where(va & a_cap_v, kb_v[b_st + 1][rep_a] + eps, ka)
-    ka_h = _group_cummax(np.where(a_cap_h, -1.0, ka), a_st, a_ln)  # A's main keys (horizontal)
-    kb = np.where(~vb & b_cap_h, ka_h[a_st + 1][rep_b] + eps, kb)
-    ka = _group_cummax(ka, a_st, a_ln)
-    kb = _group_cummax(np.where(vb & b_cap_v, -1.0, kb), b_st, b_ln)
-    kb = np.where(vb & b_cap_v, ka[a_st + a_ln - 2][rep_b] + eps, kb)
-    kb = _group_cummax(kb, b_st, b_ln)
-    ka = np.where(~va & a_cap_h, kb[b_st + b_ln - 2][rep_a] + eps, ka)
-    ka[a_st + a_ln - 1] = 3.0
-    ka = _group_cummax(ka, a_st, a_ln)
-    # events: A_j and B_j for j >= 1, merged by key within each piece
-    ea = np.flatnonzero(a_i >= 1)
-    eb = np.flatnonzero(b_i >= 1)
-    ev_p = np.concatenate([rep_a[ea], rep_b[eb]])
-    ev_k = np.concatenate([ka[ea], kb[eb]])
-    ev_t = np.concatenate([np.zeros(ea.size, dtype=np.int64), np.ones(eb.size, dtype=np.int64)])
-    ev_j = np.concatenate([a_i[ea], b_i[eb]])
-    o = np.lexsort((ev_j, ev_t, ev_k, ev_p))
-    ev_p, ev_t, ev_j = ev_p[o], ev_t[o], ev_j[o]
-    f = np.ones(o.size, dtype=bool)
-    f[1:] = ev_p[1:] != ev_p[:-1]
-    st = np.flatnonzero(f)
-    ln = np.diff(np.append(st, o.size))
-    isb = ev_t == 1
-    cb, ca = np.cumsum(isb), np.cumsum(~isb)
-    b_before = cb - isb - np.repeat(cb[st] - isb[st], ln)
-    a_before = ca - (~isb) - np.repeat(ca[st] - (~isb)[st], ln)
-    av, bv = ov[a_ord], ov[b_ord]
-    tri = np.empty((o.size, 3), dtype=np.int64)
-    ia, ib = np.flatnonzero(~isb), np.flatnonzero(isb)
-    tri[ia, 0] = av[a_st[ev_p[ia]] + ev_j[ia] - 1]
-    tri[ia, 1] = av[a_st[ev_p[ia]] + ev_j[ia]]
-    tri[ia, 2] = bv[b_st[ev_p[ia]] + b_before[ia]]
-    tri[ib, 0] = av[a_st[ev_p[ib]] + a_before[ib]]
-    tri[ib, 1] = bv[b_st[ev_p[ib]] + ev_j[ib]]
-    tri[ib, 2] = bv[b_st[ev_p[ib]] + ev_j[ib] - 1]
-    pieces = op[a_ord[a_st]][ev_p]
-    # the chains share their first and last nodes: those two events close nothing
-    keep = (tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2]) & (tri[:, 2] != tri[:, 0])
-    return tri[keep], pieces[keep]
-
-
-def _group_cummax(k: np.ndarray, st: np.ndarray, ln: np.ndarray) -> np.ndarray:
-    """Running maximum restarted at every group start (groups contiguous)."""
-    offset = np.repeat(np.arange(st.size) * 10.0, ln)  # keys lie in [-1, 3]: groups do not interact
-    return np.maximum.accumulate(k + offset) - offset
-
-
 # ============================================================ the mesher
 def mesh_patches(
     patches: Sequence[BSplineSurface],
@@ -760,7 +587,7 @@ def mesh_patches(
         pts.append(
             _Patch(
                 i,
-                pc.nets.reshape(na * nb, *pc.nets.shape[2:]),
+                _kernels.c64(pc.nets.reshape(na * nb, *pc.nets.shape[2:])),
                 na,
                 nb,
                 pc.u_breaks,
@@ -784,7 +611,7 @@ def mesh_patches(
     pb = np.concatenate([np.tile(np.arange(pt.nb), pt.na) for pt in pts])
     pp = np.concatenate([np.full(pt.na * pt.nb, pt.index) for pt in pts])
     k = np.concatenate([pt.k for pt in pts])
-    ku, kv = k[:, 0], k[:, 1]
+    ku, kv = np.ascontiguousarray(k[:, 0]), np.ascontiguousarray(k[:, 1])
     nb_of = np.array([pt.nb for pt in pts])[pp]
     na_of = np.array([pt.na for pt in pts])[pp]
     uedge0 = np.array([pt.uedge0 for pt in pts])[pp]
@@ -827,111 +654,27 @@ def mesh_patches(
     ioff = np.cumsum(icount) - icount
     n_vert = base_interior + int(icount.sum())
 
-    def sample_vid(e: np.ndarray, n: np.ndarray) -> np.ndarray:
-        kk = ekmax[e]
-        return np.where(n == 0, e_lo[e], np.where(n == kk, e_hi[e], n_corner + esoff[e] + n - 1))
-
-    def inner_vid(piece: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-        return base_interior + ioff[piece] + (i - 1) * (kv[piece] - 1) + (j - 1)
-
-    # ---------------------------------------------------------------- outer loops (counter-clockwise)
-    ps_edge = side_edge.ravel()
-    o_owner, o_n = _ragged(ekmax[ps_edge])  # o_owner = 4 * piece + side
-    o_piece, o_side = o_owner // 4, o_owner % 4
-    o_e = ps_edge[o_owner]
-    o_k = ekmax[o_e]
-    rev_side = o_side >= 2
-    o_vid = sample_vid(o_e, np.where(rev_side, o_k - o_n, o_n))
-    x = o_n / o_k  # position along the side, counter-clockwise
-    hk = np.stack([ku, kv, ku, kv], axis=1)  # own count along each side
-    h_own = 1.0 / hk[o_piece, o_side]
-    upper = (x > h_own) & (x >= 1.0 - h_own)
-    o_chunk = np.where(upper, (o_side + 1) % 4, o_side)
-    h_next = 1.0 / hk[o_piece, o_chunk]
-    kappa = np.where(upper, h_next, np.clip(x, h_own, 1.0 - h_own))
-    # loop position within the piece, and the chunk order (nodes from the previous side first)
-    loop_len = ekmax[side_edge].sum(axis=1)
-    loop_off = np.cumsum(loop_len) - loop_len
-    o_pos = np.arange(o_owner.size) - loop_off[o_piece]
-    o_gid = 4 * o_piece + o_chunk
-    order = np.lexsort((o_pos, ~upper, o_gid))
-    og, ovid, okap, opos, opiece = o_gid[order], o_vid[order], kappa[order], o_pos[order], o_piece[order]
-    first = np.ones(og.size, dtype=bool)
-    first[1:] = og[1:] != og[:-1]
-    # every chunk's sequence: its cyclic predecessor in the loop, then its own nodes
-    pred_pos = (opos[first] - 1) % loop_len[opiece[first]]
-    pred_vid = o_vid[loop_off[opiece[first]] + pred_pos]
-    n_chunk = 4 * n_piece
-    c_count = np.bincount(og, minlength=n_chunk)  # own outer nodes per chunk (>= 1: its corner)
-    seq_off = np.cumsum(c_count + 1) - (c_count + 1)
-    seq = np.empty(int((c_count + 1).sum()), dtype=np.int64)
-    seq[seq_off] = pred_vid
-    grp_start = np.flatnonzero(first)
-    within = np.arange(og.size) - np.repeat(grp_start, c_count)
-    seq[seq_off[og] + 1 + within] = ovid
-    # ---------------------------------------------------------------- inner rectangle sides (corner to corner)
-    is_ring = (ku >= 2) & (kv >= 2)  # the other pieces (one cell across) are a strip between two chains
-    in_len = (np.stack([ku - 1, kv - 1, ku - 1, kv - 1], axis=1) * is_ring[:, None]).ravel()
-    i_owner, i_n = _ragged(in_len)
-    ip, iside = i_owner // 4, i_owner % 4
-    kup, kvp = ku[ip], kv[ip]
-    gi = np.select([iside == 0, iside == 1, iside == 2], [1 + i_n, kup - 1, kup - 1 - i_n], 1)
-    gj = np.select([iside == 0, iside == 1, iside == 2], [np.ones_like(i_n), 1 + i_n, kvp - 1], kvp - 1 - i_n)
-    ivid = inner_vid(ip, gi, gj)
-    ikap = np.select([iside == 0, iside == 1, iside == 2], [gi / kup, gj / kvp, 1.0 - gi / kup], 1.0 - gj / kvp)
-    in_off = np.cumsum(in_len) - in_len
-    # ---------------------------------------------------------------- the ring: a merge of both sequences per chunk
-    # events: outer node j >= 1 of a chunk (advance outer) and inner node j >= 1 (advance inner)
-    ro = is_ring[og // 4]
-    ev_chunk = np.concatenate([og[ro], i_owner[i_n >= 1]])
-    ev_kap = np.concatenate([okap[ro], ikap[i_n >= 1]])
-    ev_type = np.concatenate([np.zeros(int(ro.sum()), dtype=np.int64), np.ones(int((i_n >= 1).sum()), dtype=np.int64)])
-    ev_idx = np.concatenate([(1 + within)[ro], i_n[i_n >= 1]])
-    eo = np.lexsort((ev_idx, ev_type, ev_kap, ev_chunk))
-    ev_chunk, ev_type, ev_idx = ev_chunk[eo], ev_type[eo], ev_idx[eo]
-    ev_first = np.ones(eo.size, dtype=bool)
-    ev_first[1:] = ev_chunk[1:] != ev_chunk[:-1]
-    start = np.flatnonzero(ev_first)
-    glen = np.diff(np.append(start, eo.size))
-    inner_ev = ev_type == 1
-    cum_in = np.cumsum(inner_ev)
-    cum_out = np.cumsum(~inner_ev)
-    base_in = np.repeat(cum_in[start] - inner_ev[start], glen)
-    base_out = np.repeat(cum_out[start] - (~inner_ev)[start], glen)
-    b_before = cum_in - inner_ev - base_in
-    a_before = cum_out - (~inner_ev) - base_out
-    ring_a = np.empty(eo.size, dtype=np.int64)
-    ring_b = np.empty(eo.size, dtype=np.int64)
-    ring_c = np.empty(eo.size, dtype=np.int64)
-    ie, oe = np.flatnonzero(inner_ev), np.flatnonzero(~inner_ev)
-    # advancing the outer sequence: (o_{j-1}, o_j, current inner); the inner one: (current outer, i_j, i_{j-1})
-    so, io = seq_off[ev_chunk], in_off[ev_chunk]
-    ring_a[oe] = seq[so[oe] + ev_idx[oe] - 1]
-    ring_b[oe] = seq[so[oe] + ev_idx[oe]]
-    ring_c[oe] = ivid[io[oe] + b_before[oe]]
-    ring_a[ie] = seq[so[ie] + a_before[ie]]
-    ring_b[ie] = ivid[io[ie] + ev_idx[ie]]
-    ring_c[ie] = ivid[io[ie] + ev_idx[ie] - 1]
-    ring = np.stack([ring_a, ring_b, ring_c], axis=1)
-    ring_piece = ev_chunk // 4
-    chain, chain_piece = _strips(~is_ring, ku, kv, o_piece, o_side, o_n, x, o_vid)
-    ring = np.concatenate([ring, chain])
-    ring_piece = np.concatenate([ring_piece, chain_piece])
-    # ---------------------------------------------------------------- inner cells
+    # ---------------------------------------------------------------- boundary triangles: ring or chains
     ccount = np.maximum(ku - 2, 0) * np.maximum(kv - 2, 0)
-    c_piece, c_local = _ragged(ccount)
-    c_i = 1 + c_local // np.maximum(kv[c_piece] - 2, 1)
-    c_j = 1 + c_local % np.maximum(kv[c_piece] - 2, 1)
-    corner_vid = np.stack(
-        [
-            inner_vid(c_piece, c_i, c_j),
-            inner_vid(c_piece, c_i + 1, c_j),
-            inner_vid(c_piece, c_i + 1, c_j + 1),
-            inner_vid(c_piece, c_i, c_j + 1),
-        ],
-        axis=1,
-    )  # BL, BR, TR, TL
-    n_tris = ring.shape[0] + 2 * c_piece.size
+    loop_len = ekmax[side_edge].sum(axis=1)
+    room = int((loop_len + 2 * (ku + kv) + 2).sum() + 2 * ccount.sum())
+    tris = np.empty((room, 3), dtype=np.int64)
+    tri_piece = np.empty(room, dtype=np.int64)
+    n_ring = _kernels.mesh_triangles(
+        ku,
+        kv,
+        _kernels.c64(side_edge, np.int64),
+        ekmax,
+        e_lo,
+        e_hi,
+        esoff,
+        n_corner,
+        base_interior,
+        ioff,
+        tris,
+        tri_piece,
+    )
+    n_tris = n_ring + 2 * int(ccount.sum())
     if max_triangles is not None and n_tris > max_triangles:
         raise InvalidInput(
             f"the mesh would have {n_tris} triangles, over the budget of {max_triangles};"
@@ -995,26 +738,13 @@ def mesh_patches(
             continue
         local = v_piece[sel] - pt.piece0
         s_, t_ = v_s[sel], v_t[sel]
-        p, q = pt.nets.shape[1] - 1, pt.nets.shape[2] - 1
-        bu, bv = _bernstein(p, s_), _bernstein(q, t_)
-        net = pt.nets[local].reshape(sel.size, p + 1, (q + 1) * 4)
+        pxyz = np.empty((sel.size, 3))
+        pnrm = np.empty((sel.size if normals else 0, 4))
+        _kernels.bezier_points(pt.nets, local, s_, t_, pxyz, pnrm)
+        xyz[sel] = pxyz
         if normals:
-            rows2 = np.matmul(np.stack([bu, _bernstein_d1(p, s_)], axis=1), net).reshape(sel.size, 2, q + 1, 4)
-            rows = rows2[:, 0]
-        else:
-            rows = np.matmul(bu[:, None, :], net).reshape(sel.size, q + 1, 4)
-        hpt = np.einsum("nb,nbc->nc", bv, rows)
-        xyz[sel] = hpt[:, :3] / hpt[:, 3:4]
-        if normals:
-            hs = np.einsum("nb,nbc->nc", bv, rows2[:, 1])
-            ht = np.einsum("nb,nbc->nc", _bernstein_d1(q, t_), rows)
-            pnt = xyz[sel]
-            ds = hs[:, :3] - hs[:, 3:4] * pnt
-            dt = ht[:, :3] - ht[:, 3:4] * pnt
-            nrm[sel] = np.cross(ds, dt)
-            ls, lt = np.linalg.norm(ds, axis=1), np.linalg.norm(dt, axis=1)
-            # a vanishing partial (a pole) makes the normal undefined: flag it with a zero scale
-            nscale[sel] = np.where(np.minimum(ls, lt) > 1e-8 * np.maximum(ls, lt), ls * lt, np.inf)
+            # a vanishing partial (a pole) makes the normal undefined: flagged by an infinite scale
+            nrm[sel], nscale[sel] = pnrm[:, :3], pnrm[:, 3]
         a_, b_ = local // pt.nb, local % pt.nb
         u0, u1 = pt.ub[a_], pt.ub[a_ + 1]
         v0, v1 = pt.vb[b_], pt.vb[b_ + 1]
@@ -1022,14 +752,8 @@ def mesh_patches(
         uv[sel, 1] = np.where(t_ == 1.0, v1, v0 + (v1 - v0) * t_)
     # ---------------------------------------------------------------- triangles
     # inner cells: split along the shorter diagonal (BL-TR or BR-TL)
-    p4 = xyz[corner_vid]
-    d02 = ((p4[:, 0] - p4[:, 2]) ** 2).sum(axis=1)
-    d13 = ((p4[:, 1] - p4[:, 3]) ** 2).sum(axis=1)
-    alt = (d13 < d02)[:, None]
-    t1 = np.where(alt, corner_vid[:, [1, 2, 3]], corner_vid[:, [0, 1, 2]])
-    t2 = np.where(alt, corner_vid[:, [1, 3, 0]], corner_vid[:, [0, 2, 3]])
-    tris = np.concatenate([ring, t1, t2])
-    tri_piece = np.concatenate([ring_piece, c_piece, c_piece])
+    n_tris = _kernels.cell_triangles(ku, kv, base_interior, ioff, xyz, tris, tri_piece, n_ring)
+    tris, tri_piece = tris[:n_tris], tri_piece[:n_tris]
     # ---------------------------------------------------------------- weld patch-boundary vertices
     on_pb = np.zeros(n_vert, dtype=bool)
     for pt in pts:
@@ -1053,29 +777,27 @@ def mesh_patches(
         remap[cand] = cand[first[inv.ravel()]]
     # the certified bound, triangle by triangle: the parameter box of each triangle (within one piece) in
     # the piece's [0, 1]² parameters, with that piece's second-derivative bounds (dropped slivers included)
-    cst = np.concatenate(consts)
-    cuv = uv[tris]
-    u_a, u_b, u_c = cuv[:, 0, 0], cuv[:, 1, 0], cuv[:, 2, 0]
-    v_a, v_b, v_c = cuv[:, 0, 1], cuv[:, 1, 1], cuv[:, 2, 1]
-    span = piece_box[tri_piece]  # (m, 4): u0, u1, v0, v1
-    ws = (np.maximum(np.maximum(u_a, u_b), u_c) - np.minimum(np.minimum(u_a, u_b), u_c)) / (span[:, 1] - span[:, 0])
-    wt = (np.maximum(np.maximum(v_a, v_b), v_c) - np.minimum(np.minimum(v_a, v_b), v_c)) / (span[:, 3] - span[:, 2])
-    ct = cst[tri_piece]
-    tri_bound = (ct[:, 0] * ws * ws + 2.0 * ct[:, 1] * ws * wt + ct[:, 2] * wt * wt) / 8.0
-    bound = float(tri_bound.max()) * (1.0 + 1e-12) + _ABS_MARGIN * size + weld_tol * math.sqrt(3.0)
-    if cand.size:
-        tris = remap[tris]
-    # welded duplicates and collapsed edges leave triangles of (near) zero area: drop them
-    p0, p1, p2 = xyz[tris[:, 0]], xyz[tris[:, 1]], xyz[tris[:, 2]]
-    e1, e2 = p1 - p0, p2 - p0
-    fn = np.empty_like(e1)
-    fn[:, 0] = e1[:, 1] * e2[:, 2] - e1[:, 2] * e2[:, 1]
-    fn[:, 1] = e1[:, 2] * e2[:, 0] - e1[:, 0] * e2[:, 2]
-    fn[:, 2] = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
-    ok = np.einsum("ij,ij->i", fn, fn) > (1e-13 * size) ** 4
-    corner_uv = cuv
+    # and, after the weld, the face normals: welded duplicates and collapsed edges leave triangles of
+    # (near) zero area, which are dropped
+    corner_uv = np.empty((n_tris, 3, 2))
+    fn = np.empty((n_tris, 3))
+    ok = np.empty(n_tris, dtype=np.bool_)
+    worst = _kernels.triangle_pass(
+        tris,
+        tri_piece,
+        uv,
+        piece_box,
+        _kernels.c64(np.concatenate(consts)),
+        remap,
+        xyz,
+        (1e-13 * size) ** 4,
+        corner_uv,
+        fn,
+        ok,
+    )
+    bound = worst * (1.0 + 1e-12) + _ABS_MARGIN * size + weld_tol * math.sqrt(3.0)
     if not ok.all():
-        tris, tri_piece, fn, corner_uv = tris[ok], tri_piece[ok], fn[ok], cuv[ok]
+        tris, tri_piece, fn, corner_uv = tris[ok], tri_piece[ok], fn[ok], corner_uv[ok]
     used = np.zeros(n_vert, dtype=bool)
     used[tris.ravel()] = True
     if not used.all():
@@ -1097,3 +819,16 @@ def mesh_patches(
         ln = np.linalg.norm(nrm, axis=1)
         vnormals = nrm / np.where(ln > 0, ln, 1.0)[:, None]
     return Mesh(xyz, tris, uv, pp[tri_piece], vnormals, bound, d, n_piece, corner_uv)
+
+
+def warm_up() -> None:
+    """Compile (or load from the cache) the mesher's kernels: a tiny rational and a tiny polynomial patch."""
+    poles = np.zeros((3, 3, 3))
+    poles[..., 0], poles[..., 1] = np.meshgrid(np.arange(3.0), np.arange(3.0), indexing="ij")
+    poles[1, 1, 2] = 1.0
+    w = np.ones((3, 3))
+    w[1, 1] = 2.0
+    for weights in (w, None):
+        s = BSplineSurface(2, 2, [0.0, 1.0], [3, 3], [0.0, 1.0], [3, 3], poles, weights)
+        for d in (0.3, 0.01):  # strips and rings
+            mesh_patches([s], d, normals=True)
