@@ -18,7 +18,11 @@ as jets ``f + f_u du + f_v dv + f_uu du²/2 + f_uv du dv + f_vv dv²/2`` through
 so ``∂/∂v`` includes the dependence of the u-knots on v (the chain rule through the knots) and the
 second derivatives are exact too (no step size, rounding only). Where two knot functions touch
 (the multiplicity rises at one point) the recursion takes the usual 0/0 := 0 convention; there the
-derivatives are those of the frozen basis.
+derivatives are those of the frozen basis. On a tensor grid (``derivatives_grid``) the same jets run
+line by line: on the line v = v_b the u-knot vector is frozen once (and on u = u_a the v-knot vector),
+so the knot jets and the inverted Cox-de Boor denominators are computed per line, a straight
+direction's basis once per line (contracted with the poles first), and only the products of the
+recursion and the final contraction are per point.
 
 Not a tensor-product NURBS: between knot curves each piece is rational in (u, v) over a domain
 trimmed by the curves. The conversion is therefore an approximation, made in straightened
@@ -98,6 +102,8 @@ INVERSE_ITERATIONS = 200
 INVERSE_TOLERANCE = 1e-15
 #: parameters per chunk in the native evaluator (bounds the (M, k, L) jet temporaries).
 _CHUNK = 32768
+#: grid points per chunk in the grid evaluator.
+_GRID_CHUNK = 8192
 
 
 # ============================================================ knot polynomials
@@ -218,6 +224,8 @@ class _Jets:
         self.left = np.array([i for _, i, _ in pairs])
         self.right = np.array([j for _, _, j in pairs])
         self.starts = np.flatnonzero(np.concatenate(([True], np.diff(out) != 0)))
+        #: per monomial of a product, its (left, right) pairs in the same order
+        self.terms = [[(i, j) for c, i, j in pairs if c == k] for k in range(self.size)]
 
     def unit(self, shape: tuple[int, ...]) -> np.ndarray:
         out = np.zeros((self.size,) + shape)
@@ -228,6 +236,18 @@ class _Jets:
         if self.n == 0:
             return x * y
         return np.add.reduceat(x[self.left] * y[self.right], self.starts, axis=0)
+
+    def product(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """``mul`` term by term into one array (no gathered (pairs, ...) temporaries; x and y broadcast):
+        the grid evaluator's product, equal to ``mul`` up to the order of the additions."""
+        if self.n == 0:
+            return x * y
+        out = np.empty(np.broadcast_shapes(x.shape, y.shape))
+        for k, ((i0, j0), *rest) in enumerate(self.terms):
+            np.multiply(x[i0], y[j0], out=out[k])
+            for i, j in rest:
+                out[k] += x[i] * y[j]
+        return out
 
     def div_or_zero(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         """x / y, and 0 where y's value is 0 (Cox-de Boor's 0/0 := 0)."""
@@ -284,6 +304,95 @@ def _basis_jets(
             temp = alg.div_or_zero(basis[r], right[r + 1] + left[j - r])
             basis[r] = saved + alg.mul(right[r + 1], temp)
             saved = alg.mul(left[j - r], temp)
+        basis.append(saved)
+    return span, np.stack(basis, axis=-1)
+
+
+# ============================================================ the grid evaluator
+@dataclass(frozen=True)
+class _Lines:
+    """One direction's knot vectors frozen on the lines of a grid (one vector per value of the other
+    parameter, or a single one when the direction is straight).
+
+    Attributes:
+        degree, n_poles: of that direction.
+        vals: (R, L) frozen knot values (non-decreasing).
+        jets: (M, R * L) their jets, line-major.
+        inverse_gaps: (degree, M, R * L) jets of 1 / (t_{k+j} - t_k) at [j - 1, :, line * L + k]
+            (0 where the gap is 0: Cox-de Boor's 0/0 := 0; entries past L - j unused).
+    """
+
+    degree: int
+    n_poles: int
+    vals: np.ndarray
+    jets: np.ndarray
+    inverse_gaps: np.ndarray
+
+
+def _lines(alg: _Jets, coeffs: np.ndarray, t: np.ndarray, along: int, degree: int) -> _Lines:
+    """The knot vectors frozen at the other parameter's grid values t (``_knot_jets``), with the
+    Cox-de Boor denominators t_{k+j} - t_k inverted once per line: they do not depend on the point."""
+    vals, jets = _knot_jets(alg, coeffs, t, along)
+    rows, width = vals.shape
+    inv = np.zeros((degree, alg.size, rows, width))
+    for j in range(1, degree + 1):
+        gap = jets[:, :, j:] - jets[:, :, :-j]
+        inv[j - 1, :, :, : width - j] = alg.div_or_zero(alg.unit(gap.shape[1:]), gap)
+    return _Lines(
+        degree,
+        coeffs.shape[0] - degree - 1,
+        vals,
+        jets.reshape(alg.size, -1),
+        inv.reshape(degree, alg.size, -1),
+    )
+
+
+def _windows(a: np.ndarray, width: int, axis: int) -> np.ndarray:
+    """The runs of ``width`` consecutive entries of ``a`` along ``axis``: (..., n - width + 1, width, ...)
+    with the run axis right after ``axis`` (a copy, contiguous, so that one gather fetches a run)."""
+    runs = np.lib.stride_tricks.sliding_window_view(a, width, axis=axis)
+    return np.ascontiguousarray(np.moveaxis(runs, -1, axis + 1))
+
+
+def _contract(alg: _Jets, basis: np.ndarray, runs: np.ndarray) -> np.ndarray:
+    """Σ_i basis_i runs_i as jets: basis (M, *pts, n), runs (*pts, M, n, dim) -> (M, *pts, dim)."""
+    lead = np.broadcast_shapes(basis.shape[1:-1], runs.shape[:-3])
+    out = np.empty((alg.size,) + lead + runs.shape[-1:])
+    for k, terms in enumerate(alg.terms):
+        out[k] = sum(np.einsum("...i,...ic->...c", basis[a], runs[..., b, :, :]) for a, b in terms)
+    return out
+
+
+def _line_basis(alg: _Jets, d: _Lines, x: np.ndarray, line: np.ndarray, own: int) -> tuple[np.ndarray, np.ndarray]:
+    """Spans and basis jets (M, *shape, p+1) at parameters x on lines ``line`` (broadcast together).
+
+    Piegl & Tiller A2.2 as in ``_basis_jets``, the knots and inverted denominators looked up per line;
+    ``own`` is the jet slot of x's own first derivative (du or dv).
+    """
+    p, width = d.degree, d.vals.shape[1]
+    # the span as pointwise (the last knot <= x, clipped to p .. n - 1): p + the interior knots <= x
+    span = np.full(np.broadcast_shapes(x.shape, line.shape), p, dtype=np.int64)
+    for k in range(p + 1, d.n_poles):
+        span += d.vals[line, k] <= x
+    base = line * width + span
+    xj = np.zeros((alg.size,) + x.shape)
+    xj[0] = x
+    if alg.n:
+        xj[own] = 1.0
+    one = alg.unit(span.shape)
+    basis = [one]
+    left: list[np.ndarray] = [one]
+    right: list[np.ndarray] = [one]
+    for j in range(1, p + 1):
+        left.append(xj - d.jets[:, base + 1 - j])
+        right.append(d.jets[:, base + j] - xj)
+        saved = np.zeros_like(one)
+        for r in range(j):
+            # the denominator right[r + 1] + left[j - r] is the gap t_{k+j} - t_k at k = span + 1 - j + r
+            inv = d.inverse_gaps[j - 1][:, base + 1 - j + r]
+            temp = inv if j == 1 else alg.product(basis[r], inv)  # basis[0] is 1 on the first level
+            basis[r] = saved + alg.product(right[r + 1], temp)
+            saved = alg.product(left[j - r], temp)
         basis.append(saved)
     return span, np.stack(basis, axis=-1)
 
@@ -788,6 +897,81 @@ class CurvedKnotSurface(Surface):
         """Native: ``Σ P_ij N^v_i(u) N^u_j(v)`` with per-point frozen knot vectors (math-spec §9)."""
         hd = self.homogeneous_derivatives(u, v, nder)
         return rational_quotient(hd, nder) if self.rational else hd[..., :3]
+
+    def homogeneous_derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """(len(us), len(vs), K, K, 4) homogeneous derivatives on the tensor grid us x vs (``_grid``)."""
+        return self._grid(us, vs, nder, self._cache["homogeneous"], quotient=False)
+
+    def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+        """Native derivatives on the tensor grid us x vs, (len(us), len(vs), K, K, 3): the same values as
+        ``derivatives`` on the meshgrid, computed line by line (``_grid``)."""
+        if self.rational:
+            return self._grid(us, vs, nder, self._cache["homogeneous"], quotient=True)
+        return self._grid(us, vs, nder, self.poles, quotient=False)
+
+    def _grid(self, us: np.ndarray, vs: np.ndarray, nder: int, h: np.ndarray, quotient: bool) -> np.ndarray:
+        """The evaluator of ``homogeneous_derivatives`` arranged for a grid.
+
+        On the grid line v = v_b the u-knot vector is frozen once for the whole line, on u = u_a the
+        v-knot vector once: their jets and the inverted Cox-de Boor denominators t_{k+j} - t_k (which
+        do not involve the parameter) are computed per line (``_lines``), so per point only the
+        products of A2.2 and the (p+1)(q+1) contraction remain. A straight direction's basis is
+        computed once per grid line and contracted with the poles first (a curve of poles per line).
+        The jets carry the knots' motion exactly as pointwise, and ``h`` holds the poles (3 columns,
+        ``quotient`` False) or the homogeneous poles (4; ``quotient``: the rational quotient rule).
+        """
+        nder = check_nder(nder)
+        us = np.asarray(us, dtype=np.float64).ravel()
+        vs = np.asarray(vs, dtype=np.float64).ravel()
+        p, q = self.u_degree, self.v_degree
+        nu, nv, dim = h.shape
+        alg = _Jets(nder)
+        kk = nder + 1
+        out = np.zeros((us.size, vs.size, kk, kk, 3 if quotient else dim))
+        if us.size == 0 or vs.size == 0:
+            return out
+        du, dv = (alg.index[(1, 0)], alg.index[(0, 1)]) if nder else (0, 0)
+        scale = np.array([factorial(a) * factorial(b) for a, b in alg.mono], dtype=np.float64)
+        both = self.u_curved and self.v_curved
+        ul = _lines(alg, self.u_knot_vector, vs if self.u_curved else vs[:1], 1, p)
+        vl = _lines(alg, self.v_knot_vector, us if self.v_curved else us[:1], 0, q)
+        straight = np.zeros(1, dtype=np.int64)
+        m = alg.size
+        runs: np.ndarray  # rows gathered per point: pole blocks, or runs of a line's curve of poles
+        if both:  # the (p+1) x (q+1) blocks of poles, one row each
+            runs = np.swapaxes(_windows(_windows(h, p + 1, 0), q + 1, 2), 1, 2).reshape(-1, (p + 1) * (q + 1), dim)
+        elif self.v_curved:  # the u-basis once per u: per u a curve of poles along v, in runs of q + 1
+            su, a = _line_basis(alg, ul, us, straight, du)
+            curves = np.einsum("mai,aijc->amjc", a, _windows(h, p + 1, 0)[su - p])  # (nu_grid, M, nv, dim)
+            runs = np.swapaxes(_windows(curves, q + 1, 2), 1, 2).reshape(-1, m, q + 1, dim)
+        else:  # the v-basis once per v: per v a curve of poles along u, in runs of p + 1
+            sv, b = _line_basis(alg, vl, vs, straight, dv)
+            cols = _windows(np.swapaxes(h, 0, 1), q + 1, 0)[sv - q]  # (nv_grid, q+1, nu, dim)
+            curves = np.einsum("mbj,bjic->bmic", b, cols)  # (nv_grid, M, nu, dim)
+            runs = np.swapaxes(_windows(curves, p + 1, 2), 1, 2).reshape(-1, m, p + 1, dim)
+        step = max(1, _GRID_CHUNK // vs.size)
+        lb = np.arange(vs.size)[None, :]
+        for a0 in range(0, us.size, step):
+            rows = slice(a0, a0 + step)
+            la = np.arange(a0, min(a0 + step, us.size))[:, None]
+            if both:
+                su, a = _line_basis(alg, ul, us[rows, None], lb, du)
+                sv, b = _line_basis(alg, vl, vs[None, :], la, dv)
+                block = runs[(su - p) * (nv - q) + sv - q]  # (na, nb, (p+1)(q+1), dim)
+                ab = alg.product(a[..., :, None], b[..., None, :]).reshape((m,) + block.shape[:-1])
+                acc = np.stack([np.einsum("...k,...kc->...c", ab[k], block) for k in range(m)])
+            elif self.v_curved:
+                sv, b = _line_basis(alg, vl, vs[None, :], la, dv)
+                acc = _contract(alg, b, runs[la * (nv - q) + sv - q])
+            else:
+                su, a = _line_basis(alg, ul, us[rows, None], lb if self.u_curved else straight[:, None], du)
+                acc = _contract(alg, a, runs[lb * (nu - p) + su - p])
+            blk = np.zeros((la.size, vs.size, kk, kk, dim)) if quotient else out[rows]
+            for i, (ka, kb) in enumerate(alg.mono):
+                blk[:, :, ka, kb] = acc[i] * scale[i] if scale[i] != 1.0 else acc[i]
+            if quotient:
+                out[rows] = rational_quotient(blk, nder)
+        return out
 
     def basis_sum(self, u: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Σ_i Σ_j N^v_i(u) N^u_j(v) at each point, by the same evaluator (1: partition of unity)."""

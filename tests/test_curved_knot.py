@@ -524,3 +524,130 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
     assert again.to_spec() == s.to_spec()
     u, v = np.random.default_rng(0).uniform(size=(2, 20))
     np.testing.assert_array_equal(again.derivatives(u, v, 2), s.derivatives(u, v, 2))
+
+
+# ----------------------------------------------------------------- the grid evaluator
+def _u_curved_v_straight() -> CurvedKnotSurface:
+    spec = EXAMPLES["curved_knot_tv_9_2"][1]()
+    spec["u_knot_vector"] = [0, 0, 0, 0.5, 1, 1, 1]  # only the v-knot is curved (in u)
+    return CurvedKnotSurface.from_spec(spec)
+
+
+def _weighted(s: CurvedKnotSurface) -> CurvedKnotSurface:
+    nu, nv = s.poles.shape[:2]
+    w = 1.0 + 0.7 * np.cos(np.add.outer(1.3 * np.arange(nu), 0.9 * np.arange(nv))) ** 2
+    return CurvedKnotSurface.from_spec({**s.to_spec(), "weights": w.tolist()})
+
+
+def _grid_cases() -> dict[str, CurvedKnotSurface]:
+    base = {name: build(name) for name in sorted(EXAMPLES)}  # u-curved (9.1, crease), both (9.2)
+    base["v_curved_only"] = _u_curved_v_straight()
+    base["straight"] = CurvedKnotSurface.from_spec(
+        {**EXAMPLES["curved_knot_tv_9_1"][1](), "u_knot_vector": [0, 0, 0, 0.3, 1, 1, 1]}
+    )
+    return {**base, **{f"{k}_rational": _weighted(s) for k, s in base.items()}}
+
+
+GRID_CASES = _grid_cases()
+
+
+def _grid_axes(s: CurvedKnotSurface, n: int = 29) -> tuple[np.ndarray, np.ndarray]:
+    """Grid lines through the domain ends and through points of every knot curve (crossings on the grid)."""
+    us, vs = np.linspace(0.0, 1.0, n), np.linspace(0.0, 1.0, n + 6)
+    cu, cv = s.knot_curves(vs[::5], us[::5])
+    return np.unique(np.concatenate([us, cu, [0.45, 0.5]])), np.unique(np.concatenate([vs, cv, [0.5]]))
+
+
+def _pointwise(s: CurvedKnotSurface, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    return s.derivatives(uu.ravel(), vv.ravel(), nder).reshape(us.size, vs.size, nder + 1, nder + 1, 3)
+
+
+@pytest.mark.parametrize("name", sorted(GRID_CASES))
+@pytest.mark.parametrize("nder", [0, 1, 2])
+def test_grid_equals_the_pointwise_evaluator(name: str, nder: int) -> None:
+    """The line-by-line grid path against ``derivatives`` on the meshgrid, every derivative order, on grids
+    whose lines run through the knot curves and the domain boundary."""
+    s = GRID_CASES[name]
+    us, vs = _grid_axes(s)
+    assert us[0] == vs[0] == 0.0 and us[-1] == vs[-1] == 1.0
+    for c, own, other in ((s.u_knot_vector, us, vs), (s.v_knot_vector, vs, us)):
+        curved = c[np.any(c[:, 1:] != 0.0, axis=1)] if c.shape[1] > 1 else c[:0]
+        for row in curved:  # grid points lie exactly on every knot curve
+            assert np.any(knot_values(row[None], other)[:, 0][None, :] == own[:, None])
+    grid = s.derivatives_grid(us, vs, nder)
+    ref = _pointwise(s, us, vs, nder)
+    assert grid.shape == ref.shape
+    for k in range(nder + 1):
+        for l in range(nder + 1 - k):
+            scale = max(1.0, float(np.abs(ref[:, :, k, l]).max()))
+            dev = np.abs(grid[:, :, k, l] - ref[:, :, k, l]).max() / scale
+            assert dev <= 1e-12, (name, k, l, dev)
+    k, l = np.indices((nder + 1, nder + 1))
+    assert np.all(grid[:, :, k + l > nder] == 0.0)  # orders past nder stay zero
+    homogeneous = s.homogeneous_derivatives_grid(us[::3], vs[::4], nder)
+    uu, vv = np.meshgrid(us[::3], vs[::4], indexing="ij")
+    expect = s.homogeneous_derivatives(uu.ravel(), vv.ravel(), nder).reshape(homogeneous.shape)
+    assert np.abs(homogeneous - expect).max() <= 1e-12 * max(1.0, np.abs(expect).max())
+
+
+@pytest.mark.parametrize("name", ["curved_knot_crease", "curved_knot_tv_9_2_rational", "v_curved_only"])
+def test_evaluate_grid_native_and_auto_take_the_grid_path_with_normals(name: str) -> None:
+    s = GRID_CASES[name]
+    us, vs = _grid_axes(s, 17)
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    flat = s.evaluate(uu.ravel(), vv.ravel(), 2, True, evaluator="native")
+    for evaluator in ("native", "auto"):
+        got = s.evaluate_grid(us, vs, 2, True, evaluator=evaluator)
+        assert set(got) == set(flat)
+        for key, ref in flat.items():
+            ref = ref.reshape(got[key].shape)
+            scale = max(1.0, float(np.abs(ref).max()))
+            assert np.abs(got[key] - ref).max() <= 1e-12 * scale, (evaluator, key)
+        norms = np.linalg.norm(got["normals"], axis=-1)
+        assert np.mean(np.abs(norms - 1.0) <= 1e-12) > 0.9
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    p=st.integers(1, 4),
+    q=st.integers(1, 3),
+    extra_u=st.integers(0, 3),
+    extra_v=st.integers(0, 3),
+    rational=st.booleans(),
+    seed=st.integers(0, 2**31 - 1),
+)
+def test_random_grids_equal_the_pointwise_evaluator(
+    p: int, q: int, extra_u: int, extra_v: int, rational: bool, seed: int
+) -> None:
+    r = np.random.default_rng(seed)
+    nu, nv = p + 1 + extra_u, q + 1 + extra_v
+    spec: dict[str, Any] = {
+        "kind": "curved_knot",
+        "u_degree": p,
+        "v_degree": q,
+        "u_knot_vector": [0.0] * (p + 1) + _curved_only(r, extra_u) + [1.0] * (p + 1),
+        "v_knot_vector": [0.0] * (q + 1) + _curved_only(r, extra_v) + [1.0] * (q + 1),
+        "poles": r.normal(size=(nu, nv, 3)).tolist(),
+    }
+    if rational:
+        spec["weights"] = r.uniform(0.3, 3.0, size=(nu, nv)).tolist()
+    s = CurvedKnotSurface.from_spec(spec)
+    us = np.concatenate([[0.0, 1.0], r.uniform(size=9)])  # unsorted, ends included
+    vs = np.concatenate([r.uniform(size=7), [1.0, 0.0]])
+    cu, cv = s.knot_curves(vs[:3], us[:3])
+    us, vs = np.concatenate([us, cu]), np.concatenate([vs, cv])
+    for nder in (0, 1, 2):
+        grid = s.derivatives_grid(us, vs, nder)
+        ref = _pointwise(s, us, vs, nder)
+        scale = np.abs(ref).max(axis=(0, 1), keepdims=True) + 1.0  # per derivative and coordinate
+        assert np.all(np.abs(grid - ref) <= 1e-12 * scale), (nder, float((np.abs(grid - ref) / scale).max()))
+
+
+def test_grid_of_one_line_and_empty_grids() -> None:
+    s = GRID_CASES["curved_knot_tv_9_2_rational"]
+    us = np.linspace(0.0, 1.0, 13)
+    np.testing.assert_allclose(
+        s.derivatives_grid(us, np.array([0.3]), 1), _pointwise(s, us, np.array([0.3]), 1), rtol=0, atol=1e-12
+    )
+    assert s.derivatives_grid(np.zeros(0), us, 1).shape == (0, 13, 2, 2, 3)
