@@ -10,6 +10,8 @@ reachable from Python (OCP exposes ``Geom_BSplineSurface::D0/D1`` and ``BSplSLib
 call), so it is timed one Python call per point on a subset of points and scaled, and geomdl (pure
 Python) likewise; such rows say ``measured_points < points``. splipy (if installed) evaluates whole
 grids and arrays in one call. Every implementation is checked against surfbridge's values first.
+The surfbridge rows are timed again in a fresh process with the service workers' allocator setting
+(``surfbridge, service worker memory``: freed memory stays mapped between calls; ``service/pool.py``).
 BLAS and numba are pinned to one thread (the service parallelizes by process). Median, min and max
 of the repeats; wall-clock time. ``--cold`` also times the first call in a fresh process with the
 kernels' cache present and with an empty cache (compilation).
@@ -122,6 +124,7 @@ def run(
     rows.append(_row(GRID, "surfbridge", _times(lambda: s.evaluate_grid(g, g), repeat), n_pts))
     rows.append(_row(SCATTERED, "surfbridge", _times(lambda: s.evaluate(u, v), repeat), n_sc))
     rows.append(_row(NORMALS, "surfbridge", _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_pts))
+    rows.extend(worker_memory(quick, repeat))
 
     # OCCT, one Python call per point, on a subset
     try:
@@ -196,6 +199,46 @@ def run(
                 operations.normal(gd, (a, b))
 
         rows.append(_row(NORMALS, "geomdl (subset, extrapolated)", _times(gd_normals, 1), n_pts, k))
+    return rows
+
+
+WORKER = "surfbridge, service worker memory"
+
+
+def _worker_rows(quick: bool, repeat: int) -> list[dict[str, Any]]:
+    """The three surfbridge workloads after ``service.pool.keep_freed_memory()`` (this process only)."""
+    from converters import _kernels
+    from service.pool import keep_freed_memory
+
+    if not keep_freed_memory():  # pragma: no cover - not glibc
+        return []
+    _kernels.warm()
+    n_grid = 200 if quick else 1000
+    n_sc = 40_000 if quick else 1_000_000
+    s = reference_surface()
+    rng = np.random.default_rng(1)
+    g = np.linspace(0.0, 1.0, n_grid)
+    u, v = rng.uniform(size=n_sc), rng.uniform(size=n_sc)
+    return [
+        _row(GRID, WORKER, _times(lambda: s.evaluate_grid(g, g), repeat), n_grid * n_grid),
+        _row(SCATTERED, WORKER, _times(lambda: s.evaluate(u, v), repeat), n_sc),
+        _row(NORMALS, WORKER, _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_grid * n_grid),
+    ]
+
+
+def worker_memory(quick: bool, repeat: int) -> list[dict[str, Any]]:
+    """The surfbridge rows again in a fresh process with the service workers' allocator setting (freed
+    memory stays mapped, so answers are written into pages already mapped; ``service/pool.py``). A
+    separate process, so that no other row of the run sees the setting."""
+    code = (
+        "import json, sys; sys.path.insert(0, 'bench'); import evaluate; "
+        f"print(json.dumps(evaluate._worker_rows({quick!r}, {repeat!r})))"
+    )
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=root)
+    import json
+
+    rows: list[dict[str, Any]] = json.loads(out.stdout.strip().splitlines()[-1])
     return rows
 
 

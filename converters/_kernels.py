@@ -3,8 +3,10 @@
 The single implementation of B-spline evaluation: ``basis``, ``evaluation`` and ``bspline`` call these
 kernels and add the Python-side checks. The native mesher (``converters/mesher.py``) runs its loops
 here too: Bézier extraction, the rational chord bound's sample values and coefficient ratios, grid
-counts, the boundary and cell triangles, Bézier piece evaluation and the per-triangle pass. Every kernel is compiled once per machine (``cache=True``
-stores the machine code in ``__pycache__`` beside this file) and releases the GIL. ``warm()`` compiles
+counts, the boundary and cell triangles, Bézier piece evaluation and the per-triangle pass.
+
+Every kernel is compiled once per machine (``cache=True`` stores the machine code in ``__pycache__``
+beside this file) and releases the GIL. ``warm()`` compiles
 or loads all of them on a tiny input (call it when a worker process starts).
 
 Array arguments are C-contiguous, writeable float64 (spans int64); ``c64`` brings an argument to that

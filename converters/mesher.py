@@ -829,6 +829,7 @@ def warm_up() -> None:
     w = np.ones((3, 3))
     w[1, 1] = 2.0
     for weights in (w, None):
-        s = BSplineSurface(2, 2, [0.0, 1.0], [3, 3], [0.0, 1.0], [3, 3], poles, weights)
+        knots, mults = np.array([0.0, 1.0]), np.array([3, 3])
+        s = BSplineSurface(2, 2, knots, mults, knots, mults, poles, weights)
         for d in (0.3, 0.01):  # strips and rings
             mesh_patches([s], d, normals=True)

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import pickle
+import platform
+import subprocess
+import sys
 from collections.abc import Iterator
 
 import pytest
@@ -101,3 +104,30 @@ def test_kernel_faults_are_told_from_outside_kills() -> None:
         err = WorkerCrashed("x")
         err.exitcode = code
         assert err.kernel_fault is fault, code
+
+
+_FAULTS = """
+import resource, sys
+import numpy as np
+if sys.argv[1] == "keep":
+    from service.pool import keep_freed_memory
+    assert keep_freed_memory()
+a = np.empty(64 << 17); a.fill(1.0); del a  # 64 MiB, freed
+before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+b = np.empty(64 << 17); b.fill(2.0)
+print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)
+"""
+
+
+@pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="mallopt is glibc's")
+def test_workers_keep_freed_memory_mapped() -> None:
+    """With the workers' allocator setting a second 64 MiB answer is written into pages already mapped
+    (page faults counted by the kernel), where a default process maps fresh ones."""
+    faults = {
+        mode: int(
+            subprocess.run([sys.executable, "-c", _FAULTS, mode], capture_output=True, text=True, check=True).stdout
+        )
+        for mode in ("default", "keep")
+    }
+    assert faults["default"] >= 16  # 64 MiB of fresh pages: at least 32 huge pages, or 16k small ones
+    assert faults["keep"] * 8 <= faults["default"]
