@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -126,11 +127,14 @@ def run(
     rows.append(_row(NORMALS, "surfbridge", _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_pts))
     rows.extend(worker_memory(quick, repeat))
 
+    # OCCT in C++, every point (when the system has OCCT's headers)
+    rows.extend(occt_cpp(s, g, u, v, max(3, repeat // 2), (ref_grid, ref_sc, ref_n["normals"])))
+
     # OCCT, one Python call per point, on a subset
     try:
         from converters import occt
     except ImportError:  # pragma: no cover - OCP is a dependency
-        occt = None
+        occt = None  # type: ignore[assignment]
     if occt is not None:
         geom = occt.to_geom(s)
         k = min(occt_points, n_sc)
@@ -203,6 +207,76 @@ def run(
 
 
 WORKER = "surfbridge, service worker memory"
+CPP = "OCCT in C++ (GeomAdaptor_Surface, no Python)"
+_CPP_SOURCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "occt_cpp", "surface_eval.cpp")
+
+
+def _occt_cpp_version() -> str | None:
+    """OCCT's version from its installed headers (None without them)."""
+    try:
+        with open("/usr/include/opencascade/Standard_Version.hxx", encoding="utf-8") as f:
+            text = f.read()
+    except OSError:
+        return None
+    import re
+
+    m = re.search(r'#define\s+OCC_VERSION_COMPLETE\s+"([^"]+)"', text)
+    return m.group(1) if m else "unknown"
+
+
+def occt_cpp(
+    s: BSplineSurface, g: np.ndarray, u: np.ndarray, v: np.ndarray, repeat: int, refs: tuple[np.ndarray, ...]
+) -> list[dict[str, Any]]:
+    """OCCT's evaluator timed in C++ (bench/occt_cpp/surface_eval.cpp, built here with g++ against the
+    system's OCCT headers and libraries, e.g. Debian's libocct-*-dev), on the same surface and
+    parameters; its points and normals are checked against surfbridge's first. No rows when g++ or
+    the headers are missing."""
+    version = _occt_cpp_version()
+    if version is None or shutil.which("g++") is None:
+        return []
+    ref_grid, ref_sc, ref_normals = refs
+    size = s.size()
+    with tempfile.TemporaryDirectory(prefix="surfbridge-occt-cpp-") as tmp:
+        exe = os.path.join(tmp, "surface_eval")
+        subprocess.run(
+            ["g++", "-O2", "-std=c++17", "-I/usr/include/opencascade", _CPP_SOURCE, "-o", exe]
+            + ["-lTKG3d", "-lTKMath", "-lTKernel"],
+            check=True,
+            capture_output=True,
+        )
+        uk, vk = np.asarray(s.u_knots, float), np.asarray(s.v_knots, float)
+        um, vm = np.asarray(s.u_mults, float), np.asarray(s.v_mults, float)
+        w = np.ones(s.poles.shape[:2]) if s.weights is None else np.asarray(s.weights, float)
+        head = [s.u_degree, s.v_degree, *s.poles.shape[:2], uk.size, vk.size]
+        data = np.concatenate(
+            [np.array(head, float), uk, um, vk, vm, np.asarray(s.poles, float).ravel(), w.ravel()]
+            + [np.array([g.size], float), g, np.array([u.size], float), u, v]
+        )
+        src, dst = os.path.join(tmp, "in.bin"), os.path.join(tmp, "out.bin")
+        data.astype("<f8").tofile(src)
+        out = subprocess.run([exe, src, dst, str(repeat)], check=True, capture_output=True, text=True)
+        got = np.fromfile(dst, dtype="<f8")
+    n_grid, n_sc = g.size * g.size, u.size
+    _check("OCCT C++", got[: 3 * n_grid].reshape(g.size, g.size, 3), ref_grid, size)
+    _check("OCCT C++ scattered", got[3 * n_grid : 3 * (n_grid + n_sc)].reshape(-1, 3), ref_sc, size)
+    _check("OCCT C++ normals", got[3 * (n_grid + n_sc) :].reshape(g.size, g.size, 3), ref_normals, 1.0)
+    label = f"{CPP}, OCCT {version}"
+    rows = []
+    for line in out.stdout.splitlines():
+        name, med, lo, hi = line.split()
+        workload, points = {"grid": (GRID, n_grid), "scattered": (SCATTERED, n_sc), "normals": (NORMALS, n_grid)}[name]
+        rows.append(
+            {
+                "workload": workload,
+                "implementation": label,
+                "median_s": float(med),
+                "min_s": float(lo),
+                "max_s": float(hi),
+                "points": points,
+                "measured_points": points,
+            }
+        )
+    return rows
 
 
 def _worker_rows(quick: bool, repeat: int) -> list[dict[str, Any]]:

@@ -3,8 +3,8 @@
     .venv/bin/pip install -e ".[bench]" && .venv/bin/python bench/run_all.py [--quick] [--only evaluate,mesh,load]
 
 Runs, in this order and in one process tree so that the ratios come from the same run:
-``bench/evaluate.py`` (surfbridge's evaluator vs OCCT from Python, OCCT's C++ grid evaluator where
-reachable, splipy and geomdl from the ``bench`` extra), ``bench/mesh.py`` (the native certified
+``bench/evaluate.py`` (surfbridge's evaluator vs OCCT from Python, OCCT in C++ where g++ and OCCT's
+headers are installed, splipy and geomdl from the ``bench`` extra), ``bench/mesh.py`` (the native certified
 mesher vs BRepMesh at the same measured deviation) and ``bench/load.py`` (the service on loopback:
 throughput and p50/p99 latency at concurrency 1, 8 and 32). Each module's ``run(quick)`` returns its
 rows; this script writes one section per module into ``docs/benchmarks.md`` (other sections, such as
@@ -39,8 +39,11 @@ SECTIONS: dict[str, tuple[str, str]] = {
         "## Evaluation",
         "The reference surface of the performance issue (bicubic rational NURBS, 20 × 20 poles): 1M points on a "
         "1000 × 1000 grid, 1M scattered parameters, and grid points + first derivatives + unit normals. "
-        "`ratio` is the implementation's median over surfbridge's median for the same workload, same run "
-        "(above 1: surfbridge is faster).",
+        "`surfbridge, service worker memory`: the same calls in a process with the workers' allocator setting "
+        "(freed memory stays mapped). `OCCT in C++`: bench/occt_cpp/surface_eval.cpp, built with g++ against "
+        "the system's OCCT (Debian's libocct-foundation-dev and libocct-modeling-data-dev), every point "
+        "through GeomAdaptor_Surface. `ratio` is the implementation's median over surfbridge's median for "
+        "the same workload, same run (above 1: surfbridge is faster).",
     ),
     "mesh": (
         "## Meshing",
