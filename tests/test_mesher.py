@@ -11,7 +11,7 @@ import pytest
 from converters import mesher
 from converters.bspline import BSplineSurface
 from converters.errors import InvalidInput
-from converters.examples import example
+from converters.examples import example, example_names
 from converters.kinds import build
 
 from .conftest import random_nurbs
@@ -90,6 +90,31 @@ def test_bound_holds_on_examples(name: str) -> None:
     assert dev <= m.bound <= d
     assert dev >= 0.1 * m.bound
     assert vertex_error(patches, m) <= 1e-12 * size
+
+
+def _tensor_examples() -> list[str]:
+    out = []
+    for name in example_names():
+        try:
+            build(example(name)).to_bspline()
+        except InvalidInput:  # kinds without B-spline patches (triangular)
+            continue
+        out.append(name)
+    return out
+
+
+@pytest.mark.parametrize("name", _tensor_examples())
+def test_every_example_meshes_within_its_bound(name: str) -> None:
+    """Every built-in example with patches (planar, degenerate, periodic, multi-patch, approximate) meshes
+    natively: the bound holds against the dense measurement and every vertex is on the surface."""
+    patches, size = _patches(name)
+    d = 1e-2 * size
+    m = mesher.mesh_patches(patches, d)
+    assert m.triangles.shape[0] > 0
+    dev = same_parameter_deviation(patches, m)
+    assert dev <= m.bound <= d
+    # degree-5 nets subdivided into pieces round to a few 1e-12 x size (inside the bound's weld allowance)
+    assert vertex_error(patches, m) <= 1e-11 * size
 
 
 def test_chord_constants_bound_the_second_derivatives() -> None:
