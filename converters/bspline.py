@@ -424,8 +424,12 @@ class BSplineSurface(Surface):
     def derivatives_grid(self, us: np.ndarray, vs: np.ndarray, nder: int) -> np.ndarray:
         return self._derivative_array(us, vs, nder, True, self._mode())
 
-    def _named(self, u: np.ndarray, v: np.ndarray, nder: int, normals: bool, grid: bool) -> dict[str, np.ndarray]:
-        """The API's named fields in one kernel pass (normals from du x dv in the same pass)."""
+    def _named(
+        self, u: np.ndarray, v: np.ndarray, nder: int, normals: bool, grid: bool, into: np.ndarray | None = None
+    ) -> dict[str, np.ndarray]:
+        """The API's named fields in one kernel pass (normals from du x dv in the same pass); the fields
+        are views of one (points, fields, 3) array, ``into`` when given (C-contiguous float64, of
+        ``named_width(nder, normals)`` fields)."""
         nder = _order(nder)
         u, v = self._params(u, v, grid)
         order = max(nder, 1 if normals else 0)
@@ -435,7 +439,9 @@ class BSplineSurface(Surface):
             slots[k, l] = f
         npts = u.size * v.size if grid else u.size
         nf = len(fields) + (1 if normals else 0)
-        out = np.empty((npts, nf, 3))
+        out = np.empty((npts, nf, 3)) if into is None else into
+        if out.shape != (npts, nf, 3) or out.dtype != np.float64 or not out.flags.c_contiguous:
+            raise ValueError(f"into must be a C-contiguous float64 array of shape {(npts, nf, 3)}")
         self._run(u, v, grid, order, self._mode(), out, slots, len(fields) if normals else -1)
         shaped = out.reshape(u.size, v.size, nf, 3) if grid else out
         res = {name: shaped[..., f, :] for f, (_, name) in enumerate(fields)}

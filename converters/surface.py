@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from .errors import InvalidInput, OutOfDomain
-from .evaluation import named
+from .evaluation import NAMES, named
 
 if TYPE_CHECKING:
     from .bspline import BSplineSurface
@@ -327,6 +327,28 @@ def _separable_on_grid(
     else:
         su = np.asarray(conv.scales(us, np.full(nu, vs[0]))[0], dtype=np.float64)
         sv = np.asarray(conv.scales(np.full(nv, us[0]), vs)[1], dtype=np.float64)
+    if np.unique(col_k).size == 1:  # bands of rows, each on one patch: written in place into one array
+        banded = _row_bands_on_grid(conv, us, vs, nder, normals, row_k, pu, pv, su, sv)
+        if banded is not None:
+            return banded
+    return _separable_blocks(conv, us, vs, nder, normals, row_k, col_k, pu, pv, su, sv)
+
+
+def _separable_blocks(
+    conv: Conversion,
+    us: np.ndarray,
+    vs: np.ndarray,
+    nder: int,
+    normals: bool,
+    row_k: np.ndarray,
+    col_k: np.ndarray,
+    pu: np.ndarray,
+    pv: np.ndarray,
+    su: np.ndarray,
+    sv: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """``_separable_on_grid`` block by block: each (row group, column group) on its patch, then placed."""
+    nu, nv = us.size, vs.size
     out: dict[str, np.ndarray] = {}
     for a in np.unique(row_k):
         rows = np.flatnonzero(row_k == a)
@@ -334,8 +356,62 @@ def _separable_on_grid(
             cols = np.flatnonzero(col_k == b)
             k = int(np.asarray(conv.param_map(us[rows[:1]], vs[cols[:1]])[0])[0])
             res = conv.patches[k].evaluate_grid(pu[rows], pv[cols], nder, normals)
-            _place(out, (nu, nv), np.ix_(rows, cols), res, su[rows, None], sv[None, cols])
+            rs, cs = _span_of(rows), _span_of(cols)
+            where = (rs, cs) if isinstance(rs, slice) and isinstance(cs, slice) else np.ix_(rows, cols)
+            _place(out, (nu, nv), where, res, _uniform(su[rows, None]), _uniform(sv[None, cols]))
     return out
+
+
+def _row_bands_on_grid(
+    conv: Conversion,
+    us: np.ndarray,
+    vs: np.ndarray,
+    nder: int,
+    normals: bool,
+    row_k: np.ndarray,
+    pu: np.ndarray,
+    pv: np.ndarray,
+    su: np.ndarray,
+    sv: np.ndarray,
+) -> dict[str, np.ndarray] | None:
+    """``_separable_on_grid`` when all columns share one patch per row: each patch writes its rows of one
+    (nu, nv, fields, 3) array (consecutive rows are one contiguous block) and the scales are applied in
+    place. None when a patch's rows are not consecutive or a patch is not a B-spline surface."""
+    nu, nv = us.size, vs.size
+    names = [name for kl, name in NAMES.items() if sum(kl) <= nder] + (["normals"] if normals else [])
+    buf = np.empty((nu, nv, len(names), 3))
+    for a in np.unique(row_k):
+        rows = np.flatnonzero(row_k == a)
+        k = int(np.asarray(conv.param_map(us[rows[:1]], vs[:1])[0])[0])
+        patch = conv.patches[k]
+        band = _span_of(rows)
+        fill = getattr(patch, "_named", None)
+        if not isinstance(band, slice) or fill is None:
+            return None
+        fill(pu[rows], pv, nder, normals, grid=True, into=buf[band].reshape(-1, len(names), 3))
+        a_, b_ = _uniform(su[rows][:, None, None]), _uniform(sv[None, :, None])
+        factors = [_factor(n, a_, b_) for n in names]
+        view = buf[band]
+        if all(isinstance(x, float) for x in factors):  # constant scales: one pass over the band
+            if any(x != 1.0 for x in factors):
+                view *= np.array(factors)[:, None]
+            continue
+        for f, x in enumerate(factors):
+            if not np.all(np.asarray(x) == 1.0):
+                view[:, :, f, :] *= x
+    return {name: buf[:, :, f, :] for f, name in enumerate(names)}
+
+
+def _span_of(idx: np.ndarray) -> slice | np.ndarray:
+    """Increasing indices as a slice when they are consecutive (block writes without fancy indexing)."""
+    if idx.size and int(idx[-1]) - int(idx[0]) == idx.size - 1:
+        return slice(int(idx[0]), int(idx[-1]) + 1)
+    return idx
+
+
+def _uniform(x: np.ndarray) -> float | np.ndarray:
+    """A scale array that holds one value, as that float."""
+    return float(x.flat[0]) if x.size and bool(np.all(x == x.flat[0])) else x
 
 
 def _place(
@@ -345,11 +421,24 @@ def _place(
     ``where``, carried to the construction's parameters by the scales a = ds/du and b = dt/dv (floats, or
     arrays broadcasting over the block): d/du = a d/ds, d2/du2 = a² d2/ds2, d2/dudv = a b d2/dsdt, and the
     normals flip with sign(a b)."""
+    block = isinstance(where, tuple) and all(isinstance(w, slice) for w in where)
     for name, values in res.items():
         if name not in out:
             out[name] = np.empty(shape + values.shape[-1:])
-        factor = {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": np.sign(a * b)}.get(name, 1.0)
-        out[name][where] = values * np.asarray(factor, dtype=np.float64)[..., None]
+        f = np.asarray(_factor(name, a, b), dtype=np.float64)
+        if block:  # slices: a view, written in place
+            target = out[name][where]
+            if f.ndim == 0 and float(f) == 1.0:
+                target[...] = values
+            else:
+                np.multiply(values, f[..., None], out=target)
+        else:
+            out[name][where] = values * f[..., None]
+
+
+def _factor(name: str, a: Any, b: Any) -> Any:
+    """The factor carrying a named patch result to the construction's parameters (scales a, b; see ``_place``)."""
+    return {"du": a, "dv": b, "duu": a * a, "duv": a * b, "dvv": b * b, "normals": np.sign(a * b)}.get(name, 1.0)
 
 
 def _check_evaluator(evaluator: str) -> None:
