@@ -220,10 +220,41 @@ def _quotient_into(h: np.ndarray, nder: int, binom: np.ndarray, e: np.ndarray) -
 
 @_JIT
 def rational_quotient(h: np.ndarray, nder: int, out: np.ndarray) -> None:  # pragma: no cover - compiled
-    """(m, K, K, 4) homogeneous derivatives -> ``out`` (m, K, K, 3) Euclidean ones (k + l <= nder written)."""
+    """(m, K, K, 4) homogeneous derivatives -> ``out`` (m, K, K, 3) Euclidean ones (k + l <= nder written).
+
+    The arithmetic of ``_quotient_into`` term for term (the same bits), indexed in place: orders 0 and 1
+    written out, higher orders by the general loops (a per-point view of each array cost 5-25x).
+    """
+    if nder == 0:
+        for m in range(h.shape[0]):
+            iw = 1.0 / h[m, 0, 0, 3]
+            for c in range(3):
+                out[m, 0, 0, c] = h[m, 0, 0, c] * iw
+        return
+    if nder == 1:
+        for m in range(h.shape[0]):
+            iw = 1.0 / h[m, 0, 0, 3]
+            wu, wv = h[m, 1, 0, 3], h[m, 0, 1, 3]
+            for c in range(3):
+                e = h[m, 0, 0, c] * iw
+                out[m, 0, 0, c] = e
+                out[m, 0, 1, c] = (h[m, 0, 1, c] - wv * e) * iw
+                out[m, 1, 0, c] = (h[m, 1, 0, c] - wu * e) * iw
+        return
     binom = _binomials(nder)
     for m in range(h.shape[0]):
-        _quotient_into(h[m], nder, binom, out[m])
+        iw = 1.0 / h[m, 0, 0, 3]
+        for k in range(nder + 1):
+            for l in range(nder - k + 1):
+                for c in range(3):
+                    v = h[m, k, l, c]
+                    for j in range(1, l + 1):
+                        v -= binom[l, j] * h[m, 0, j, 3] * out[m, k, l - j, c]
+                    for i in range(1, k + 1):
+                        v -= binom[k, i] * h[m, i, 0, 3] * out[m, k - i, l, c]
+                        for j in range(1, l + 1):
+                            v -= binom[k, i] * binom[l, j] * h[m, i, j, 3] * out[m, k - i, l - j, c]
+                    out[m, k, l, c] = v * iw
 
 
 @_INLINE
