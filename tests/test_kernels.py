@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -247,3 +249,23 @@ def test_warm_compiles_every_kernel() -> None:
     out = np.empty(3, dtype=np.int64)
     _kernels.find_spans(flat, 1, 2, np.array([0.0, 0.5, 1.0]), out)
     assert out.tolist() == [1, 1, 1]
+
+
+@pytest.mark.parametrize("nder", [0, 1, 2])
+def test_rational_quotient_is_the_per_point_rule_bit_for_bit(rng: np.random.Generator, nder: int) -> None:
+    """The batched quotient (orders 0 and 1 written out) gives the same bits as the per-point rule the
+    evaluation passes use (``_quotient_into``, run as Python here), and the quotient rule's values."""
+    kk = nder + 1
+    h = rng.uniform(0.5, 2.0, (300, kk, kk, 4))
+    got = rational_quotient(h, nder)
+    binom = np.array([[float(math.comb(k, i)) if i <= k else 0.0 for i in range(kk)] for k in range(kk)])
+    for m in range(h.shape[0]):
+        e = np.zeros((kk, kk, 3))
+        _kernels._quotient_into.py_func(h[m], nder, binom, e)
+        assert np.array_equal(got[m], e)
+    # the values: A / w and, at order 1, (A_u - w_u S) / w
+    s = h[:, 0, 0, :3] / h[:, 0, 0, 3:]
+    assert np.allclose(got[:, 0, 0], s, rtol=1e-15, atol=0)
+    if nder:
+        su = (h[:, 1, 0, :3] - h[:, 1, 0, 3:] * s) / h[:, 0, 0, 3:]
+        assert np.allclose(got[:, 1, 0], su, rtol=1e-13, atol=1e-15)
