@@ -1108,6 +1108,15 @@ def _sample_vid(
 
 
 @_MESH_FORCE
+def _along(side: int, x: float, vertical: bool) -> float:  # pragma: no cover - compiled
+    """A boundary node's piece parameter t (``vertical``) or s, from its side and position x along it
+    (counter-clockwise: bottom s = x, right t = x, top s = 1 - x, left t = 1 - x)."""
+    if vertical:
+        return 0.0 if side == 0 else (x if side == 1 else (1.0 if side == 2 else 1.0 - x))
+    return x if side == 0 else (1.0 if side == 1 else (1.0 - x if side == 2 else 0.0))
+
+
+@_MESH_FORCE
 def _merge(
     ka: np.ndarray,
     va: np.ndarray,
@@ -1262,17 +1271,9 @@ def mesh_triangles(
                     nb += 1
         # keys: the node's position along the long direction; caps take a reference node's key + eps
         for j in range(na):
-            pos = av[j]
-            sd, x = lside[pos], lx[pos]
-            s_ = x if sd == 0 else (1.0 if sd == 1 else (1.0 - x if sd == 2 else 0.0))
-            t_ = 0.0 if sd == 0 else (x if sd == 1 else (1.0 if sd == 2 else 1.0 - x))
-            ak[j] = t_ if vertical else s_
+            ak[j] = _along(lside[av[j]], lx[av[j]], vertical)
         for j in range(nb):
-            pos = bvid[j]
-            sd, x = lside[pos], lx[pos]
-            s_ = x if sd == 0 else (1.0 if sd == 1 else (1.0 - x if sd == 2 else 0.0))
-            t_ = 0.0 if sd == 0 else (x if sd == 1 else (1.0 if sd == 2 else 1.0 - x))
-            bk[j] = t_ if vertical else s_
+            bk[j] = _along(lside[bvid[j]], lx[bvid[j]], vertical)
         ak[0] = bk[0] = -1.0
         ak[na - 1] = 3.0
         if vertical:

@@ -327,27 +327,40 @@ def _separable_on_grid(
     else:
         su = np.asarray(conv.scales(us, np.full(nu, vs[0]))[0], dtype=np.float64)
         sv = np.asarray(conv.scales(np.full(nv, us[0]), vs)[1], dtype=np.float64)
+    axes = _Axes(us, vs, row_k, col_k, pu, pv, su, sv)
     if np.unique(col_k).size == 1:  # bands of rows, each on one patch: written in place into one array
-        banded = _row_bands_on_grid(conv, us, vs, nder, normals, row_k, pu, pv, su, sv)
+        banded = _row_bands_on_grid(conv, axes, nder, normals)
         if banded is not None:
             return banded
-    return _separable_blocks(conv, us, vs, nder, normals, row_k, col_k, pu, pv, su, sv)
+    return _separable_blocks(conv, axes, nder, normals)
 
 
-def _separable_blocks(
-    conv: Conversion,
-    us: np.ndarray,
-    vs: np.ndarray,
-    nder: int,
-    normals: bool,
-    row_k: np.ndarray,
-    col_k: np.ndarray,
-    pu: np.ndarray,
-    pv: np.ndarray,
-    su: np.ndarray,
-    sv: np.ndarray,
-) -> dict[str, np.ndarray]:
+@dataclass(frozen=True)
+class _Axes:
+    """A product map along the grid's axes: each row's and column's patch group, patch parameter and scale."""
+
+    us: np.ndarray
+    vs: np.ndarray
+    row_k: np.ndarray
+    col_k: np.ndarray
+    pu: np.ndarray
+    pv: np.ndarray
+    su: np.ndarray
+    sv: np.ndarray
+
+
+def _separable_blocks(conv: Conversion, axes: _Axes, nder: int, normals: bool) -> dict[str, np.ndarray]:
     """``_separable_on_grid`` block by block: each (row group, column group) on its patch, then placed."""
+    us, vs, row_k, col_k, pu, pv, su, sv = (
+        axes.us,
+        axes.vs,
+        axes.row_k,
+        axes.col_k,
+        axes.pu,
+        axes.pv,
+        axes.su,
+        axes.sv,
+    )
     nu, nv = us.size, vs.size
     out: dict[str, np.ndarray] = {}
     for a in np.unique(row_k):
@@ -362,21 +375,11 @@ def _separable_blocks(
     return out
 
 
-def _row_bands_on_grid(
-    conv: Conversion,
-    us: np.ndarray,
-    vs: np.ndarray,
-    nder: int,
-    normals: bool,
-    row_k: np.ndarray,
-    pu: np.ndarray,
-    pv: np.ndarray,
-    su: np.ndarray,
-    sv: np.ndarray,
-) -> dict[str, np.ndarray] | None:
+def _row_bands_on_grid(conv: Conversion, axes: _Axes, nder: int, normals: bool) -> dict[str, np.ndarray] | None:
     """``_separable_on_grid`` when all columns share one patch per row: each patch writes its rows of one
     (nu, nv, fields, 3) array (consecutive rows are one contiguous block) and the scales are applied in
     place. None when a patch's rows are not consecutive or a patch is not a B-spline surface."""
+    us, vs, row_k, pu, pv, su, sv = axes.us, axes.vs, axes.row_k, axes.pu, axes.pv, axes.su, axes.sv
     nu, nv = us.size, vs.size
     names = [name for kl, name in NAMES.items() if sum(kl) <= nder] + (["normals"] if normals else [])
     buf = np.empty((nu, nv, len(names), 3))
