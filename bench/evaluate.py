@@ -104,16 +104,12 @@ def run(
     """Time every implementation on the three workloads; rows as described in the module docstring."""
     from converters import _kernels
 
-    n_grid = 200 if quick else 1000
-    n_sc = 40_000 if quick else 1_000_000
     repeat = repeat or (3 if quick else 7)
     occt_points = occt_points or (2_000 if quick else 20_000)
     geomdl_points = geomdl_points or (200 if quick else 2_000)
-    s = reference_surface()
+    s, g, u, v = _workload(quick)
     size = s.size()
-    rng = np.random.default_rng(1)
-    g = np.linspace(0.0, 1.0, n_grid)
-    u, v = rng.uniform(size=n_sc), rng.uniform(size=n_sc)
+    n_grid, n_sc = g.size, u.size
     n_pts = n_grid * n_grid
     _kernels.warm()
     rows: list[dict[str, Any]] = []
@@ -122,9 +118,7 @@ def run(
     ref_grid = s.evaluate_grid(g, g)["points"]
     ref_sc = s.evaluate(u, v)["points"]
     ref_n = s.evaluate_grid(g, g, 1, normals=True)
-    rows.append(_row(GRID, "surfbridge", _times(lambda: s.evaluate_grid(g, g), repeat), n_pts))
-    rows.append(_row(SCATTERED, "surfbridge", _times(lambda: s.evaluate(u, v), repeat), n_sc))
-    rows.append(_row(NORMALS, "surfbridge", _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_pts))
+    rows.extend(_surfbridge_rows("surfbridge", s, g, u, v, repeat))
     rows.extend(worker_memory(quick, repeat))
 
     # OCCT in C++, every point (when the system has OCCT's headers)
@@ -287,16 +281,27 @@ def _worker_rows(quick: bool, repeat: int) -> list[dict[str, Any]]:
     if not keep_freed_memory():  # pragma: no cover - not glibc
         return []
     _kernels.warm()
+    return _surfbridge_rows(WORKER, *_workload(quick), repeat)
+
+
+def _workload(quick: bool) -> tuple[BSplineSurface, np.ndarray, np.ndarray, np.ndarray]:
+    """The reference surface, the grid's parameters (one axis) and the scattered (u, v)."""
     n_grid = 200 if quick else 1000
     n_sc = 40_000 if quick else 1_000_000
-    s = reference_surface()
     rng = np.random.default_rng(1)
-    g = np.linspace(0.0, 1.0, n_grid)
     u, v = rng.uniform(size=n_sc), rng.uniform(size=n_sc)
+    return reference_surface(), np.linspace(0.0, 1.0, n_grid), u, v
+
+
+def _surfbridge_rows(
+    impl: str, s: BSplineSurface, g: np.ndarray, u: np.ndarray, v: np.ndarray, repeat: int
+) -> list[dict[str, Any]]:
+    """surfbridge on the three workloads."""
+    n_pts = g.size * g.size
     return [
-        _row(GRID, WORKER, _times(lambda: s.evaluate_grid(g, g), repeat), n_grid * n_grid),
-        _row(SCATTERED, WORKER, _times(lambda: s.evaluate(u, v), repeat), n_sc),
-        _row(NORMALS, WORKER, _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_grid * n_grid),
+        _row(GRID, impl, _times(lambda: s.evaluate_grid(g, g), repeat), n_pts),
+        _row(SCATTERED, impl, _times(lambda: s.evaluate(u, v), repeat), u.size),
+        _row(NORMALS, impl, _times(lambda: s.evaluate_grid(g, g, 1, normals=True), repeat), n_pts),
     ]
 
 

@@ -428,8 +428,8 @@ class BSplineSurface(Surface):
         self, u: np.ndarray, v: np.ndarray, nder: int, normals: bool, grid: bool, into: np.ndarray | None = None
     ) -> dict[str, np.ndarray]:
         """The API's named fields in one kernel pass (normals from du x dv in the same pass); the fields
-        are views of one (points, fields, 3) array, ``into`` when given (C-contiguous float64, of
-        ``named_width(nder, normals)`` fields)."""
+        are views of one (points, fields, 3) array, ``into`` when given (C-contiguous float64; the fields
+        in ``NAMES`` order up to ``nder``, then the normals)."""
         nder = _order(nder)
         u, v = self._params(u, v, grid)
         order = max(nder, 1 if normals else 0)

@@ -346,6 +346,17 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
     return out
 
 
+def _check_budget(n_triangles: float, max_triangles: int | None, qualifier: str = "") -> None:
+    """Refuse a mesh of more than ``max_triangles`` triangles (None: no limit)."""
+    if max_triangles is not None and n_triangles > max_triangles:
+        raise InvalidInput(
+            f"the mesh would have {qualifier}{n_triangles:.10g} triangles, over the budget of {max_triangles};"
+            " use a larger linear_deflection",
+            code="triangle_budget",
+            field=_FIELD,
+        )
+
+
 def _check_deflection(linear_deflection: Any) -> float:
     try:
         d = float(linear_deflection)
@@ -571,14 +582,7 @@ def mesh_patches(
         if not isinstance(s, BSplineSurface):
             raise InvalidInput(f"patch {i} is not a BSplineSurface", code="bad_type", field=("patches", i))
     pieces, counts, consts, size = _plan(patches, d)
-    estimate = sum(float((2.0 * k[:, 0] * k[:, 1]).sum()) for k in counts)
-    if max_triangles is not None and estimate > max_triangles:
-        raise InvalidInput(
-            f"the mesh would have at least {estimate:.4g} triangles, over the budget of {max_triangles};"
-            " use a larger linear_deflection",
-            code="triangle_budget",
-            field=_FIELD,
-        )
+    _check_budget(sum(float((2.0 * k[:, 0] * k[:, 1]).sum()) for k in counts), max_triangles, "at least ")
     # ---------------------------------------------------------------- numbering
     pts: list[_Patch] = []
     n_piece = n_corner = n_uedge = 0
@@ -674,14 +678,7 @@ def mesh_patches(
         tris,
         tri_piece,
     )
-    n_tris = n_ring + 2 * int(ccount.sum())
-    if max_triangles is not None and n_tris > max_triangles:
-        raise InvalidInput(
-            f"the mesh would have {n_tris} triangles, over the budget of {max_triangles};"
-            " use a larger linear_deflection",
-            code="triangle_budget",
-            field=_FIELD,
-        )
+    _check_budget(n_ring + 2 * int(ccount.sum()), max_triangles)
     # ---------------------------------------------------------------- vertex parameters (piece, s, t)
     v_piece = np.empty(n_vert, dtype=np.int64)
     v_s = np.empty(n_vert)

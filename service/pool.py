@@ -97,7 +97,7 @@ def _rss_mb() -> float:
 #: glibc in the workers: blocks up to this size come from the heap, and freed memory stays mapped for the
 #: next job, so a large answer (1M grid points with derivatives and normals: 96 MB) is written into
 #: pages already mapped instead of fresh zeroed ones. Measured (bench/evaluate.py): that workload
-#: 26-28 ms instead of 40-44 ms. A worker's resident memory then stays at its high-water mark; it is
+#: 27-31 ms instead of 41-61 ms. A worker's resident memory then stays at its high-water mark; it is
 #: recycled above ``max_rss_mb`` as before.
 KEEP_FREED_BYTES = 1 << 30
 

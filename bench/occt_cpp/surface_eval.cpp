@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
       sc[k++] = pt.Z();
     }
   });
+  // points, du and dv are stored as surfbridge stores them (the same memory traffic); normals go to out.bin
   std::vector<double> d1(size_t(ng) * ng * 9);
   timed("normals", repeat, [&] {
     gp_Pnt pt;
