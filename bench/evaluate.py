@@ -39,7 +39,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMB
 import numpy as np  # noqa: E402
 from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
-from converters.bspline import BSplineSurface  # noqa: E402
+from surfbridge.converters.core.bspline import BSplineSurface  # noqa: E402
 
 GRID, SCATTERED, NORMALS = "grid points", "scattered points", "grid points + D1 + normals"
 
@@ -102,7 +102,7 @@ def run(
     quick: bool = False, repeat: int | None = None, occt_points: int | None = None, geomdl_points: int | None = None
 ) -> list[dict[str, Any]]:
     """Time every implementation on the three workloads; rows as described in the module docstring."""
-    from converters import _kernels
+    from surfbridge.converters.core import _kernels
 
     repeat = repeat or (3 if quick else 7)
     occt_points = occt_points or (2_000 if quick else 20_000)
@@ -126,7 +126,7 @@ def run(
 
     # OCCT, one Python call per point, on a subset
     try:
-        from converters import occt
+        from surfbridge.converters import occt
     except ImportError:  # pragma: no cover - OCP is a dependency
         occt = None  # type: ignore[assignment]
     if occt is not None:
@@ -275,8 +275,8 @@ def occt_cpp(
 
 def _worker_rows(quick: bool, repeat: int) -> list[dict[str, Any]]:
     """The three surfbridge workloads after ``service.pool.keep_freed_memory()`` (this process only)."""
-    from converters import _kernels
-    from service.pool import keep_freed_memory
+    from surfbridge.converters.core import _kernels
+    from surfbridge.service.pool import keep_freed_memory
 
     if not keep_freed_memory():  # pragma: no cover - not glibc
         return []
@@ -327,7 +327,7 @@ def cold_start() -> list[dict[str, Any]]:
     The empty cache is a fresh NUMBA_CACHE_DIR (numba looks there before the cache beside the module).
     """
     code = (
-        "import time; t = time.perf_counter(); from converters import _kernels; _kernels.warm(); "
+        "import time; t = time.perf_counter(); from surfbridge.converters.core import _kernels; _kernels.warm(); "
         "print(time.perf_counter() - t)"
     )
     rows = []
@@ -365,7 +365,7 @@ def main() -> None:
     ap.add_argument("--cold", action="store_true", help="also time the first call in a fresh process")
     a = ap.parse_args()
     rows = run(a.quick, a.repeat, a.occt_points, a.geomdl_points)
-    from converters import occt
+    from surfbridge.converters import occt
 
     print(f"surface: bicubic rational NURBS 20x20 poles; OCCT {occt.occt_version()}; numpy {np.__version__}")
     print("OCCT many-points evaluator from Python: none exposed by OCP (D0/D1 one point per call)")

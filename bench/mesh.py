@@ -30,10 +30,10 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
-from converters import mesher  # noqa: E402
-from converters.bspline import BSplineSurface  # noqa: E402
-from converters.examples import example  # noqa: E402
-from converters.kinds import build  # noqa: E402
+from surfbridge.converters.core.bspline import BSplineSurface  # noqa: E402
+from surfbridge.converters.examples import example  # noqa: E402
+from surfbridge.converters.kinds import build  # noqa: E402
+from surfbridge.converters.meshing import mesher  # noqa: E402
 
 
 def cases(quick: bool) -> list[tuple[str, list[BSplineSurface], float]]:
@@ -181,7 +181,7 @@ def _row(
 
 def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
     """Rows: one per (case, mesher): times, triangles, bound, measured deviations, free edges."""
-    from converters import occt
+    from surfbridge.converters import occt
 
     repeat = repeat or (3 if quick else 7)
     lattice = 3 if quick else 4
@@ -258,7 +258,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repeat", type=int, default=None)
     a = ap.parse_args()
-    from converters import occt
+    from surfbridge.converters import occt
 
     rows = run(a.quick, a.repeat)
     print(f"OCCT {occt.occt_version()}; numpy {np.__version__}; BRepMesh angular deflection 0.5")

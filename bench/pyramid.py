@@ -27,7 +27,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from converters.pyramid import (  # noqa: E402
+from surfbridge.converters.ops.pyramid import (  # noqa: E402
     control_curve_counts,
     control_curve_de_casteljau,
     pyramid_counts,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from converters.bspline import BSplineSurface
+from surfbridge.converters.core.bspline import BSplineSurface
 
 
 def reference_surface() -> BSplineSurface:

@@ -88,7 +88,7 @@ def machine() -> list[str]:
     except OSError:
         pass
     try:
-        from converters import occt
+        from surfbridge.converters import occt
 
         occt_v = occt.occt_version()
     except Exception as exc:  # pragma: no cover - reported, not fatal

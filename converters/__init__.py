@@ -1,15 +1,25 @@
 """surfbridge's geometry layer: pure numpy constructions, conversions and the cross-check.
 
-``converters.occt`` is the only subpackage that touches OCCT.
+The folders are the layers, each importing only those listed before it:
+
+- ``core``: values (``BSplineSurface``, Bézier values, curves), bases, the compiled evaluation
+  kernels, exact B-spline algorithms, validation, limits, the error tree;
+- ``constructions``: one module per family of the text (Coons, revolution, quadrics, T-splines, ...);
+- ``crosscheck``: native evaluation against an OCCT-side ``Kernel`` passed in;
+- ``ops``: operations and analysis on built surfaces;
+- ``meshing``: the native certified mesher and its compiled loops;
+- ``occt``: the only door to OCP, build123d and cadquery.
+
+``examples`` holds the built-in textbook examples as surface objects.
 """
 
-from .bezier import BezierSurface, bicubic_matrix_form, split_net, surface_split_half
-from .bspline import BSplineSurface
+from .core.bezier import BezierSurface
+from .core.bspline import BSplineSurface
+from .core.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
+from .core.surface import Conversion, Surface
 from .crosscheck import Check, CrosscheckReport, Kernel, crosscheck, sample_params
-from .errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
 from .examples import EXAMPLES, example, example_names
 from .kinds import KINDS, build
-from .surface import Conversion, Surface
 
 __all__ = [
     "BezierSurface",
@@ -26,14 +36,22 @@ __all__ = [
     "Surface",
     "SurfbridgeError",
     "Unsupported",
-    "bicubic_matrix_form",
     "build",
     "crosscheck",
     "example",
     "example_names",
     "sample_params",
-    "split_net",
-    "surface_split_half",
+    "warm",
 ]
 
-__version__ = "0.1.0"
+
+def warm() -> None:
+    """Compile (or load from their cache) every compiled kernel: evaluation, then the mesher's loops.
+
+    Call it once per process before timing-sensitive work (a worker at start, a test session).
+    """
+    from .core import _kernels
+    from .meshing.mesher import warm_up
+
+    _kernels.warm()
+    warm_up()

@@ -12,11 +12,11 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from . import limits, operations
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .evaluation import unit_normals
-from .surface import Conversion, Surface
+from .core import limits, operations
+from .core.bspline import BSplineSurface
+from .core.errors import InvalidInput
+from .core.evaluation import unit_normals
+from .core.surface import Conversion, Surface
 
 __all__ = [
     "Kernel",

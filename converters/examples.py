@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InvalidInput
+from .core.errors import InvalidInput
 
 __all__ = ["EXAMPLES", "example", "example_names"]
 
@@ -108,7 +108,7 @@ BASE_EXAMPLES: dict[str, tuple[str, Callable[[], Spec]]] = {
 
 
 def _merged() -> dict[str, tuple[str, Callable[[], Spec]]]:
-    from . import (
+    from .constructions import (
         coons,
         curved_knot,
         ffd,

@@ -5,21 +5,21 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from .bezier import BezierSurface
-from .bspline import BSplineSurface
-from .coons import CoonsBicubic, CoonsBilinear, CoonsBiquintic
-from .curved_knot import CurvedKnotSurface
-from .errors import InvalidInput
-from .ffd import FFDSurface
-from .function import FunctionSurface
-from .interpolation import InterpolationSurface, SkinningSurface
-from .quadrics import EllipsoidSurface, HemisphereSurface, SphereOctantSurface, SphereSurface
-from .revolution import RevolutionSurface, TorusSurface
-from .surface import Surface
-from .translational import TranslationalSurface
-from .triangular import TriangularBezierSurface
-from .tspline import TSplineSurface
-from .tspline_skinning import TSplineSkinningSurface
+from .constructions.coons import CoonsBicubic, CoonsBilinear, CoonsBiquintic
+from .constructions.curved_knot import CurvedKnotSurface
+from .constructions.ffd import FFDSurface
+from .constructions.function import FunctionSurface
+from .constructions.interpolation import InterpolationSurface, SkinningSurface
+from .constructions.quadrics import EllipsoidSurface, HemisphereSurface, SphereOctantSurface, SphereSurface
+from .constructions.revolution import RevolutionSurface, TorusSurface
+from .constructions.translational import TranslationalSurface
+from .constructions.triangular import TriangularBezierSurface
+from .constructions.tspline import TSplineSurface
+from .constructions.tspline_skinning import TSplineSkinningSurface
+from .core.bezier import BezierSurface
+from .core.bspline import BSplineSurface
+from .core.errors import InvalidInput
+from .core.surface import Surface
 
 __all__ = ["KINDS", "build"]
 

@@ -20,8 +20,9 @@ from fastapi.responses import JSONResponse, Response
 from pydantic import ValidationError
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-import converters
-from converters.examples import EXAMPLES, example
+import surfbridge
+import surfbridge.converters as converters
+from surfbridge.converters.examples import EXAMPLES, example
 
 from . import engine
 from .errors import NotFound, PayloadTooLarge, install_handlers, problem
@@ -82,9 +83,7 @@ def make_pool(settings: Settings) -> WorkerPool | InlinePool:
     The compiled evaluation kernels are compiled (first run on a machine, ~25 s) or loaded from their
     cache here, once, before any worker starts: the workers then load them from the cache.
     """
-    from converters import _kernels
-
-    _kernels.warm()
+    converters.warm()
     if settings.workers <= 0:
         return InlinePool()
     return WorkerPool(
@@ -111,7 +110,7 @@ def _spec(model: Any) -> dict[str, Any]:
 
 
 def app_version() -> str:
-    return converters.__version__
+    return surfbridge.__version__
 
 
 class BodyLimit:
@@ -256,7 +255,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.get("/v1/version", tags=["meta"])
     def version() -> VersionResponse:
         """surfbridge, OCCT, Python and numpy versions."""
-        from converters import occt
+        from surfbridge.converters import occt
 
         try:
             b3d: str | None = metadata.version("build123d")

@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from converters.bspline import BSplineSurface
-from converters.errors import InvalidInput
-from converters.surface import Surface
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.surface import Surface
 
 from .settings import Settings
 

@@ -10,7 +10,7 @@ from typing import Any
 
 from pydantic import TypeAdapter, ValidationError
 
-from converters.errors import SurfbridgeError
+from surfbridge.converters.core.errors import SurfbridgeError
 
 __all__ = ["main", "write_openapi", "openapi_json"]
 
@@ -112,7 +112,7 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 
 
 def _cmd_examples(args: argparse.Namespace) -> int:
-    from converters.examples import EXAMPLES, example
+    from surfbridge.converters.examples import EXAMPLES, example
 
     from . import engine
     from .settings import Settings

@@ -9,13 +9,13 @@ from typing import Any
 
 import numpy as np
 
-from converters import operations as ops
-from converters.bezier import BezierSurface, split_1d
-from converters.bspline import BSplineSurface
-from converters.crosscheck import CrosscheckReport, crosscheck, pole_deviation
-from converters.errors import InvalidInput, SurfbridgeError, prefixed
-from converters.kinds import build
-from converters.surface import Surface
+from surfbridge.converters.core import operations as ops
+from surfbridge.converters.core.bezier import BezierSurface, split_1d
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError, prefixed
+from surfbridge.converters.core.surface import Surface
+from surfbridge.converters.crosscheck import CrosscheckReport, crosscheck, pole_deviation
+from surfbridge.converters.kinds import build
 
 from .settings import Settings
 
@@ -45,7 +45,7 @@ EXPORT_FORMATS: dict[str, tuple[str, str, bool]] = {
 
 
 def _occt() -> Any:
-    from converters import occt
+    from surfbridge.converters import occt
 
     return occt
 
@@ -64,7 +64,7 @@ def kernel_ready(surface: Surface) -> Surface:
     Raises:
         InvalidInput: ``model_too_small`` naming ``surface``.
     """
-    from converters import limits
+    from surfbridge.converters.core import limits
 
     size = surface.size()
     if not size >= limits.MIN_MODEL_SIZE:
@@ -250,7 +250,7 @@ def export_check(
         (max |native - OCCT|, passed): passed when the deviation and every closed-form residual are within
         the cross-check's default tolerance (1e-9 x the model size).
     """
-    from converters.crosscheck import DEFAULT_RELATIVE_TOLERANCE
+    from surfbridge.converters.crosscheck import DEFAULT_RELATIVE_TOLERANCE
 
     u, v = surface.grid(samples, samples)
     native = surface.derivatives(u, v, 0)[:, 0, 0]
@@ -304,7 +304,7 @@ def export(
         headers["X-Surfbridge-Max-Deviation"] = repr(deviation)
         headers["X-Surfbridge-Check-Passed"] = str(passed).lower()
     if native:
-        from converters.mesher import free_edges, mesh_patches
+        from surfbridge.converters.meshing.mesher import free_edges, mesh_patches
 
         nm = mesh_patches(conv.patches, lin, max_triangles=settings.max_triangles)
         boundary = free_edges(nm.triangles)[0]
@@ -390,7 +390,7 @@ def ffd_mesh(
 
     import trimesh
 
-    from converters.ffd import deform_points, lattice_from_spec
+    from surfbridge.converters.constructions.ffd import deform_points, lattice_from_spec
 
     if fmt not in MESH_FORMATS:
         raise InvalidInput(
@@ -422,7 +422,7 @@ def ffd_mesh(
         )
     if not np.all(np.isfinite(vertices)):
         raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
-    from converters import limits
+    from surfbridge.converters.core import limits
 
     if np.abs(vertices).max() > limits.MAX_COORDINATE:
         raise InvalidInput(
@@ -454,7 +454,7 @@ def ffd_mesh(
 
 def isocurve_file(surface: Surface, direction: str, at: float, fmt: str) -> Export:
     """The iso-parametric curve(s) as a STEP or IGES file of edges."""
-    from converters.isocurve import isocurve
+    from surfbridge.converters.ops.isocurve import isocurve
 
     curves, _ = isocurve(kernel_ready(surface), direction, at)
     occt = _occt()
@@ -637,9 +637,9 @@ def _op_result(
 
 
 def _op_analyze(surface: Surface, body: Mapping[str, Any]) -> dict[str, Any]:
-    from converters.analysis import analyze
-    from converters.triangular import TriangularBezierSurface
-    from converters.triangular_analysis import analyze_triangular
+    from surfbridge.converters.constructions.triangular import TriangularBezierSurface
+    from surfbridge.converters.ops.analysis import analyze
+    from surfbridge.converters.ops.triangular_analysis import analyze_triangular
 
     if isinstance(surface, TriangularBezierSurface):
         return {
@@ -649,14 +649,14 @@ def _op_analyze(surface: Surface, body: Mapping[str, Any]) -> dict[str, Any]:
         }
     report = analyze(surface, int(body.get("grid", 11)), int(body.get("directions", 256)))
     if surface.kind == "tspline_skinning":
-        from converters.tspline_skinning import skinning_report
+        from surfbridge.converters.constructions.tspline_skinning import skinning_report
 
         report["skinning"] = skinning_report(surface, _occt())  # type: ignore[arg-type]
     return report
 
 
 def _op_isocurve(surface: Surface, body: Mapping[str, Any]) -> dict[str, Any]:
-    from converters.isocurve import isocurve_report
+    from surfbridge.converters.ops.isocurve import isocurve_report
 
     return isocurve_report(
         surface, str(body.get("direction")), float(body["at"]), _occt(), int(body.get("samples", 65))
@@ -664,7 +664,7 @@ def _op_isocurve(surface: Surface, body: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def _op_tspline_refine(surface: Surface, body: Mapping[str, Any]) -> dict[str, Any]:
-    from converters.tspline import TSplineSurface, refine, refine_report
+    from surfbridge.converters.constructions.tspline import TSplineSurface, refine, refine_report
 
     if not isinstance(surface, TSplineSurface):
         raise InvalidInput(

@@ -12,8 +12,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from converters.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
-from converters.kinds import KINDS
+from surfbridge.converters.core.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
+from surfbridge.converters.kinds import KINDS
 
 from .pool import JobTimeout, PoolClosed, WorkerCrashed
 

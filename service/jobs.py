@@ -7,7 +7,7 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from converters.errors import InvalidInput
+from surfbridge.converters.core.errors import InvalidInput
 
 from . import budget, engine
 from .settings import Settings
@@ -142,7 +142,8 @@ def run(name: str, kwargs: dict[str, Any]) -> Any:
 def warm_up() -> None:
     """Import OCCT and load the compiled evaluation kernels once at worker start, so that the first
     request pays for neither (the kernels come from the cache the server filled before spawning)."""
-    from converters import _kernels, occt
+    from surfbridge import converters
+    from surfbridge.converters import occt
 
     occt.occt_version()
-    _kernels.warm()
+    converters.warm()

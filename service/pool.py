@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from typing import Any
 
-from converters.errors import SurfbridgeError
+from surfbridge.converters.core.errors import SurfbridgeError
 
 __all__ = [
     "WorkerPool",
@@ -150,7 +150,7 @@ def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None
         except SurfbridgeError as exc:
             conn.send(("err", exc, _rss_mb()))
         except MemoryError:
-            from converters.errors import InvalidInput
+            from surfbridge.converters.core.errors import InvalidInput
 
             oom = InvalidInput(
                 "the request needs more memory than a worker may use; make it smaller", code="out_of_memory"

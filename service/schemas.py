@@ -7,7 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from converters import limits
+from surfbridge.converters.core import limits
 
 __all__ = [
     "BezierModel",

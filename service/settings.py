@@ -6,7 +6,7 @@ import os
 from dataclasses import dataclass, fields, replace
 from functools import lru_cache
 
-from converters import limits
+from surfbridge.converters.core import limits
 
 __all__ = ["Settings", "get_settings", "SETTINGS_DOC", "GEOMETRY_LIMITS", "limits_markdown", "limits_summary"]
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from converters.errors import InvalidInput
+from surfbridge.converters.core.errors import InvalidInput
 
 __all__ = ["UploadLimits", "sniff_format", "check_step", "check_iges", "check_upload"]
 

@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters.bspline import BSplineSurface
+from surfbridge.converters.core.bspline import BSplineSurface
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
     """Compile (or load from the cache) the evaluation kernels once, before any test or spawned worker."""
-    from converters import _kernels
+    from surfbridge import converters
 
-    _kernels.warm()
+    converters.warm()
 
 
 def random_knots(rng: np.random.Generator, degree: int, n_spans: int, repeated: bool) -> tuple[list[float], list[int]]:
@@ -46,7 +46,7 @@ def rng() -> np.random.Generator:
 @pytest.fixture(scope="session")
 def kernel():  # type: ignore[no-untyped-def]
     """The OCCT side of the cross-check (``converters.occt`` plus its oracles)."""
-    from converters import occt
+    from surfbridge.converters import occt
 
     return occt
 

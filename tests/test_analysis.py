@@ -11,7 +11,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.analysis import (
+from surfbridge.converters.constructions.interpolation import EXAMPLES, InterpolationSurface, SkinningSurface
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.examples import EXAMPLES as BASE_EXAMPLES
+from surfbridge.converters.kinds import build
+from surfbridge.converters.ops.analysis import (
     analyze,
     convexity_condition,
     evaluate_normal_net,
@@ -19,11 +24,6 @@ from converters.analysis import (
     hull_facets,
     normal_surface_net,
 )
-from converters.bezier import BezierSurface
-from converters.errors import InvalidInput
-from converters.examples import EXAMPLES as BASE_EXAMPLES
-from converters.interpolation import EXAMPLES, InterpolationSurface, SkinningSurface
-from converters.kinds import build
 
 from .conftest import random_nurbs
 

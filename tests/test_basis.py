@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.basis import (
+from surfbridge.converters.core.basis import (
     basis_derivatives,
     bernstein,
     collocation_matrix,

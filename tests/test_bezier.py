@@ -7,11 +7,43 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters import BezierSurface, InvalidInput, bicubic_matrix_form, split_net, surface_split_half
-from converters.examples import example
-from converters.kinds import build
+from surfbridge.converters.core.bezier import BezierSurface, bicubic_matrix_form, split_net
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.examples import example
+from surfbridge.converters.kinds import build
 
 TV11 = np.array([[0, 10, 20, 30], [1, 12, 23, 34], [2, 16, 30, 44], [3, 22, 41, 60]], dtype=float)
+
+
+def surface_split_half(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The text's SurfaceSplit procedure at (½, ½), as corrected in math-spec §1.4 (errata E2, E3).
+
+    Written as the text writes it (in-place averaging with the Q/W bookkeeping): a second,
+    independent implementation that the library's ``split_net`` must equal.
+    """
+    m, n = p.shape[0] - 1, p.shape[1] - 1
+    w = np.array(p, dtype=np.float64, copy=True)
+    q = np.zeros_like(w)
+    for j in range(n + 1):
+        for i in range(m):
+            q[i, j] = w[0, j]
+            for r in range(m - i):
+                w[r, j] = (w[r, j] + w[r + 1, j]) / 2.0
+        q[m, j] = w[0, j]
+    g = np.zeros_like(w)
+    rr = np.zeros_like(w)
+    for i in range(m + 1):
+        for j in range(n):
+            g[i, j] = q[i, 0]
+            rr[i, j] = w[i, 0]
+            for r in range(n - j):
+                q[i, r] = (q[i, r] + q[i, r + 1]) / 2.0
+                w[i, r] = (w[i, r] + w[i, r + 1]) / 2.0
+        g[i, n] = q[i, 0]
+        rr[i, n] = w[i, 0]
+    # Step 2 leaves Q = u∈[0,½] half and W = u∈[½,1] half; step 3 splits each in v:
+    # G, Q ← lower / upper v of the first half; R, W ← lower / upper v of the second.
+    return g, q, rr, w
 
 
 def test_tv11_matrix_form_and_erratum_e1() -> None:

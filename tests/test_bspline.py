@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters import BSplineSurface, InvalidInput
-from converters.kinds import build
-from converters.operations import clamp
+from surfbridge.converters import BSplineSurface, InvalidInput
+from surfbridge.converters.core.operations import clamp
+from surfbridge.converters.kinds import build
 
 from .conftest import random_nurbs
 

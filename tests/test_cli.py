@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from converters import example, occt
-from converters.bspline import BSplineSurface
-from service.cli import main
+from surfbridge.converters import example, occt
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.service.cli import main
 
 
 def test_convert_check_and_errors(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -9,9 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.basis import bernstein, collocation_matrix, expand_knots, greville
-from converters.bspline import BSplineSurface
-from converters.coons import (
+from surfbridge.converters.constructions.coons import (
     EXAMPLES,
     BlendingData,
     CoonsBicubic,
@@ -27,10 +25,12 @@ from converters.coons import (
     reversed_curve,
     translational_combination,
 )
-from converters.crosscheck import crosscheck
-from converters.curves import BSplineCurve
-from converters.errors import InvalidInput
-from converters.translational import TranslationalSurface
+from surfbridge.converters.constructions.translational import TranslationalSurface
+from surfbridge.converters.core.basis import bernstein, collocation_matrix, expand_knots, greville
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import BSplineCurve
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 CORNERS = {
     "00": np.array([0.0, 0.0, 0.0]),
@@ -41,7 +41,7 @@ CORNERS = {
 
 
 def _build(spec: dict) -> CoonsBilinear | CoonsBicubic:  # type: ignore[type-arg]
-    from converters.kinds import build
+    from surfbridge.converters.kinds import build
 
     return build(spec)  # type: ignore[return-value]  # each example through its own kind
 
@@ -379,7 +379,7 @@ def test_spec_round_trips() -> None:
 
 # ----------------------------------------------------------------- OCCT GeomFill (informative oracle, math-spec §7.4)
 def test_tv71_geomfill_stretch_figure_and_parametrization(kernel) -> None:  # type: ignore[no-untyped-def]
-    from converters.occt.oracles.geomfill import geomfill_surface
+    from surfbridge.converters.occt.oracles.geomfill import geomfill_surface
 
     s = _build(EXAMPLES["coons_bilinear_tv71"][1]())
     oracles = {o.name: o for o in s.oracles()}

@@ -8,11 +8,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.bspline import BSplineSurface
-from converters.coons import EXAMPLES, CoonsBicubic, CoonsBiquintic, bezier_boundary_data, reversed_curve
-from converters.crosscheck import crosscheck
-from converters.curves import BSplineCurve
-from converters.errors import InvalidInput
+from surfbridge.converters.constructions.coons import (
+    EXAMPLES,
+    CoonsBicubic,
+    CoonsBiquintic,
+    bezier_boundary_data,
+    reversed_curve,
+)
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import BSplineCurve
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 EXAMPLE = "coons_biquintic_from_surface"
 CORNER_FIELDS = {(1, 1): "twists", (2, 1): "duuv_at_corners", (1, 2): "duvv_at_corners", (2, 2): "duuvv_at_corners"}

@@ -13,15 +13,15 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from converters.bspline import BSplineSurface
-from converters.crosscheck import crosscheck
-from converters.curved_knot import (
+from surfbridge.converters.constructions.curved_knot import (
     EXAMPLES,
     CurvedKnotSurface,
     knot_values,
     polynomial_minimum,
 )
-from converters.errors import InvalidInput
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 
 def build(name: str, **kw: Any) -> CurvedKnotSurface:

@@ -14,14 +14,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from converters.basis import bernstein
-from converters.bezier import BezierSurface
-from converters.crosscheck import crosscheck
-from converters.curved_knot import EXAMPLES as CURVED_EXAMPLES
-from converters.curved_knot import CurvedKnotSurface
-from converters.errors import InvalidInput
-from converters.examples import EXAMPLES as BASE_EXAMPLES
-from converters.ffd import (
+from surfbridge.converters.constructions.curved_knot import EXAMPLES as CURVED_EXAMPLES
+from surfbridge.converters.constructions.curved_knot import CurvedKnotSurface
+from surfbridge.converters.constructions.ffd import (
     EXAMPLES,
     FFDSurface,
     Lattice,
@@ -30,7 +25,12 @@ from converters.ffd import (
     deform_points,
     lattice_from_spec,
 )
-from converters.kinds import build
+from surfbridge.converters.core.basis import bernstein
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
+from surfbridge.converters.examples import EXAMPLES as BASE_EXAMPLES
+from surfbridge.converters.kinds import build
 
 TV_8_2 = {
     "origin": [1.0, 2.0, 0.0],

@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.bezier import BezierSurface
-from converters.crosscheck import crosscheck
-from converters.errors import InvalidInput
-from converters.function import EXAMPLES, FunctionSurface
+from surfbridge.converters.constructions.function import EXAMPLES, FunctionSurface
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 
 def _example() -> FunctionSurface:

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from converters import build, example
-from converters.errors import InvalidInput
-from converters.examples import EXAMPLES
-from converters.surface import Surface
+from surfbridge.converters import build, example
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.surface import Surface
+from surfbridge.converters.examples import EXAMPLES
 
 TENSOR = [n for n in sorted(EXAMPLES) if build(example(n)).tensor_domain]
 #: kinds whose conversion is exact and keeps a grid a grid: "auto" must take the patches
@@ -118,7 +118,7 @@ def test_auto_scattered_equals_the_native_evaluator(name: str) -> None:
 def test_patches_on_a_grid_fall_back_to_point_by_point(monkeypatch: pytest.MonkeyPatch) -> None:
     """Where the grid shortcut does not apply (here: more patches than it takes), "patches" still answers
     through the patches, point by point, and agrees with the native evaluator."""
-    import converters.surface as surface_module
+    import surfbridge.converters.core.surface as surface_module
 
     monkeypatch.setattr(surface_module, "MAX_GRID_PIECES", 4)
     s = build(example("sphere_octants"))

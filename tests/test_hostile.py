@@ -14,9 +14,10 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import example, limits
-from service.app import create_app
-from service.settings import Settings
+from surfbridge.converters import example
+from surfbridge.converters.core import limits
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
 
 SETTINGS = Settings(workers=1, job_timeout=30.0)
 
@@ -273,10 +274,10 @@ def test_upload_triggers_are_refused_before_the_reader(client: TestClient) -> No
 
 def test_a_reader_crash_on_a_checked_file_answers_422_unreadable_file(client: TestClient) -> None:
     """A kernel fault while reading a user's file names the file (422), and the service keeps serving."""
-    from service.app import run_upload_job
+    from surfbridge.service.app import run_upload_job
 
     pool = client.app.state.pool  # type: ignore[attr-defined]
-    from converters import InvalidInput
+    from surfbridge.converters import InvalidInput
 
     with pytest.raises(InvalidInput) as err:
         run_upload_job(pool, "_selftest", {"mode": "crash"})
@@ -298,7 +299,7 @@ def test_every_limit_is_documented() -> None:
     from dataclasses import fields
     from pathlib import Path
 
-    from service.settings import SETTINGS_DOC, limits_markdown
+    from surfbridge.service.settings import SETTINGS_DOC, limits_markdown
 
     text = (Path(__file__).resolve().parents[1] / "docs" / "limits.md").read_text(encoding="utf-8")
     assert text == limits_markdown(), "docs/limits.md drifted: regenerate it from service.settings.limits_markdown()"

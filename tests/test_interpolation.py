@@ -12,13 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from converters.basis import bernstein, collocation_matrix
-from converters.bezier import BezierSurface
-from converters.bspline import BSplineSurface
-from converters.crosscheck import crosscheck
-from converters.curves import curve_from_spec
-from converters.errors import InvalidInput
-from converters.interpolation import (
+from surfbridge.converters.constructions.interpolation import (
     EXAMPLES,
     InterpolationSurface,
     SkinningSurface,
@@ -27,6 +21,12 @@ from converters.interpolation import (
     bezier_interpolation_matrix,
     bezier_interpolation_two_pass,
 )
+from surfbridge.converters.core.basis import bernstein, collocation_matrix
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import curve_from_spec
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 
 def _build(name: str) -> InterpolationSurface | SkinningSurface:

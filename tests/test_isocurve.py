@@ -8,15 +8,17 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.basis import bernstein
-from converters.bezier import BezierSurface
-from converters.bspline import BSplineSurface
-from converters.coons import EXAMPLES as COONS_EXAMPLES
-from converters.coons import CoonsBilinear, CoonsBiquintic
-from converters.curves import BSplineCurve
-from converters.errors import InvalidInput
-from converters.examples import EXAMPLES, example
-from converters.isocurve import (
+from surfbridge.converters.constructions.coons import EXAMPLES as COONS_EXAMPLES
+from surfbridge.converters.constructions.coons import CoonsBilinear, CoonsBiquintic
+from surfbridge.converters.core.basis import bernstein
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import BSplineCurve
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.surface import Conversion, Surface
+from surfbridge.converters.examples import EXAMPLES, example
+from surfbridge.converters.kinds import build
+from surfbridge.converters.ops.isocurve import (
     control_curve_poles,
     curve_pole_deviation,
     isocurve,
@@ -24,8 +26,6 @@ from converters.isocurve import (
     isocurve_report,
     patch_isocurve,
 )
-from converters.kinds import build
-from converters.surface import Conversion, Surface
 from tests.conftest import random_nurbs
 
 ALL_EXAMPLES = sorted(set(EXAMPLES) | {"coons_biquintic_from_surface"})
@@ -34,7 +34,7 @@ ALL_EXAMPLES = sorted(set(EXAMPLES) | {"coons_biquintic_from_surface"})
 @pytest.fixture(scope="module")
 def occt_curves():  # type: ignore[no-untyped-def]
     """The OCCT side of the iso-curve report (``converters.occt.curves`` satisfies ``CurveKernel``)."""
-    from converters.occt import curves
+    from surfbridge.converters.occt import curves
 
     return curves
 

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from converters import _kernels
-from converters.basis import basis_derivatives, expand_knots, find_spans
-from converters.bspline import BSplineSurface
-from converters.evaluation import rational_quotient, unit_normals
+from surfbridge.converters.core import _kernels
+from surfbridge.converters.core.basis import basis_derivatives, expand_knots, find_spans
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.evaluation import rational_quotient, unit_normals
 
 from .conftest import random_nurbs
 

@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import example
-from service.app import create_app
-from service.settings import Settings
+from surfbridge.converters import example
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
 
 ROUNDS = 20  # x 10 requests
 
@@ -97,7 +97,7 @@ def test_a_crashed_workers_temp_root_is_removed(client: TestClient) -> None:
     pool = client.app.state.pool  # type: ignore[attr-defined]
     before = _worker_roots(pool)
     on_disk = _ours()
-    from service.pool import WorkerCrashed
+    from surfbridge.service.pool import WorkerCrashed
 
     with pytest.raises(WorkerCrashed):
         pool.run("_selftest", {"mode": "crash"})

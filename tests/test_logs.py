@@ -9,11 +9,11 @@ from collections.abc import Iterator
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import example
-from service.app import create_app
-from service.cli import build_parser
-from service.logs import REQUEST_FIELDS, JsonFormatter, TextFormatter
-from service.settings import Settings
+from surfbridge.converters import example
+from surfbridge.service.app import create_app
+from surfbridge.service.cli import build_parser
+from surfbridge.service.logs import REQUEST_FIELDS, JsonFormatter, TextFormatter
+from surfbridge.service.settings import Settings
 
 MARKER = 987654.123456789
 

@@ -8,11 +8,11 @@ import io
 import numpy as np
 import pytest
 
-from converters import mesher
-from converters.bspline import BSplineSurface
-from converters.errors import InvalidInput
-from converters.examples import example, example_names
-from converters.kinds import build
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.examples import example, example_names
+from surfbridge.converters.kinds import build
+from surfbridge.converters.meshing import mesher
 
 from .conftest import random_nurbs
 
@@ -343,7 +343,7 @@ def test_no_patches_or_not_patches() -> None:
 def test_mesh_bytes_accepts_the_native_mesh() -> None:
     import trimesh
 
-    from converters import occt
+    from surfbridge.converters import occt
 
     patches, size = _patches("sphere_octants")
     m = mesher.mesh_patches(patches, 5e-3 * size)
@@ -402,7 +402,7 @@ def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
     measured by closest-point projection; the native mesh at a deflection whose measured deviation is no
     larger has no more triangles (its certified bound is stated on top)."""
     pytest.importorskip("scipy")
-    from converters import occt
+    from surfbridge.converters import occt
 
     s = _bench_reference()
     bm = occt.mesh(occt.make_shape([s]), 1e-3, 0.5)

@@ -12,15 +12,15 @@ import re
 import numpy as np
 import pytest
 
-from converters import limits
-from converters.basis import expand_knots
-from converters.bspline import BSplineSurface
-from converters.errors import InvalidInput, KernelError, Unsupported
-from converters.evaluation import unit_normals
+from surfbridge.converters.core import limits
+from surfbridge.converters.core.basis import expand_knots
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput, KernelError, Unsupported
+from surfbridge.converters.core.evaluation import unit_normals
 
-occt = pytest.importorskip("converters.occt")
+occt = pytest.importorskip("surfbridge.converters.occt")
 
-from converters.occt import _errors, exchange  # noqa: E402
+from surfbridge.converters.occt import _errors, exchange  # noqa: E402
 
 # ----------------------------------------------------------------- helpers
 
@@ -146,7 +146,7 @@ def test_every_ocp_exception_gets_a_kernel_error_code() -> None:
 def test_door_translates_a_real_occt_exception() -> None:
     from OCP.Geom import Geom_BSplineSurface
 
-    from converters.occt import _compat
+    from surfbridge.converters.occt import _compat
 
     @_errors.occt_door
     def build_bad() -> object:
@@ -460,7 +460,7 @@ def test_octant_is_the_sphere_and_makes_a_valid_face() -> None:
     from OCP.TopExp import TopExp_Explorer
     from OCP.TopoDS import TopoDS
 
-    from converters.occt import _compat
+    from surfbridge.converters.occt import _compat
 
     s = octant()
     u, v = grid(s, 11)
@@ -535,7 +535,7 @@ def test_mesh_of_a_shell_tags_faces_and_leaves_the_shape_alone(bicubic: BSplineS
     from OCP.BRep import BRep_Tool
     from OCP.TopLoc import TopLoc_Location
 
-    from converters.occt import _compat
+    from surfbridge.converters.occt import _compat
 
     shape = occt.make_shape([occt.segment(bicubic, 0.0, 0.45, 0.0, 1.0), occt.segment(bicubic, 0.45, 1.0, 0.0, 1.0)])
     m = occt.mesh(shape, 2e-3, 0.5)
@@ -685,7 +685,7 @@ def test_readers_refuse_bad_files(bicubic: BSplineSurface) -> None:
 def _surface_of(topods_face: object) -> BSplineSurface:
     from OCP.BRep import BRep_Tool
 
-    from converters.occt import _compat
+    from surfbridge.converters.occt import _compat
 
     return occt.from_geom(_compat.static(BRep_Tool, "Surface")(topods_face))
 

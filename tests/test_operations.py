@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters import InvalidInput
-from converters import operations as ops
+from surfbridge.converters import InvalidInput
+from surfbridge.converters.core import operations as ops
 
 from .conftest import random_nurbs
 

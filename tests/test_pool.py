@@ -11,11 +11,11 @@ from collections.abc import Iterator
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import InvalidInput, example
-from converters.errors import OutOfDomain
-from service.app import create_app
-from service.pool import JobTimeout, PoolConfig, WorkerCrashed, WorkerPool
-from service.settings import Settings
+from surfbridge.converters import InvalidInput, example
+from surfbridge.converters.core.errors import OutOfDomain
+from surfbridge.service.app import create_app
+from surfbridge.service.pool import JobTimeout, PoolConfig, WorkerCrashed, WorkerPool
+from surfbridge.service.settings import Settings
 
 
 @pytest.fixture(scope="module")
@@ -110,7 +110,7 @@ _FAULTS = """
 import resource, sys
 import numpy as np
 if sys.argv[1] == "keep":
-    from service.pool import keep_freed_memory
+    from surfbridge.service.pool import keep_freed_memory
     assert keep_freed_memory()
 a = np.empty(64 << 17); a.fill(1.0); del a  # 64 MiB, freed
 before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt

@@ -11,16 +11,16 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.basis import compress_knots
-from converters.bspline import BSplineSurface
-from converters.coons import EXAMPLES as COONS_EXAMPLES
-from converters.coons import CoonsBiquintic, bezier_boundary_data
-from converters.curves import BSplineCurve, curve_from_spec
-from converters.examples import EXAMPLES, example
-from converters.interpolation import averaged_knots
-from converters.isocurve import patch_isocurve
-from converters.kinds import KINDS, build
-from converters.surface import Surface
+from surfbridge.converters.constructions.coons import EXAMPLES as COONS_EXAMPLES
+from surfbridge.converters.constructions.coons import CoonsBiquintic, bezier_boundary_data
+from surfbridge.converters.constructions.interpolation import averaged_knots
+from surfbridge.converters.core.basis import compress_knots
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.surface import Surface
+from surfbridge.converters.examples import EXAMPLES, example
+from surfbridge.converters.kinds import KINDS, build
+from surfbridge.converters.ops.isocurve import patch_isocurve
 from tests.conftest import random_nurbs
 
 Spec = dict[str, Any]

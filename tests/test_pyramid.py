@@ -11,9 +11,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.bezier import BezierSurface, bicubic_matrix_form
-from converters.examples import example
-from converters.pyramid import (
+from surfbridge.converters.core.bezier import BezierSurface, bicubic_matrix_form
+from surfbridge.converters.examples import example
+from surfbridge.converters.ops.pyramid import (
     bilinear_step_count,
     control_curve_counts,
     control_curve_de_casteljau,

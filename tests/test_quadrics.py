@@ -9,10 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from converters.bezier import BezierSurface
-from converters.crosscheck import crosscheck
-from converters.errors import InvalidInput
-from converters.quadrics import (
+from surfbridge.converters.constructions.quadrics import (
     EXAMPLES,
     EllipsoidSurface,
     HemisphereSurface,
@@ -25,7 +22,10 @@ from converters.quadrics import (
     quadric_point,
     stereographic_ellipsoid,
 )
-from converters.surface import Conversion, Surface
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.surface import Conversion, Surface
+from surfbridge.converters.crosscheck import crosscheck
 
 S = 1 / math.sqrt(2.0)
 CLASSES: dict[str, type] = {
@@ -184,7 +184,7 @@ def _closed_shell_checks(kernel, shape, radius: float) -> None:  # type: ignore[
     from OCP.TopExp import TopExp_Explorer
     from OCP.TopoDS import TopoDS
 
-    from converters.occt._compat import static
+    from surfbridge.converters.occt._compat import static
 
     assert shape.ShapeType() == TopAbs_SHELL
     assert BRepCheck_Shell(TopoDS.Shell(shape)).Closed() == BRepCheck_NoError

@@ -9,12 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from converters.bezier import BezierSurface
-from converters.bspline import BSplineSurface
-from converters.crosscheck import crosscheck
-from converters.curves import BSplineCurve
-from converters.errors import InvalidInput
-from converters.revolution import (
+from surfbridge.converters.constructions.revolution import (
     EXAMPLES,
     TAU,
     Arc,
@@ -29,7 +24,12 @@ from converters.revolution import (
     nine_point_circle,
     seven_point_circle,
 )
-from converters.surface import Conversion
+from surfbridge.converters.core.bezier import BezierSurface
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.curves import BSplineCurve
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.surface import Conversion
+from surfbridge.converters.crosscheck import crosscheck
 
 SQ2 = math.sqrt(2.0)
 

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import build, example, occt
-from converters.bspline import BSplineSurface
-from service.app import create_app
-from service.settings import Settings
+from surfbridge.converters import build, example, occt
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
 
 from .conftest import random_nurbs
 
@@ -270,13 +270,13 @@ def test_operations(client: TestClient, rng: np.random.Generator) -> None:
 
 
 def test_committed_openapi_matches_the_app() -> None:
-    from service.cli import openapi_json
+    from surfbridge.service.cli import openapi_json
 
     committed = (ROOT / "openapi" / "openapi.json").read_text(encoding="utf-8")
     assert committed == openapi_json(), "openapi/openapi.json drifted: run `surfbridge openapi`"
 
 
-@pytest.mark.parametrize("name", [e for e in __import__("converters").example_names()])
+@pytest.mark.parametrize("name", [e for e in __import__("surfbridge").converters.example_names()])
 def test_every_example_over_http(client: TestClient, name: str) -> None:
     spec = client.get(f"/v1/examples/{name}").json()
     rep = client.post("/v1/crosscheck", json={"surface": spec, "samples": 11}).json()
@@ -345,7 +345,7 @@ def test_bad_constructions_are_422(client: TestClient, spec: dict, code: str, fi
 
 
 def test_tspline_refine_keeps_the_surface(client: TestClient) -> None:
-    from converters.tspline import TSplineSurface
+    from surfbridge.converters.constructions.tspline import TSplineSurface
 
     spec = example("tspline_one_junction")
     old = build(spec)
@@ -371,7 +371,7 @@ def test_tspline_refine_keeps_the_surface(client: TestClient) -> None:
 def test_ffd_mesh_upload_round_trip(client: TestClient) -> None:
     import trimesh
 
-    from converters.ffd import deform_points, lattice_from_spec
+    from surfbridge.converters.constructions.ffd import deform_points, lattice_from_spec
 
     lattice = {
         "origin": [0, 0, 0],
@@ -415,7 +415,7 @@ def test_triangular_and_isocurve_and_analyze_over_http(client: TestClient) -> No
     assert iso.status_code == 200, iso.text
     body = iso.json()
     assert body["passed"] and body["occt"]["max_pole_deviation"] <= 1e-12 * body["size"]
-    from converters.curves import curve_from_spec
+    from surfbridge.converters.core.curves import curve_from_spec
 
     c = curve_from_spec(body["curves"][0])
     t = np.linspace(0, 1, 7)

@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.crosscheck import crosscheck
-from converters.curves import BSplineCurve, curve_from_spec
-from converters.errors import InvalidInput
-from converters.translational import EXAMPLES, TranslationalSurface, curves_size
+from surfbridge.converters.constructions.translational import EXAMPLES, TranslationalSurface, curves_size
+from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 TV61 = {
     "translational_tv61": (0.8685756499954, 0.4412674277526, 1.8),

@@ -13,10 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.crosscheck import crosscheck
-from converters.errors import InvalidInput, OutOfDomain
-from converters.evaluation import rational_quotient, unit_normals
-from converters.triangular import (
+from surfbridge.converters.constructions.triangular import (
     EXAMPLES,
     JACOBIAN_SUPPORTED,
     TriangularBezierSurface,
@@ -35,6 +32,9 @@ from converters.triangular import (
     to_dense,
     triangle_indices,
 )
+from surfbridge.converters.core.errors import InvalidInput, OutOfDomain
+from surfbridge.converters.core.evaluation import rational_quotient, unit_normals
+from surfbridge.converters.crosscheck import crosscheck
 
 CUBIC = EXAMPLES["triangular_cubic"][1]
 

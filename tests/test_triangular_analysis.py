@@ -10,9 +10,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from converters.errors import InvalidInput
-from converters.triangular import EXAMPLES, TriangularBezierSurface, de_casteljau, triangle_indices
-from converters.triangular_analysis import (
+from surfbridge.converters.constructions.triangular import (
+    EXAMPLES,
+    TriangularBezierSurface,
+    de_casteljau,
+    triangle_indices,
+)
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.ops.triangular_analysis import (
     analyze_triangular,
     bernstein2_nonnegative,
     brute_force_minimum,

@@ -13,11 +13,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from converters import operations
-from converters.bspline import BSplineSurface
-from converters.crosscheck import crosscheck, pole_deviation
-from converters.errors import InvalidInput
-from converters.tspline import (
+from surfbridge.converters.constructions.tspline import (
     EXAMPLES,
     TV_S,
     TV_T,
@@ -31,6 +27,10 @@ from converters.tspline import (
     refine_with_matrix,
     tv_mesh,
 )
+from surfbridge.converters.core import operations
+from surfbridge.converters.core.bspline import BSplineSurface
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck, pole_deviation
 
 
 def _tv(junction: bool = True, rational: bool = True, conversion: str = "nurbs") -> TSplineSurface:

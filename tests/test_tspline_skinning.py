@@ -12,18 +12,18 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from converters.crosscheck import crosscheck
-from converters.curves import BSplineCurve, curve_from_spec
-from converters.errors import InvalidInput
-from converters.interpolation import SkinningSurface, averaged_parameters
-from converters.tspline import TSplineSurface
-from converters.tspline_skinning import (
+from surfbridge.converters.constructions.interpolation import SkinningSurface, averaged_parameters
+from surfbridge.converters.constructions.tspline import TSplineSurface
+from surfbridge.converters.constructions.tspline_skinning import (
     EXAMPLES,
     TSplineSkinningSurface,
     bessel_weights,
     simplify_section,
     skinning_report,
 )
+from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.crosscheck import crosscheck
 
 EXACT = ("tspline_skinning_four_sections", "tspline_skinning_six_sections", "tspline_skinning_rational_mix")
 

@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from converters import example
-from service.app import create_app
-from service.settings import Settings
-from service.uploads import UploadLimits, check_iges, check_step
+from surfbridge.converters import example
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
+from surfbridge.service.uploads import UploadLimits, check_iges, check_step
 
 SETTINGS = Settings(workers=1, job_timeout=20.0)
 TRUNCATIONS = 24
@@ -127,7 +127,7 @@ def test_nonfinite_and_absurd_numbers_and_empty_models(client: TestClient, files
 def test_a_non_bspline_face_is_converted(client: TestClient, files: dict[str, bytes]) -> None:
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeSphere
 
-    from converters import occt
+    from surfbridge.converters import occt
 
     data = occt.write_step(BRepPrimAPI_MakeSphere(2.0).Shape())
     body = _assert_answered(_post(client, data), "sphere")
@@ -151,7 +151,7 @@ def test_layout_checks_directly() -> None:
         b"ENDSEC;\nEND-ISO-10303-21;\n"
     )
     check_step(ok, limits)  # parentheses inside strings and comments do not count
-    from converters import InvalidInput
+    from surfbridge.converters import InvalidInput
 
     with pytest.raises(InvalidInput, match="nested 5 deep") as err:
         check_step(ok.replace(b"#1=A((1.))", b"#1=A(((((1.)))))"), limits)

@@ -28,11 +28,11 @@ from typing import Any
 import numpy as np
 import pytest
 
-from converters import example, occt
-from converters.kinds import build
-from service.app import create_app
-from service.settings import Settings
-from service.viewer import STATIC
+from surfbridge.converters import example, occt
+from surfbridge.converters.kinds import build
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
+from surfbridge.service.viewer import STATIC
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [

@@ -32,7 +32,7 @@ from OCP.Poly import Poly_Triangulation
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Face, TopoDS_Shape
 
-from ..errors import KernelError
+from ..core.errors import KernelError
 
 __all__ = [
     "OCP_LINE",

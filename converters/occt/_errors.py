@@ -7,7 +7,7 @@ import re
 from collections.abc import Callable
 from typing import ParamSpec, TypeVar
 
-from ..errors import KernelError, SurfbridgeError
+from ..core.errors import KernelError, SurfbridgeError
 
 __all__ = ["OCCT_CODES", "code_for", "is_occt_exception", "translate", "occt_door"]
 

@@ -25,9 +25,9 @@ from OCP.TopAbs import TopAbs_EDGE
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Edge, TopoDS_Shape
 
-from ..bspline import BSplineSurface
-from ..curves import BSplineCurve
-from ..errors import InvalidInput, KernelError
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve
+from ..core.errors import InvalidInput, KernelError
 from . import _compat
 from ._compat import occt_version
 from ._errors import occt_door

@@ -20,8 +20,8 @@ from OCP.TopAbs import TopAbs_FACE
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS_Face, TopoDS_Shape
 
-from ..bspline import BSplineSurface
-from ..errors import InvalidInput, KernelError, SurfbridgeError
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput, KernelError, SurfbridgeError
 from . import _compat
 from ._errors import code_for, occt_door
 from .geom import from_geom

@@ -10,10 +10,10 @@ from OCP.Geom import Geom_BSplineCurve, Geom_BSplineSurface, Geom_Surface
 from OCP.GeomLProp import GeomLProp_SLProps
 from OCP.gp import gp_Pnt, gp_Vec
 
-from .. import limits
-from ..bspline import BSplineSurface
-from ..curves import BSplineCurve
-from ..errors import InvalidInput
+from ..core import limits
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve
+from ..core.errors import InvalidInput
 from . import _compat
 from ._errors import occt_door
 

@@ -13,8 +13,8 @@ from OCP.BRepMesh import BRepMesh_IncrementalMesh
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
-from ..errors import InvalidInput, KernelError
-from ..validate import read_only
+from ..core.errors import InvalidInput, KernelError
+from ..core.validate import read_only
 from . import _compat
 from ._errors import occt_door
 from .shapes import as_shape

@@ -18,8 +18,8 @@ from OCP.TopAbs import TopAbs_COMPOUND, TopAbs_FACE, TopAbs_SHELL
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Face, TopoDS_Shape, TopoDS_Shell, TopoDS_Solid
 
-from ..bspline import BSplineSurface
-from ..errors import InvalidInput, KernelError, Unsupported
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput, KernelError, Unsupported
 from . import _compat
 from ._errors import occt_door
 from .geom import to_geom

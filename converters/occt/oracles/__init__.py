@@ -10,8 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from converters.errors import InvalidInput
-
+from ...core.errors import InvalidInput
 from . import analytic, fitting, geomfill
 
 __all__ = ["oracle", "ORACLES"]

@@ -37,8 +37,8 @@ from OCP.Geom import (
 from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.gp import gp_Ax1, gp_Ax3, gp_Dir, gp_Pnt
 
-from ...curves import curve_from_spec
-from ...errors import InvalidInput
+from ...core.curves import curve_from_spec
+from ...core.errors import InvalidInput
 from .._errors import occt_door
 from ..geom import curve_to_geom
 

@@ -44,10 +44,9 @@ from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface, GeomAPI_ProjectPointOnSu
 from OCP.GeomFill import GeomFill_AppSurf, GeomFill_Line, GeomFill_SectionGenerator
 from OCP.gp import gp_Pnt
 
-from converters.basis import compress_knots
-from converters.curves import BSplineCurve, curve_from_spec
-from converters.errors import InvalidInput, KernelError
-
+from ...core.basis import compress_knots
+from ...core.curves import BSplineCurve, curve_from_spec
+from ...core.errors import InvalidInput, KernelError
 from .. import _compat
 from .._errors import occt_door
 from ..geom import curve_to_geom

@@ -27,10 +27,9 @@ from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.GeomFill import GeomFill_BSplineCurves, GeomFill_FillingStyle
 from OCP.gp import gp_Pnt
 
-from converters.coons import CoonsBilinear, reversed_curve
-from converters.curves import BSplineCurve, curve_from_spec
-from converters.errors import InvalidInput
-
+from ...constructions.coons import CoonsBilinear, reversed_curve
+from ...core.curves import BSplineCurve, curve_from_spec
+from ...core.errors import InvalidInput
 from .._errors import occt_door
 from ..geom import curve_to_geom, from_geom
 

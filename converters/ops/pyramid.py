@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .bezier import de_casteljau
+from ..core.bezier import de_casteljau
 
 __all__ = [
     "OpCounts",

@@ -49,13 +49,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .basis import collocation_matrix, expand_knots
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .evaluation import rational_quotient
-from .surface import Conversion, Domain, Surface, identity_map
-from .validate import (
+from ..core import limits
+from ..core.basis import collocation_matrix, expand_knots
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.evaluation import rational_quotient
+from ..core.surface import Conversion, Domain, Surface, identity_map
+from ..core.validate import (
     as_float_array,
     check_degree,
     check_nder,

@@ -32,8 +32,8 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InvalidInput
-from .triangular import TriangularBezierSurface, de_casteljau, to_dense, triangle_indices
+from ..constructions.triangular import TriangularBezierSurface, de_casteljau, to_dense, triangle_indices
+from ..core.errors import InvalidInput
 
 __all__ = [
     "analyze_triangular",

@@ -15,10 +15,10 @@ from typing import Any
 
 import numpy as np
 
-from .bspline import BSplineSurface
-from .curves import BSplineCurve, curve_from_spec
-from .errors import InvalidInput
-from .surface import Conversion, Domain, Surface, identity_map
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve, curve_from_spec
+from ..core.errors import InvalidInput
+from ..core.surface import Conversion, Domain, Surface, identity_map
 
 __all__ = ["TranslationalSurface", "required_curve", "curves_size", "JOIN_TOLERANCE", "EXAMPLES"]
 

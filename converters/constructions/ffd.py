@@ -36,14 +36,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .basis import bernstein, expand_knots
-from .bspline import BSplineSurface
+from ..core import limits
+from ..core.basis import bernstein, expand_knots
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput, prefixed
+from ..core.operations import clamp, extract_bezier
+from ..core.surface import Conversion, Domain, Surface
+from ..core.validate import as_float_array, check_degree, check_nder, check_tolerance, frozen, reject_unknown_fields
 from .curved_knot import fit_surface
-from .errors import InvalidInput, prefixed
-from .operations import clamp, extract_bezier
-from .surface import Conversion, Domain, Surface
-from .validate import as_float_array, check_degree, check_nder, check_tolerance, frozen, reject_unknown_fields
 
 __all__ = [
     "Lattice",
@@ -530,7 +530,7 @@ class FFDSurface(Surface):
         Raises:
             InvalidInput: a rule broken, with the field path under ``lattice`` or ``target``.
         """
-        from .kinds import build  # kinds imports this module
+        from ..kinds import build  # kinds imports this module
 
         spec = reject_unknown_fields(spec, cls.kind, ("lattice", "target", "tolerance"))
         for key in ("lattice", "target"):

@@ -44,11 +44,12 @@ from typing import Any
 
 import numpy as np
 
-from . import _kernels
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .operations import clamp
-from .validate import read_only
+from ..core import _kernels
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.operations import clamp
+from ..core.validate import read_only
+from . import kernels
 
 __all__ = [
     "Mesh",
@@ -161,11 +162,11 @@ def bezier_pieces(s: BSplineSurface) -> Pieces:
     na, nb = c.u_knots.size - 1, c.v_knots.size - 1
     nu, nv = h.shape[:2]
     seg_u = np.empty((na, p + 1, nv * 4))
-    _kernels.bezier_segments(u_flat, p, _kernels.c64(h.reshape(nu, nv * 4)), seg_u)
+    kernels.bezier_segments(u_flat, p, _kernels.c64(h.reshape(nu, nv * 4)), seg_u)
     # along v: the v index first, every u-coefficient and channel as a column
     hv = _kernels.c64(seg_u.reshape(na * (p + 1), nv, 4).transpose(1, 0, 2).reshape(nv, na * (p + 1) * 4))
     seg_v = np.empty((nb, q + 1, na * (p + 1) * 4))
-    _kernels.bezier_segments(v_flat, q, hv, seg_v)
+    kernels.bezier_segments(v_flat, q, hv, seg_v)
     nets = np.ascontiguousarray(seg_v.reshape(nb, q + 1, na, p + 1, 4).transpose(2, 0, 3, 1, 4))  # (A, B, p+1, q+1, 4)
     return Pieces(nets, np.asarray(c.u_knots, float), np.asarray(c.v_knots, float), c.rational)
 
@@ -291,7 +292,7 @@ def chord_constants(
     # N_ss, N_st, N_tt and D = w³ at the samples; all polynomials of degree (3p, 3q)
     vals = np.empty((nu * nv, 10, n_p))
     mx = np.empty((7, n_p))
-    _kernels.rational_bound_values(der.reshape(6, nu * nv, 4, n_p), vals, mx)
+    kernels.rational_bound_values(der.reshape(6, nu * nv, 4, n_p), vals, mx)
     # one map from grid values to sub-cell coefficients
     lu, lv = _collocation_map(3 * p, k), _collocation_map(3 * q, k)
     sub = (lu @ vals.reshape(nu, -1)).reshape(lu.shape[0], nv, -1)
@@ -310,7 +311,7 @@ def chord_constants(
     )
     bounds = np.empty((n_p, k, k, 3))
     # N / D is a convex combination of the ratios of coefficients (D's coefficients are positive)
-    if not _kernels.rational_bound_finish(sub, mags, w_max**3 * amp, k, bounds):  # pragma: no cover - extreme rounding
+    if not kernels.rational_bound_finish(sub, mags, w_max**3 * amp, k, bounds):  # pragma: no cover - extreme rounding
         raise InvalidInput("weights too close to zero to bound the mesh", code="bad_weights", field=("weights",))
     return _finish(bounds, k, per_subcell)
 
@@ -342,7 +343,7 @@ def grid_counts(constants: np.ndarray, deflection: float) -> np.ndarray:
     """
     m = _kernels.c64(constants)
     out = np.empty((m.shape[0], 2))
-    _kernels.grid_counts(m, float(deflection), _GRID_FACTORS, out)
+    kernels.grid_counts(m, float(deflection), _GRID_FACTORS, out)
     return out
 
 
@@ -664,7 +665,7 @@ def mesh_patches(
     room = int((loop_len + 2 * (ku + kv) + 2).sum() + 2 * ccount.sum())
     tris = np.empty((room, 3), dtype=np.int64)
     tri_piece = np.empty(room, dtype=np.int64)
-    n_ring = _kernels.mesh_triangles(
+    n_ring = kernels.mesh_triangles(
         ku,
         kv,
         _kernels.c64(side_edge, np.int64),
@@ -737,7 +738,7 @@ def mesh_patches(
         s_, t_ = v_s[sel], v_t[sel]
         pxyz = np.empty((sel.size, 3))
         pnrm = np.empty((sel.size if normals else 0, 4))
-        _kernels.bezier_points(pt.nets, local, s_, t_, pxyz, pnrm)
+        kernels.bezier_points(pt.nets, local, s_, t_, pxyz, pnrm)
         xyz[sel] = pxyz
         if normals:
             # a vanishing partial (a pole) makes the normal undefined: flagged by an infinite scale
@@ -749,7 +750,7 @@ def mesh_patches(
         uv[sel, 1] = np.where(t_ == 1.0, v1, v0 + (v1 - v0) * t_)
     # ---------------------------------------------------------------- triangles
     # inner cells: split along the shorter diagonal (BL-TR or BR-TL)
-    n_tris = _kernels.cell_triangles(ku, kv, base_interior, ioff, xyz, tris, tri_piece, n_ring)
+    n_tris = kernels.cell_triangles(ku, kv, base_interior, ioff, xyz, tris, tri_piece, n_ring)
     tris, tri_piece = tris[:n_tris], tri_piece[:n_tris]
     # ---------------------------------------------------------------- weld patch-boundary vertices
     on_pb = np.zeros(n_vert, dtype=bool)
@@ -779,7 +780,7 @@ def mesh_patches(
     corner_uv = np.empty((n_tris, 3, 2))
     fn = np.empty((n_tris, 3))
     ok = np.empty(n_tris, dtype=np.bool_)
-    worst = _kernels.triangle_pass(
+    worst = kernels.triangle_pass(
         tris,
         tri_piece,
         uv,

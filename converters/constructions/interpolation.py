@@ -18,14 +18,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .basis import bernstein, collocation_matrix
-from .bezier import BezierSurface
-from .bspline import BSplineSurface
-from .curves import BSplineCurve, check_sections, curve_from_spec, make_compatible
-from .errors import InvalidInput, prefixed
-from .surface import Conversion, Domain, Oracle, Surface, identity_map
-from .validate import as_float_array, check_degree, check_points, frozen
+from ..core import limits
+from ..core.basis import bernstein, collocation_matrix
+from ..core.bezier import BezierSurface
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve, check_sections, curve_from_spec, make_compatible
+from ..core.errors import InvalidInput, prefixed
+from ..core.surface import Conversion, Domain, Oracle, Surface, identity_map
+from ..core.validate import as_float_array, check_degree, check_points, frozen
 
 __all__ = [
     "InterpolationSurface",

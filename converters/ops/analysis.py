@@ -27,13 +27,13 @@ from typing import Any
 
 import numpy as np
 
-from . import limits, operations
-from .basis import bernstein
-from .bezier import BezierSurface
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .evaluation import unit_normals
-from .surface import Surface, identity_map
+from ..core import limits, operations
+from ..core.basis import bernstein
+from ..core.bezier import BezierSurface
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.evaluation import unit_normals
+from ..core.surface import Surface, identity_map
 
 __all__ = [
     "analyze",

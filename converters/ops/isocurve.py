@@ -25,14 +25,14 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from .basis import expand_knots
-from .bezier import BezierSurface, de_casteljau
-from .bspline import BSplineSurface
-from .crosscheck import DEFAULT_RELATIVE_TOLERANCE
-from .curves import BSplineCurve
-from .errors import InvalidInput, OutOfDomain
-from .operations import _segment_1d, insert_knot_1d
-from .surface import Surface
+from ..core.basis import expand_knots
+from ..core.bezier import BezierSurface, de_casteljau
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve
+from ..core.errors import InvalidInput, OutOfDomain
+from ..core.operations import _segment_1d, insert_knot_1d
+from ..core.surface import Surface
+from ..crosscheck import DEFAULT_RELATIVE_TOLERANCE
 
 __all__ = [
     "IsoPiece",

@@ -32,13 +32,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .evaluation import rational_quotient
-from .operations import insert_knot_1d
-from .surface import Conversion, Domain, Surface, identity_map
-from .validate import as_float_array, check_points, frozen
+from ..core import limits
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.evaluation import rational_quotient
+from ..core.operations import insert_knot_1d
+from ..core.surface import Conversion, Domain, Surface, identity_map
+from ..core.validate import as_float_array, check_points, frozen
 
 __all__ = [
     "TSplineSurface",

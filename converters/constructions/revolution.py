@@ -25,12 +25,12 @@ from typing import Any
 
 import numpy as np
 
-from .bezier import elevate_net
-from .bspline import BSplineSurface
-from .curves import BSplineCurve, curve_from_spec
-from .errors import InvalidInput
-from .surface import Conversion, Domain, Oracle, ParamMap, Surface, identity_map
-from .validate import (
+from ..core.bezier import elevate_net
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve, curve_from_spec
+from ..core.errors import InvalidInput
+from ..core.surface import Conversion, Domain, Oracle, ParamMap, Surface, identity_map
+from ..core.validate import (
     as_float_array,
     check_nder,
     choice_field,

@@ -33,14 +33,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .basis import collocation_matrix, compress_knots, expand_knots, greville
-from .bspline import BSplineSurface
-from .curves import BSplineCurve, make_compatible
-from .errors import InvalidInput
-from .surface import Conversion, Domain, Oracle, Surface, identity_map
+from ..core import limits
+from ..core.basis import collocation_matrix, compress_knots, expand_knots, greville
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve, make_compatible
+from ..core.errors import InvalidInput
+from ..core.surface import Conversion, Domain, Oracle, Surface, identity_map
+from ..core.validate import as_float_array
 from .translational import JOIN_TOLERANCE, curves_size, required_curve
-from .validate import as_float_array
 
 __all__ = [
     "CoonsBilinear",

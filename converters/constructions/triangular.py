@@ -52,12 +52,12 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from . import limits
-from .bspline import BSplineSurface
-from .errors import InvalidInput, OutOfDomain, prefixed
-from .evaluation import rational_quotient, unit_normals
-from .surface import Conversion, Domain, Surface
-from .validate import (
+from ..core import limits
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput, OutOfDomain, prefixed
+from ..core.evaluation import rational_quotient, unit_normals
+from ..core.surface import Conversion, Domain, Surface
+from ..core.validate import (
     as_float_array,
     check_degree,
     check_nder,

@@ -73,16 +73,16 @@ from typing import Any, ClassVar, Protocol
 
 import numpy as np
 
-from . import limits
-from .basis import collocation_matrix
-from .bspline import BSplineSurface
-from .curves import BSplineCurve, check_sections, curve_from_spec
-from .errors import InvalidInput, prefixed
+from ..core import limits
+from ..core.basis import collocation_matrix
+from ..core.bspline import BSplineSurface
+from ..core.curves import BSplineCurve, check_sections, curve_from_spec
+from ..core.errors import InvalidInput, prefixed
+from ..core.operations import _segment_1d, insert_knot_1d
+from ..core.surface import Conversion, Domain, Surface, identity_map
+from ..core.validate import frozen
 from .interpolation import SkinningSurface, _check_increasing, _given_params, averaged_parameters
-from .operations import _segment_1d, insert_knot_1d
-from .surface import Conversion, Domain, Surface, identity_map
 from .tspline import MAX_VERTICES, TSplineSurface, blending_function
-from .validate import frozen
 
 __all__ = [
     "TSplineSkinningSurface",

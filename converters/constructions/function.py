@@ -16,12 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from . import limits
-from .basis import bernstein
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .surface import Conversion, Domain, Surface, identity_map
-from .validate import as_float_array, frozen
+from ..core import limits
+from ..core.basis import bernstein
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.surface import Conversion, Domain, Surface, identity_map
+from ..core.validate import as_float_array, frozen
 
 __all__ = ["FunctionSurface", "bernstein_derivatives", "EXAMPLES"]
 

@@ -28,7 +28,6 @@ __all__ = [
     "elevate_net",
     "split_net",
     "split_1d",
-    "surface_split_half",
 ]
 
 #: parameters per chunk in scattered de Casteljau (bounds the (k, m+1, n+1, 4) temporaries).
@@ -112,37 +111,6 @@ def split_net(h: np.ndarray, g: float, k: float) -> tuple[np.ndarray, np.ndarray
     gg, qq = split_1d(lo, k, 1)
     rr, ww = split_1d(hi, k, 1)
     return gg, qq, rr, ww
-
-
-def surface_split_half(p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The text's SurfaceSplit procedure at (½, ½), as corrected in math-spec §1.4 (errata E2, E3).
-
-    Kept as written (in-place averaging with the Q/W bookkeeping) to document the corrected
-    procedure; ``split_net`` is the general routine and both are tested equal.
-    """
-    m, n = p.shape[0] - 1, p.shape[1] - 1
-    w = np.array(p, dtype=np.float64, copy=True)
-    q = np.zeros_like(w)
-    for j in range(n + 1):
-        for i in range(m):
-            q[i, j] = w[0, j]
-            for r in range(m - i):
-                w[r, j] = (w[r, j] + w[r + 1, j]) / 2.0
-        q[m, j] = w[0, j]
-    g = np.zeros_like(w)
-    rr = np.zeros_like(w)
-    for i in range(m + 1):
-        for j in range(n):
-            g[i, j] = q[i, 0]
-            rr[i, j] = w[i, 0]
-            for r in range(n - j):
-                q[i, r] = (q[i, r] + q[i, r + 1]) / 2.0
-                w[i, r] = (w[i, r] + w[i, r + 1]) / 2.0
-        g[i, n] = q[i, 0]
-        rr[i, n] = w[i, 0]
-    # Step 2 leaves Q = u∈[0,½] half and W = u∈[½,1] half; step 3 splits each in v:
-    # G, Q ← lower / upper v of the first half; R, W ← lower / upper v of the second.
-    return g, q, rr, w
 
 
 @dataclass(frozen=True, eq=False)

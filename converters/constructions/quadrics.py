@@ -17,9 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from .bspline import BSplineSurface
-from .errors import InvalidInput
-from .evaluation import rational_quotient
+from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
+from ..core.evaluation import rational_quotient
+from ..core.surface import Conversion, Domain, Oracle, Surface, identity_map
+from ..core.validate import as_float_array, frozen
 from .revolution import (
     TAU,
     Arc,
@@ -41,8 +43,6 @@ from .revolution import (
     revolve_derivatives,
     revolve_patches,
 )
-from .surface import Conversion, Domain, Oracle, Surface, identity_map
-from .validate import as_float_array, frozen
 
 __all__ = [
     "SphereOctantSurface",

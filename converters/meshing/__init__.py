@@ -1,0 +1,4 @@
+"""The native certified mesher (``mesher``) and its compiled loops (``kernels``).
+
+Imports ``core`` only.
+"""
