@@ -10,7 +10,8 @@ The folders are the layers, each importing only those listed before it:
 - ``meshing``: the native certified mesher and its compiled loops;
 - ``occt``: the only door to OCP, build123d and cadquery.
 
-``examples`` holds the built-in textbook examples as surface objects.
+``examples`` holds the built-in textbook examples as surface objects; ``surfbridge.schema`` their JSON
+models and the registry of kinds (``surfbridge.build`` makes a construction from a surface object).
 """
 
 from .core.bezier import BezierSurface
@@ -19,7 +20,6 @@ from .core.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError
 from .core.surface import Conversion, Surface
 from .crosscheck import Check, CrosscheckReport, Kernel, crosscheck, sample_params
 from .examples import EXAMPLES, example, example_names
-from .kinds import KINDS, build
 
 __all__ = [
     "BezierSurface",
@@ -29,14 +29,12 @@ __all__ = [
     "CrosscheckReport",
     "EXAMPLES",
     "InvalidInput",
-    "KINDS",
     "Kernel",
     "KernelError",
     "OutOfDomain",
     "Surface",
     "SurfbridgeError",
     "Unsupported",
-    "build",
     "crosscheck",
     "example",
     "example_names",

@@ -44,16 +44,17 @@ RELATIVE_DEFLECTION_SCALE = 0.25
 RELATIVE_MESH_COST = 20.0
 
 
-def check_spec(spec: Mapping[str, Any], settings: Settings) -> None:
-    """Refuse a surface object whose construction alone is over budget (before building it).
+def check_spec(spec: Any, settings: Settings) -> None:
+    """Refuse a surface whose construction alone is over budget (before building it).
+
+    ``spec`` is the validated surface model (or its JSON object).
 
     Raises:
         InvalidInput: ``too_expensive`` naming ``surface.vertices`` (a T-mesh over ``max_tspline_vertices``).
     """
-    if not isinstance(spec, Mapping):
-        return
-    vertices = spec.get("vertices")
-    if spec.get("kind") == "tspline" and isinstance(vertices, list) and len(vertices) > settings.max_tspline_vertices:
+    kind = spec.get("kind") if isinstance(spec, Mapping) else getattr(spec, "kind", None)
+    vertices = spec.get("vertices") if isinstance(spec, Mapping) else getattr(spec, "vertices", None)
+    if kind == "tspline" and isinstance(vertices, list) and len(vertices) > settings.max_tspline_vertices:
         raise _too_expensive(
             f"the T-mesh has {len(vertices)} vertices, over the limit of {settings.max_tspline_vertices} for one "
             "request (its conversion grows with the vertex count)",

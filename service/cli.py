@@ -1,20 +1,98 @@
-"""The ``surfbridge`` command: serve | convert | check | examples | openapi."""
+"""The ``surfbridge`` command: serve | convert | check | examples | op | openapi.
+
+Every input goes through the HTTP API's own request model (``service.schemas``): the CLI accepts and
+refuses exactly what the API does, and names the refused field the way the API's problem ``field`` does.
+
+Exit codes: 0 success; 1 a failed cross-check; 2 invalid input (the spec, an option, ``--args``: one line
+on stderr naming the field and the rule); 3 an internal error (a bug).
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import textwrap
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn, TypeVar
 
-from pydantic import TypeAdapter, ValidationError
+from pydantic import BaseModel, ValidationError
 
-from surfbridge.converters.core.errors import SurfbridgeError
+from surfbridge import __version__
+from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError
 
-__all__ = ["main", "write_openapi", "openapi_json"]
+from .schemas import (
+    AnalyzeRequest,
+    CrosscheckRequest,
+    ElevateRequest,
+    ExportRequest,
+    ExtractBezierRequest,
+    InsertKnotsRequest,
+    IsocurveRequest,
+    SplitRequest,
+    TSplineRefineRequest,
+)
+
+__all__ = ["main", "build_parser", "write_openapi", "openapi_json", "OPERATIONS"]
 
 OPENAPI_PATH = Path("openapi") / "openapi.json"
+
+EXIT_OK, EXIT_CHECK_FAILED, EXIT_INVALID, EXIT_INTERNAL = 0, 1, 2, 3
+
+#: ``-`` as SPEC.json reads stdin, as ``-o`` writes stdout.
+STDIO = "-"
+
+#: file extensions that are other names of an export format.
+FORMAT_ALIASES = {"stp": "step", "igs": "iges"}
+
+Model = TypeVar("Model", bound=BaseModel)
+
+
+@dataclass(frozen=True)
+class Operation:
+    """One ``surfbridge op NAME``: the request model of its route POST /v1/operations/NAME, and what it does."""
+
+    request: type[BaseModel]
+    summary: str
+
+
+#: name -> the operation (the names are ``engine.OPERATIONS``; tests/test_cli.py checks both tables and the routes).
+OPERATIONS: dict[str, Operation] = {
+    "split": Operation(
+        SplitRequest,
+        "subdivide at u and/or v (a Bézier patch by de Casteljau, a B-spline by knot insertion); checked against "
+        "the input and OCCT's Segment",
+    ),
+    "elevate": Operation(
+        ElevateRequest,
+        "degree elevation by u_increase, v_increase; checked against the input and OCCT's IncreaseDegree",
+    ),
+    "insert-knots": Operation(
+        InsertKnotsRequest,
+        "knot insertion (Boehm) in one direction; checked against the input and OCCT's InsertUKnot/InsertVKnot",
+    ),
+    "extract-bezier": Operation(
+        ExtractBezierRequest, "one Bézier patch per knot span; checked against the input and OCCT's Segment"
+    ),
+    "analyze": Operation(
+        AnalyzeRequest,
+        "corner twists, the normal surface (7.2.5), the convexity condition of the nets and the convex hull "
+        "property, each compared with a brute-force evaluation",
+    ),
+    "isocurve": Operation(
+        IsocurveRequest,
+        "the iso-parametric curve S(at, v) or S(u, at) as exact curve(s), checked against the native evaluator "
+        'and OCCT\'s UIso/VIso; "format": "step"|"iges" (or -o CURVE.step|.iges) writes the curve file instead',
+    ),
+    "tspline-refine": Operation(
+        TSplineRefineRequest,
+        "local T-spline refinement (Sederberg 2004): insert control points [[s, t], ...]; the report gives the "
+        "measured deviation of the unchanged surface",
+    ),
+}
 
 
 def openapi_json() -> str:
@@ -26,29 +104,166 @@ def openapi_json() -> str:
 
 
 def write_openapi(path: Path = OPENAPI_PATH) -> Path:
+    """Write ``openapi_json()`` to ``path`` (its folder created) and return the path."""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(openapi_json(), encoding="utf-8")
     return path
 
 
-def _load_surface(path: str) -> Any:
-    """Read SPEC.json (a surface object, or a request body with a 'surface' field), validated like the API."""
-    from . import engine
-    from .schemas import SurfaceModel
+# --------------------------------------------------------------------------- input
 
+
+def _json_type(value: Any) -> str:
+    names = {list: "array", str: "string", bool: "boolean", int: "number", float: "number", type(None): "null"}
+    return names.get(type(value), type(value).__name__)
+
+
+def _parse_object(text: str | bytes, field: str, where: str) -> dict[str, Any]:
+    """``text`` as a JSON object.
+
+    Raises:
+        InvalidInput: ``invalid_json`` (not JSON, not UTF-8, nested too deeply) or ``not_an_object``, naming ``field``.
+    """
     try:
-        raw = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as exc:
-        raise SystemExit(f"surfbridge: cannot read {path}: {exc}") from exc
-    if isinstance(raw, dict) and "surface" in raw and "kind" not in raw:
-        raw = raw["surface"]
+        value = json.loads(text)
+    except (ValueError, RecursionError) as exc:  # JSONDecodeError and UnicodeDecodeError are ValueErrors
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
+        raise InvalidInput(f"{where} is not JSON ({reason})", code="invalid_json", field=(field,)) from None
+    if not isinstance(value, dict):
+        raise InvalidInput(
+            f"{where} holds a JSON {_json_type(value)}, not an object", code="not_an_object", field=(field,)
+        )
+    return value
+
+
+def _read_spec(path: str) -> Any:
+    """SPEC.json (``-``: stdin) as the surface object: the file's object, or its ``surface`` field when the
+    file is a request body (an object with ``surface`` and no ``kind``); validated later, with the request.
+
+    Raises:
+        InvalidInput: naming ``spec``: ``unreadable_file``, ``invalid_json`` or ``not_an_object``.
+    """
+    if path == STDIO:
+        data: str | bytes = getattr(sys.stdin, "buffer", sys.stdin).read()
+        where = "stdin"
+    else:
+        try:
+            data = Path(path).read_bytes()
+        except OSError as exc:
+            raise InvalidInput(
+                f"cannot read {path}: {exc.strerror or exc}", code="unreadable_file", field=("spec",)
+            ) from None
+        where = path
+    raw = _parse_object(data, "spec", where)
+    if "surface" in raw and "kind" not in raw:
+        return raw["surface"]
+    return raw
+
+
+def _clean_loc(loc: Sequence[Any], body: Any) -> tuple[str | int, ...]:
+    """A pydantic error location as the API names it: without the tag pydantic adds after a surface (the
+    surface's ``kind``, e.g. ``surface.bspline.u_mults`` -> ``surface.u_mults``)."""
+    out: list[str | int] = []
+    node = body
+    for part in loc:
+        if out and out[-1] in ("surface", "target") and isinstance(node, Mapping) and part == node.get("kind"):
+            continue
+        out.append(part)
+        if isinstance(node, Mapping):
+            node = node.get(part)
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
+        else:
+            node = None
+    return tuple(out)
+
+
+def _validate(model: type[Model], body: Mapping[str, Any]) -> Model:
+    """``body`` validated by the API's request ``model``.
+
+    Raises:
+        InvalidInput: the first schema error, coded like the API's (``schema_<pydantic type>``) and naming
+        the field like the API's ``field`` (e.g. ``surface.u_mults``, ``u_increse``).
+    """
     try:
-        model = TypeAdapter(SurfaceModel).validate_python(raw)
+        return model.model_validate(body)
     except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(p) for p in first["loc"])
-        raise SystemExit(f"surfbridge: {path}: {where}: {first['msg']}") from exc
-    return engine.build_surface(model.model_dump(exclude_none=True))
+        errors = exc.errors()
+        first = errors[0]
+        more = f" (and {len(errors) - 1} more error{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
+        raise InvalidInput(
+            f"{first['msg']}{more}", code=f"schema_{first['type']}", field=_clean_loc(first["loc"], body) or ("body",)
+        ) from None
+
+
+def _build(model: BaseModel) -> Any:
+    """A validated surface model built (errors name ``surface.<field>``), as the API's routes build it."""
+    from . import engine
+
+    return engine.build_surface(model)
+
+
+def _format_name(name: str) -> str:
+    name = name.lower().lstrip(".")
+    return FORMAT_ALIASES.get(name, name)
+
+
+def _output_format(output: str, given: str | None) -> str:
+    """The export format: ``--format`` for ``-o -`` (required there); otherwise the file's extension
+    (a ``--format`` naming another format is refused).
+
+    Raises:
+        InvalidInput: ``missing_format``, ``format_mismatch`` or ``unknown_format``, naming ``format``.
+    """
+    from .engine import EXPORT_FORMATS
+
+    known = ", ".join(EXPORT_FORMATS)
+    if output == STDIO:
+        if given is None:
+            raise InvalidInput(
+                f"-o - (stdout) has no extension to give the format: add --format ({known})",
+                code="missing_format",
+                field=("format",),
+            )
+        return _format_name(given)
+    ext = _format_name(Path(output).suffix)
+    if not ext:
+        raise InvalidInput(
+            f"{output} has no extension to give the format ({known})", code="unknown_format", field=("format",)
+        )
+    if given is not None and _format_name(given) != ext:
+        raise InvalidInput(
+            f"--format {given} contradicts the extension of {output} ({ext}); --format is for -o -",
+            code="format_mismatch",
+            field=("format",),
+        )
+    return ext
+
+
+def _write_output(output: str, data: bytes) -> None:
+    """``data`` to the file ``output`` (its folder created) or, for ``-``, to stdout's binary stream.
+
+    Raises:
+        InvalidInput: ``unwritable_file`` naming ``output``.
+    """
+    if output == STDIO:
+        sys.stdout.flush()
+        sys.stdout.buffer.write(data)
+        sys.stdout.buffer.flush()
+        return
+    out = Path(output)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_bytes(data)
+    except OSError as exc:
+        raise InvalidInput(
+            f"cannot write {output}: {exc.strerror or exc}", code="unwritable_file", field=("output",)
+        ) from None
+
+
+def _given(**options: Any) -> dict[str, Any]:
+    """The options given on the command line (not None): the request model supplies the defaults."""
+    return {k: v for k, v in options.items() if v is not None}
 
 
 def _print_report(report: Any, out: Any = None) -> None:
@@ -65,50 +280,86 @@ def _print_report(report: Any, out: Any = None) -> None:
         print(f"  {mark} {c['name']:<18} {c['max_deviation']:.3e}  (tol {c['tolerance']:.1e})  {c['detail']}", file=out)
 
 
+# --------------------------------------------------------------------------- commands
+
+
+def _url_host(host: str) -> str:
+    return f"[{host}]" if ":" in host and not host.startswith("[") else host
+
+
 def _cmd_serve(args: argparse.Namespace) -> int:
     import uvicorn
 
     from .app import create_app
     from .logs import configure
     from .settings import Settings
+    from .viewer import STATIC
 
     configure(args.log_format, args.log_level)
     settings = Settings.from_env()
     # one structured line per request comes from the app itself (service.logs): no uvicorn access log
     host = args.host or settings.host
     port = settings.port if args.port is None else args.port
-    uvicorn.run(create_app(settings), host=host, port=port, log_level=args.log_level, access_log=False)
-    return 0
+    app = create_app(settings)
+    base = f"http://{_url_host(host)}:{port}"
+    viewer = f"viewer {base}/" if (STATIC / "index.html").is_file() else "viewer not built"
+    # on stdout: stderr carries the (JSON) request log
+    print(f"surfbridge: {viewer}  API docs {base}/docs  OpenAPI {base}/openapi.json", flush=True)
+    uvicorn.run(app, host=host, port=port, log_level=args.log_level, access_log=False)
+    return EXIT_OK
 
 
 def _cmd_check(args: argparse.Namespace) -> int:
     from . import engine
 
-    surface = _load_surface(args.spec)
-    report = engine.check(surface, args.samples, args.tolerance, args.step_roundtrip)
+    body = _given(samples=args.samples, tolerance=args.tolerance)
+    req = _validate(
+        CrosscheckRequest, {"surface": _read_spec(args.spec), "step_roundtrip": args.step_roundtrip, **body}
+    )
+    report = engine.check(
+        _build(req.surface),
+        samples=req.samples,
+        tolerance=req.tolerance,
+        step_roundtrip=req.step_roundtrip,
+        operations=req.operations,
+        deviation_map=req.deviation_map,
+    )
     if args.json:
         print(json.dumps(report.to_dict(), indent=2))
     else:
         _print_report(report)
-    return 0 if report.passed else 1
+    return EXIT_OK if report.passed else EXIT_CHECK_FAILED
 
 
 def _cmd_convert(args: argparse.Namespace) -> int:
     from . import engine
     from .settings import Settings
 
-    surface = _load_surface(args.spec)
-    out = Path(args.output)
-    fmt = (args.format or out.suffix.lstrip(".")).lower()
-    fmt = {"stp": "step", "igs": "iges"}.get(fmt, fmt)
-    mesh = {"linear_deflection": args.linear_deflection, "angular_deflection": args.angular_deflection}
-    result = engine.export(surface, fmt, Settings.from_env(), mesh=mesh, schema=args.schema, run_check=False)
+    fmt = _output_format(args.output, args.format)
+    mesh = _given(linear_deflection=args.linear_deflection, angular_deflection=args.angular_deflection)
+    body: dict[str, Any] = {"surface": _read_spec(args.spec), "solid": args.solid, "schema": args.schema}
+    if mesh:
+        body["mesh"] = mesh
+    req = _validate(ExportRequest, body)
+    surface = _build(req.surface)
+    # as POST /v1/export/{format} does, without its headers' short check: the full report follows
+    result = engine.export(
+        surface,
+        fmt,
+        Settings.from_env(),
+        mesh=req.mesh.model_dump() if req.mesh else None,
+        solid=req.solid,
+        schema=req.schema_,
+        run_check=False,
+    )
     report = engine.check(surface, step_roundtrip=fmt == "step")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_bytes(result.data)
-    print(f"wrote {out} ({len(result.data)} bytes, {fmt})")
-    _print_report(report)
-    return 0 if report.passed else 1
+    _write_output(args.output, result.data)
+    # with -o -, stdout is the file alone: the report goes to stderr
+    log = sys.stderr if args.output == STDIO else sys.stdout
+    where = "stdout" if args.output == STDIO else args.output
+    print(f"wrote {where} ({len(result.data)} bytes, {fmt}{', solid' if req.solid else ''})", file=log)
+    _print_report(report, log)
+    return EXIT_OK if report.passed else EXIT_CHECK_FAILED
 
 
 def _cmd_examples(args: argparse.Namespace) -> int:
@@ -134,30 +385,43 @@ def _cmd_examples(args: argparse.Namespace) -> int:
         failed += not report.passed
         print(f"{status} {name:<24} max point deviation {report.max_point_deviation:.2e}  ({EXAMPLES[name][0]})")
     print(f"{len(EXAMPLES) - failed} of {len(EXAMPLES)} examples passed; files in {out}")
-    return 1 if failed else 0
+    return EXIT_CHECK_FAILED if failed else EXIT_OK
+
+
+def _curve_format(req: IsocurveRequest, output: str | None) -> str:
+    """isocurve's answer: ``format`` of --args, or step / iges from the -o file's extension."""
+    ext = _format_name(Path(output).suffix) if output and output != STDIO else ""
+    if ext not in ("step", "iges"):
+        return req.format
+    if req.format not in ("json", ext):
+        raise InvalidInput(
+            f'"format": "{req.format}" contradicts the extension of {output} ({ext})',
+            code="format_mismatch",
+            field=("format",),
+        )
+    return ext
 
 
 def _cmd_op(args: argparse.Namespace) -> int:
     from . import engine
 
-    surface = _load_surface(args.spec)
-    try:
-        body = json.loads(args.args) if args.args else {}
-    except json.JSONDecodeError as exc:
-        raise SystemExit(f"surfbridge: --args is not JSON: {exc}") from exc
-    if not isinstance(body, dict):
-        raise SystemExit("surfbridge: --args must be a JSON object")
-    if args.output and args.name == "isocurve":
-        out = Path(args.output)
-        fmt = {"stp": "step", "igs": "iges"}.get(out.suffix.lstrip(".").lower(), out.suffix.lstrip(".").lower())
-        res = engine.isocurve_file(surface, str(body.get("direction", "u")), float(body.get("at", 0.5)), fmt)
-        out.write_bytes(res.data)
-        print(f"wrote {out} ({len(res.data)} bytes, {fmt})")
-        return 0
-    result = engine.operation(args.name, surface, body)
+    op = OPERATIONS[args.name]
+    given = _parse_object(args.args, "args", "--args") if args.args else {}
+    if "surface" in given:
+        raise InvalidInput("the surface comes from SPEC.json, not --args", code="surface_in_args", field=("surface",))
+    req = _validate(op.request, {"surface": _read_spec(args.spec), **given})
+    surface = _build(req.surface)  # type: ignore[attr-defined]
+    if isinstance(req, IsocurveRequest) and (fmt := _curve_format(req, args.output)) != "json":
+        res = engine.isocurve_file(surface, req.direction, req.at, fmt)
+        _write_output(args.output or STDIO, res.data)
+        if args.output and args.output != STDIO:
+            print(f"wrote {args.output} ({len(res.data)} bytes, {fmt})")
+        return EXIT_OK
+    # the body the route hands to the engine
+    result = engine.operation(args.name, surface, req.model_dump(exclude={"surface", "format"}))
     text = json.dumps(result, indent=2, default=lambda o: o.tolist() if hasattr(o, "tolist") else str(o))
-    if args.output:
-        Path(args.output).write_text(text + "\n", encoding="utf-8")
+    if args.output and args.output != STDIO:
+        _write_output(args.output, (text + "\n").encode("utf-8"))
         print(f"wrote {args.output}")
     else:
         print(text)
@@ -165,40 +429,114 @@ def _cmd_op(args: argparse.Namespace) -> int:
     passed = result.get("passed", True) if isinstance(result, dict) else True
     if isinstance(check, dict):
         passed = bool(check.get("passed", True))
-    return 0 if passed else 1
+    return EXIT_OK if passed else EXIT_CHECK_FAILED
 
 
 def _cmd_openapi(args: argparse.Namespace) -> int:
     path = write_openapi(Path(args.output))
     print(f"wrote {path}")
-    return 0
+    return EXIT_OK
+
+
+# --------------------------------------------------------------------------- parser
+
+
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line on stderr, exit 2 (argparse's own code for them)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_INVALID, f"{self.prog}: error [usage] {message} (see {self.prog} --help)\n")
+
+
+def _fields(model: type[BaseModel]) -> str:
+    """The --args fields of a request model: ``name*`` required, ``name=default`` otherwise."""
+    out = []
+    for name, info in model.model_fields.items():
+        if name == "surface":
+            continue
+        key = info.alias or name
+        out.append(
+            f"{key}*" if info.is_required() else f"{key}={json.dumps(info.get_default(call_default_factory=True))}"
+        )
+    return ", ".join(out) if out else "(none)"
+
+
+def _operations_help() -> str:
+    lines = [
+        "operations (NAME; --args takes the other fields of the body of POST /v1/operations/NAME, validated and",
+        "refused exactly like the API; * = required):",
+    ]
+    for name, op in OPERATIONS.items():
+        lines.append(f"  {name}")
+        lines += textwrap.wrap(op.summary, 100, initial_indent="      ", subsequent_indent="      ")
+        lines += textwrap.wrap(
+            f"--args: {_fields(op.request)}", 100, initial_indent="      ", subsequent_indent="        "
+        )
+    lines += [
+        "",
+        "example:",
+        "  surfbridge op split wave.json --args '{\"u\": 0.3}'",
+        '  surfbridge op isocurve wave.json --args \'{"direction": "v", "at": 0.25}\' -o curve.step',
+        "",
+        "exit codes: 0 done, 1 the result's check failed, 2 invalid input (one line on stderr: [code] field: rule)",
+    ]
+    return "\n".join(lines)
+
+
+EXIT_HELP = (
+    "exit codes: 0 done; 1 the cross-check failed; 2 invalid input (SPEC.json, an option or --args: one line on "
+    "stderr, 'surfbridge: error [code] field: rule'); 3 an internal error (a bug)"
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="surfbridge", description="CAGD surfaces, exact in OCCT, checked, exported.")
-    sub = p.add_subparsers(dest="command", required=True)
+    """The ``surfbridge`` argument parser."""
+    p = _Parser(prog="surfbridge", description="CAGD surfaces, exact in OCCT, checked, exported.", epilog=EXIT_HELP)
+    p.add_argument("--version", action="version", version=f"surfbridge {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    spec_help = "SPEC.json: a surface object (or a request body with 'surface'); - reads stdin"
 
-    s = sub.add_parser("serve", help="run the HTTP service")
+    s = sub.add_parser("serve", help="run the HTTP service (prints the viewer's and the docs' addresses)")
     s.add_argument("--host", default=None, help="default: SURFBRIDGE_HOST or 127.0.0.1 (loopback only)")
     s.add_argument("--port", type=int, default=None, help="default: SURFBRIDGE_PORT or 8000")
     s.add_argument("--log-level", default="info")
     s.add_argument("--log-format", default="json", choices=["json", "text"], help="request log lines (default: json)")
     s.set_defaults(func=_cmd_serve)
 
-    c = sub.add_parser("convert", help="one construction to a file, with the cross-check report")
-    c.add_argument("spec", help="SPEC.json: a surface object (or a request body with 'surface')")
-    c.add_argument("-o", "--output", required=True, help="OUT.step|.iges|.brep|.stl|.obj|.glb|.ply")
-    c.add_argument("--format", help="override the format given by the extension")
-    c.add_argument("--schema", default="AP214", choices=["AP214", "AP242"])
-    c.add_argument("--linear-deflection", type=float, default=None)
-    c.add_argument("--angular-deflection", type=float, default=None)
+    c = sub.add_parser(
+        "convert",
+        help="one construction to a file, with the cross-check report",
+        description="Write the surface as a file (as POST /v1/export/{format}) and print the cross-check report "
+        "(on stderr when the file goes to stdout).",
+        epilog=EXIT_HELP,
+    )
+    c.add_argument("spec", metavar="SPEC", help=spec_help)
+    c.add_argument(
+        "-o",
+        "--output",
+        required=True,
+        metavar="OUT",
+        help="OUT.step|.stp|.iges|.igs|.brep|.stl|.obj|.glb|.ply (the extension gives the format), or - for stdout",
+    )
+    c.add_argument(
+        "--format", metavar="FORMAT", help="the format when the output is - (required there; otherwise the extension's)"
+    )
+    c.add_argument("--solid", action="store_true", help="a solid bounded by the closed surface (refused when open)")
+    c.add_argument("--schema", default="AP214", choices=["AP214", "AP242"], help="STEP application protocol")
+    c.add_argument("--linear-deflection", type=float, default=None, help="meshes: absolute chordal deflection")
+    c.add_argument("--angular-deflection", type=float, default=None, help="meshes: radians (BRepMesh)")
     c.set_defaults(func=_cmd_convert)
 
-    k = sub.add_parser("check", help="the cross-check report alone")
-    k.add_argument("spec")
-    k.add_argument("--samples", type=int, default=21)
-    k.add_argument("--tolerance", type=float, default=None)
-    k.add_argument("--step-roundtrip", action="store_true")
+    k = sub.add_parser(
+        "check",
+        help="the cross-check report alone",
+        description="The cross-check of POST /v1/crosscheck, as text or JSON.",
+        epilog=EXIT_HELP,
+    )
+    k.add_argument("spec", metavar="SPEC", help=spec_help)
+    k.add_argument("--samples", type=int, default=None, help="grid values per direction (default 21)")
+    k.add_argument("--tolerance", type=float, default=None, help="absolute point tolerance (default 1e-9 x size)")
+    k.add_argument("--step-roundtrip", action="store_true", help="also write STEP, read it back and compare")
     k.add_argument("--json", action="store_true", help="print the report as JSON")
     k.set_defaults(func=_cmd_check)
 
@@ -208,14 +546,26 @@ def build_parser() -> argparse.ArgumentParser:
     e.set_defaults(func=_cmd_examples)
 
     op = sub.add_parser(
-        "op", help="an operation: split, elevate, insert-knots, extract-bezier, analyze, isocurve, tspline-refine"
+        "op",
+        help=f"an operation on the surface: {', '.join(OPERATIONS)} (op --help describes each)",
+        description="Run an operation (POST /v1/operations/NAME) and print its JSON result.",
+        epilog=_operations_help(),
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    op.add_argument("name")
-    op.add_argument("spec")
+    op.add_argument("name", metavar="NAME", choices=list(OPERATIONS), help="the operation (listed below)")
+    op.add_argument("spec", metavar="SPEC", help=spec_help)
     op.add_argument(
-        "--args", default="", help='the operation\'s fields as JSON, e.g. \'{"direction": "u", "at": 0.3}\''
+        "--args",
+        default="",
+        metavar="JSON",
+        help='the operation\'s other fields as a JSON object, e.g. \'{"direction": "u", "at": 0.3}\'',
     )
-    op.add_argument("-o", "--output", help="write the result there (isocurve: .step/.iges writes the curve file)")
+    op.add_argument(
+        "-o",
+        "--output",
+        metavar="OUT",
+        help="write the result there (isocurve: .step/.iges writes the curve file); - is stdout",
+    )
     op.set_defaults(func=_cmd_op)
 
     o = sub.add_parser("openapi", help="write openapi/openapi.json")
@@ -224,13 +574,31 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _one_line(text: str) -> str:
+    return " ".join(text.split())
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run the command line; returns the exit code (0 done, 1 a failed cross-check, 2 invalid input, 3 a bug)."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as exc:  # --help, --version (0) and usage errors (2), already printed
+        return exc.code if isinstance(exc.code, int) else (EXIT_OK if exc.code is None else EXIT_INVALID)
     try:
         return int(args.func(args))
     except SurfbridgeError as exc:
-        print(f"surfbridge: error [{exc.code}] {exc}", file=sys.stderr)
-        return 2
+        print(f"surfbridge: error [{exc.code}] {_one_line(str(exc))}", file=sys.stderr)
+        return EXIT_INVALID
+    except BrokenPipeError:  # the reader of stdout went away (e.g. `| head`): nothing more to say to it
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
+        print("surfbridge: error [broken_pipe] stdout was closed before the output was written", file=sys.stderr)
+        return EXIT_INTERNAL
+    except Exception as exc:  # noqa: BLE001 - one line, never a traceback; the exit code says it is a bug
+        print(f"surfbridge: internal error {type(exc).__name__}: {_one_line(str(exc))}", file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":  # pragma: no cover

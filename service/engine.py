@@ -15,7 +15,7 @@ from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError, prefixed
 from surfbridge.converters.core.surface import Surface
 from surfbridge.converters.crosscheck import CrosscheckReport, crosscheck, pole_deviation
-from surfbridge.converters.kinds import build
+from surfbridge.schema import build, build_lattice
 
 from .settings import Settings
 
@@ -50,8 +50,9 @@ def _occt() -> Any:
     return occt
 
 
-def build_surface(spec: Mapping[str, Any], where: str = "surface") -> Surface:
-    """Build a surface from its API object; errors name ``surface.<field>``."""
+def build_surface(spec: Any, where: str = "surface") -> Surface:
+    """Build a surface from its validated model (what the routes and the CLI hold) or its JSON object
+    (validated here, through the same model); errors name ``surface.<field>``."""
     try:
         return build(spec)
     except SurfbridgeError as exc:
@@ -383,14 +384,14 @@ MESH_FORMATS: dict[str, str] = {"stl": "model/stl", "obj": "model/obj", "ply": "
 
 
 def ffd_mesh(
-    data: bytes, fmt: str, lattice: Mapping[str, Any], max_vertices: int, max_work: int | None = None
+    data: bytes, fmt: str, lattice: Any, max_vertices: int, max_work: int | None = None
 ) -> Export:
     """Deform an uploaded mesh's vertices by a lattice; the answer is the mesh in the same format."""
     import io
 
     import trimesh
 
-    from surfbridge.converters.constructions.ffd import deform_points, lattice_from_spec
+    from surfbridge.converters.constructions.ffd import deform_points
 
     if fmt not in MESH_FORMATS:
         raise InvalidInput(
@@ -401,7 +402,7 @@ def ffd_mesh(
     if not data:
         raise InvalidInput("the upload is empty", code="bad_file", field=("file",))
     try:
-        lat = lattice_from_spec(lattice)
+        lat = build_lattice(lattice)
     except SurfbridgeError as exc:
         raise prefixed(exc, "lattice") from None
     try:

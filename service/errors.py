@@ -13,7 +13,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from surfbridge.converters.core.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
-from surfbridge.converters.kinds import KINDS
+from surfbridge.schema import locate
 
 from .pool import JobTimeout, PoolClosed, WorkerCrashed
 
@@ -87,15 +87,12 @@ def status_of(exc: SurfbridgeError) -> tuple[int, str]:
 
 
 def _clean_loc(loc: Sequence[Any]) -> list[str | int]:
-    """Drop FastAPI's 'body' root and pydantic's union tags (e.g. 'bspline') from a location."""
-    out: list[str | int] = []
-    for i, part in enumerate(loc):
-        if i == 0 and part in ("body", "query", "path"):
-            continue
-        if isinstance(part, str) and part in KINDS and out and out[-1] in ("surface", "target"):
-            continue
-        out.append(part)
-    return out
+    """A request error's location as the client wrote the field: FastAPI's 'body' root dropped, then
+    the same cleaning as the library's (``surfbridge.schema.locate``), so both name the same field."""
+    parts = list(loc)
+    if parts and parts[0] in ("body", "query", "path"):
+        parts = parts[1:]
+    return list(locate(parts))
 
 
 def install_handlers(app: FastAPI) -> None:

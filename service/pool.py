@@ -5,6 +5,10 @@ service runs geometry jobs in separate processes started with ``spawn``. A job t
 deadline is answered 504 and its worker killed; a worker that dies mid-job is answered 500
 (``worker_crashed``); both are replaced, and no other request notices. Workers are recycled after
 ``max_jobs`` jobs or when their resident memory passes ``max_rss_mb``.
+
+The pool knows no jobs of its own: it is given a ``Runner`` (``run(name, kwargs)``) and optionally a
+warm-up, both module-level functions (they are pickled by reference into every worker); the service
+passes ``service.jobs.run`` and ``service.jobs.warm_up``.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
-from typing import Any
+from typing import Any, Protocol
 
 from surfbridge.converters.core.errors import SurfbridgeError
 
@@ -34,6 +38,9 @@ __all__ = [
     "WorkerCrashed",
     "PoolClosed",
     "PoolConfig",
+    "Pool",
+    "Runner",
+    "WarmUp",
     "JOB_INFO",
     "KERNEL_SIGNALS",
     "KEEP_FREED_BYTES",
@@ -46,6 +53,11 @@ log = logging.getLogger("surfbridge.pool")
 JOB_INFO: contextvars.ContextVar[dict[str, Any] | None] = contextvars.ContextVar("surfbridge_job", default=None)
 #: signals a kernel fault raises by itself (as opposed to SIGKILL from outside or the OOM killer).
 KERNEL_SIGNALS = frozenset({signal.SIGSEGV, signal.SIGABRT, signal.SIGBUS, signal.SIGFPE, signal.SIGILL})
+
+#: runs one named job: ``run(name, kwargs) -> result`` (a module-level function, so that it pickles).
+Runner = Callable[[str, dict[str, Any]], Any]
+#: prepares a fresh worker before its first job (imports, compiled kernels).
+WarmUp = Callable[[], None]
 
 
 class JobTimeout(SurfbridgeError):
@@ -113,8 +125,10 @@ def keep_freed_memory(limit: int = KEEP_FREED_BYTES) -> bool:
     return bool(mallopt(m_mmap_threshold, int(limit))) and bool(mallopt(m_trim_threshold, int(limit)))
 
 
-def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None = None) -> None:
-    """Worker loop: receive (name, kwargs), run the job, send ("ok", result, rss) or ("err", exc, rss).
+def _worker_main(
+    conn: Connection, memory_limit_mb: float, temp_root: str | None, run: Runner, warm_up: WarmUp | None
+) -> None:
+    """Worker loop: receive (name, kwargs), ``run`` the job, send ("ok", result, rss) or ("err", exc, rss).
 
     ``temp_root`` (created and removed by the supervisor) becomes the worker's temporary directory, so
     files a reader needs are removed even when the worker dies mid-job.
@@ -132,9 +146,8 @@ def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None
     except (ImportError, ValueError, OSError):  # pragma: no cover - platform dependent
         pass
     keep_freed_memory()
-    from . import jobs
-
-    jobs.warm_up()
+    if warm_up is not None:
+        warm_up()
     conn.send(("ready", None, _rss_mb()))
     while True:
         try:
@@ -145,7 +158,7 @@ def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None
             return
         name, kwargs = msg
         try:
-            result = jobs.run(name, kwargs)
+            result = run(name, kwargs)
             conn.send(("ok", result, _rss_mb()))
         except SurfbridgeError as exc:
             conn.send(("err", exc, _rss_mb()))
@@ -163,10 +176,12 @@ def _worker_main(conn: Connection, memory_limit_mb: float, temp_root: str | None
 
 
 class _Worker:
-    def __init__(self, ctx: Any, memory_limit_mb: float) -> None:
+    def __init__(self, ctx: Any, memory_limit_mb: float, run: Runner, warm_up: WarmUp | None) -> None:
         self.temp_root = tempfile.mkdtemp(prefix="surfbridge-worker-")
         self.conn, child = ctx.Pipe(duplex=True)
-        self.proc = ctx.Process(target=_worker_main, args=(child, memory_limit_mb, self.temp_root), daemon=True)
+        self.proc = ctx.Process(
+            target=_worker_main, args=(child, memory_limit_mb, self.temp_root, run, warm_up), daemon=True
+        )
         self.proc.start()
         child.close()
         self.jobs = 0
@@ -213,18 +228,38 @@ class _Worker:
             self._cleanup()
 
 
-class WorkerPool:
-    """Run named jobs (``service.jobs``) in supervised worker processes."""
+class Pool(Protocol):
+    """What the routes need of a pool: ``WorkerPool`` or ``InlinePool``."""
 
-    def __init__(self, config: PoolConfig | None = None) -> None:
+    stats: dict[str, int]
+
+    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None) -> Any: ...
+
+    def wait_ready(self, timeout: float = ...) -> None: ...
+
+    def close(self) -> None: ...
+
+
+class WorkerPool:
+    """Run named jobs (``run(name, kwargs)``, e.g. ``service.jobs.run``) in supervised worker processes.
+
+    ``run`` and ``warm_up`` must be module-level functions: they are pickled by reference into each worker.
+    """
+
+    def __init__(self, run: Runner, config: PoolConfig | None = None, warm_up: WarmUp | None = None) -> None:
         self.config = config or PoolConfig()
+        self._run = run
+        self._warm_up = warm_up
         self._ctx = mp.get_context("spawn")
         self._idle: queue.Queue[_Worker] = queue.Queue()
         self._lock = threading.Lock()
         self._closed = False
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0}
         for _ in range(max(1, self.config.workers)):
-            self._idle.put(_Worker(self._ctx, self.config.memory_limit_mb))
+            self._idle.put(self._new_worker())
+
+    def _new_worker(self) -> _Worker:
+        return _Worker(self._ctx, self.config.memory_limit_mb, self._run, self._warm_up)
 
     def _replace(self, old: _Worker | None, *, kill: bool) -> None:
         if old is not None:
@@ -234,7 +269,7 @@ class WorkerPool:
 
         def spawn() -> None:
             if not self._closed:
-                self._idle.put(_Worker(self._ctx, self.config.memory_limit_mb))
+                self._idle.put(self._new_worker())
 
         threading.Thread(target=spawn, daemon=True).start()
 
@@ -335,20 +370,16 @@ class WorkerPool:
 class InlinePool:
     """The same interface without isolation: jobs run in the calling process (``workers = 0``)."""
 
-    def __init__(self) -> None:
+    def __init__(self, run: Runner) -> None:
+        self._run = run
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0}
 
     def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None) -> Any:
-        from . import jobs
-
         self.stats["jobs"] += 1
-        return jobs.run(name, kwargs)
+        return self._run(name, kwargs)
 
     def wait_ready(self, timeout: float = 0.0) -> None:
         return None
 
     def close(self) -> None:
         return None
-
-
-JobFn = Callable[[dict[str, Any]], Any]

@@ -1,5 +1,6 @@
-"""Pydantic models of the HTTP contract (v1): structure only; the mathematics is checked by
-``converters`` when the surface is built."""
+"""Pydantic models of the HTTP contract (v1): requests and answers. The surface and curve models are
+``surfbridge.schema``'s (one per kind, shared with the library); the mathematics is checked by the
+constructions when a surface is built."""
 
 from __future__ import annotations
 
@@ -45,356 +46,42 @@ __all__ = [
     "Problem",
 ]
 
-Point = Annotated[list[float], Field(description="[x, y, z]")]
+from surfbridge.schema import (  # noqa: F401 - the value models, re-exported for the API's requests
+    BezierCurveModel,
+    BezierModel,
+    BSplineCurveModel,
+    BSplineModel,
+    CoonsBicubicModel,
+    CoonsBilinearModel,
+    CoonsBiquinticModel,
+    CurvedKnotModel,
+    CurveModel,
+    Displacement,
+    EllipsoidModel,
+    FFDModel,
+    FunctionModel,
+    HemisphereModel,
+    InterpolationModel,
+    LatticeModel,
+    Point,
+    PolyKnot,
+    RevolutionModel,
+    SkinningModel,
+    SphereModel,
+    SphereOctantModel,
+    SurfaceModel,
+    TorusModel,
+    TranslationalModel,
+    TriangularBezierModel,
+    TriangularPole,
+    TSplineModel,
+    TSplineSkinningModel,
+    TVertex,
+)
 
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid")
-
-
-class BezierModel(_Model):
-    """Tensor-product (rational) Bézier surface of degree (m, n) on [0,1]²."""
-
-    kind: Literal["bezier"]
-    poles: list[list[Point]] = Field(
-        description=f"(m+1) x (n+1) control points [x, y, z], i along u; 1 <= m, n <= {limits.MAX_DEGREE}"
-    )
-    weights: list[list[float]] | None = Field(None, description="(m+1) x (n+1) weights > 0; rational iff given")
-
-
-class BSplineModel(_Model):
-    """(Rational) B-spline surface in OCCT's data model."""
-
-    kind: Literal["bspline"]
-    u_degree: int = Field(description=f"1..{limits.MAX_DEGREE}")
-    v_degree: int = Field(description=f"1..{limits.MAX_DEGREE}")
-    poles: list[list[Point]] = Field(description="nu x nv control points, i along u (Euclidean, not premultiplied)")
-    weights: list[list[float]] | None = Field(None, description="nu x nv weights > 0; rational iff given")
-    u_knots: list[float] | None = Field(None, description="distinct knots, strictly increasing (with u_mults)")
-    u_mults: list[int] | None = Field(
-        None, description="multiplicities; sum = nu + u_degree + 1 (periodic: sum - last = nu); interior <= degree"
-    )
-    u_knot_vector: list[float] | None = Field(
-        None, description="flat non-decreasing knot vector (instead of knots+mults)"
-    )
-    v_knots: list[float] | None = None
-    v_mults: list[int] | None = None
-    v_knot_vector: list[float] | None = None
-    u_periodic: bool = Field(False, description="OCCT periodic convention (knots+mults only)")
-    v_periodic: bool = False
-
-
-class BezierCurveModel(_Model):
-    """A (rational) Bézier curve on [0, 1]."""
-
-    kind: Literal["bezier_curve"]
-    poles: list[Point] = Field(description="n+1 control points, 1 <= n <= 25")
-    weights: list[float] | None = None
-
-
-class BSplineCurveModel(_Model):
-    """A (rational) B-spline curve; knots as knots+mults or a flat knot_vector."""
-
-    kind: Literal["bspline_curve"]
-    degree: int = Field(description=f"1..{limits.MAX_DEGREE}")
-    poles: list[Point]
-    weights: list[float] | None = None
-    knots: list[float] | None = None
-    mults: list[int] | None = None
-    knot_vector: list[float] | None = None
-
-
-CurveModel = Annotated[BezierCurveModel | BSplineCurveModel, Field(discriminator="kind")]
-
-
-Range = Annotated[list[float], Field(min_length=2, max_length=2)]
-TAU = 6.283185307179586
-
-
-class FunctionModel(_Model):
-    """z = f(x, y) = Σ b_ij B_i^m(x') B_j^n(y') over x_range x y_range (Ch.9 §2(4))."""
-
-    kind: Literal["function"]
-    coefficients: list[list[float]] = Field(description="(m+1) x (n+1) Bernstein coefficients b_ij")
-    x_range: Range = Field([0.0, 1.0], description="[x0, x1], x0 < x1")
-    y_range: Range = Field([0.0, 1.0], description="[y0, y1], y0 < y1")
-
-
-class _CoonsBoundaries(_Model):
-    at_u0: CurveModel = Field(description="S(0, v)")
-    at_u1: CurveModel = Field(description="S(1, v)")
-    at_v0: CurveModel = Field(description="S(u, 0)")
-    at_v1: CurveModel = Field(description="S(u, 1)")
-
-
-class CoonsBilinearModel(_CoonsBoundaries):
-    """Bilinearly blended Coons patch of four boundary curves (each reparametrized to [0, 1])."""
-
-    kind: Literal["coons_bilinear"]
-
-
-class _CoonsHermite(_CoonsBoundaries):
-    du_at_u0: CurveModel = Field(description="S_u(0, v), a curve in v")
-    du_at_u1: CurveModel = Field(description="S_u(1, v)")
-    dv_at_v0: CurveModel = Field(description="S_v(u, 0), a curve in u")
-    dv_at_v1: CurveModel = Field(description="S_v(u, 1)")
-    twists: list[list[Point]] | None = Field(
-        None, description="[[S_uv(0,0), S_uv(0,1)], [S_uv(1,0), S_uv(1,1)]]; default: implied by the derivative curves"
-    )
-
-
-class CoonsBicubicModel(_CoonsHermite):
-    """Bicubically blended Coons patch: boundaries, cross-boundary derivatives and corner twists."""
-
-    kind: Literal["coons_bicubic"]
-
-
-class CoonsBiquinticModel(_CoonsHermite):
-    """Biquintically blended Coons patch: boundaries, first and second cross-boundary derivatives, corner data."""
-
-    kind: Literal["coons_biquintic"]
-    duu_at_u0: CurveModel = Field(description="S_uu(0, v), a curve in v")
-    duu_at_u1: CurveModel = Field(description="S_uu(1, v)")
-    dvv_at_v0: CurveModel = Field(description="S_vv(u, 0), a curve in u")
-    dvv_at_v1: CurveModel = Field(description="S_vv(u, 1)")
-    duuv_at_corners: list[list[Point]] | None = Field(
-        None, description="[[S_uuv(0,0), S_uuv(0,1)], [S_uuv(1,0), S_uuv(1,1)]]; default: implied by the curves"
-    )
-    duvv_at_corners: list[list[Point]] | None = Field(
-        None, description="[[S_uvv(0,0), S_uvv(0,1)], [S_uvv(1,0), S_uvv(1,1)]]; default: implied by the curves"
-    )
-    duuvv_at_corners: list[list[Point]] | None = Field(
-        None, description="[[S_uuvv(0,0), S_uuvv(0,1)], [S_uuvv(1,0), S_uuvv(1,1)]]; default: implied by the curves"
-    )
-
-
-class TranslationalModel(_Model):
-    """t(u, v) = c1(u) + c2(v) - a with a = c1(0) = c2(0)."""
-
-    kind: Literal["translational"]
-    c1: CurveModel
-    c2: CurveModel
-
-
-class RevolutionModel(_Model):
-    """A generatrix curve revolved about an axis (default: the z axis through the origin)."""
-
-    kind: Literal["revolution"]
-    generatrix: CurveModel = Field(description="e.g. in the xz-plane for the z axis; must not cross the axis")
-    axis_origin: Point = Field([0.0, 0.0, 0.0])
-    axis_direction: Point = Field([0.0, 0.0, 1.0])
-    angle: float = Field(TAU, gt=0, le=TAU, description="radians, 0 < angle <= 2π")
-    method: Literal["auto", "seven_point", "nine_point", "biquadratic", "bicubic"] = Field(
-        "auto",
-        description="full turn: seven_point (the text's circle, default) or nine_point; partial angles: "
-        "biquadratic (Thm 7.5.1, pieces < π/2) or bicubic (Thm 7.5.3, pieces of π/2)",
-    )
-
-
-class SphereOctantModel(_Model):
-    """The rational biquadratic sphere octant (Ex. 7.6.1)."""
-
-    kind: Literal["sphere_octant"]
-    radius: float = Field(1.0, gt=0)
-    center: Point = Field([0.0, 0.0, 0.0])
-
-
-class HemisphereModel(_Model):
-    """The rational bicubic hemisphere (Ex. 7.6.2)."""
-
-    kind: Literal["hemisphere"]
-    radius: float = Field(1.0, gt=0)
-    center: Point = Field([0.0, 0.0, 0.0])
-
-
-class SphereModel(_Model):
-    """A closed sphere as rational patches."""
-
-    kind: Literal["sphere"]
-    radius: float = Field(1.0, gt=0)
-    center: Point = Field([0.0, 0.0, 0.0])
-    method: Literal["revolution", "octants", "hemispheres"] = "revolution"
-
-
-class TorusModel(_Model):
-    """The torus as a revolved circle (7x7 net with the text's circle, or 9x9)."""
-
-    kind: Literal["torus"]
-    major_radius: float = Field(gt=0)
-    minor_radius: float = Field(gt=0, description="< major_radius (ring torus)")
-    center: Point = Field([0.0, 0.0, 0.0])
-    method: Literal["seven_point", "nine_point"] = "seven_point"
-
-
-class EllipsoidModel(_Model):
-    """x²/a² + y²/b² + z²/c² = 1 (shifted by center)."""
-
-    kind: Literal["ellipsoid"]
-    a: float = Field(gt=0)
-    b: float = Field(gt=0)
-    c: float = Field(gt=0)
-    center: Point = Field([0.0, 0.0, 0.0])
-    method: Literal["affine_sphere", "quadric"] = Field(
-        "affine_sphere", description="affine image of the NURBS sphere (closed), or the text's quadric patch"
-    )
-
-
-class InterpolationModel(_Model):
-    """A tensor-product surface through a grid of points."""
-
-    kind: Literal["interpolation"]
-    points: list[list[Point]] = Field(description="nu x nv data points, i along u")
-    u_params: list[float] | None = Field(None, description="strictly increasing; default from parametrization")
-    v_params: list[float] | None = None
-    method: Literal["bezier", "bspline"] = "bspline"
-    u_degree: int = Field(3, ge=1, le=limits.MAX_DEGREE, description="bspline only (bezier: nu - 1)")
-    v_degree: int = Field(3, ge=1, le=limits.MAX_DEGREE)
-    parametrization: Literal["chord_length", "centripetal", "uniform"] = "chord_length"
-    bezier_solver: Literal["matrix", "two_pass"] = Field("matrix", description="P = U⁻¹XV⁻¹ or two curve passes")
-
-
-class SkinningModel(_Model):
-    """A B-spline surface through section curves (made compatible, columns interpolated)."""
-
-    kind: Literal["skinning"]
-    sections: list[CurveModel] = Field(min_length=2, description="C_k(v), k = 0..K")
-    u_params: list[float] | None = Field(None, description="u_k, strictly increasing in [0, 1]")
-    u_degree: int = Field(3, ge=1, le=limits.MAX_DEGREE, description="lowered to K when K < degree")
-    parametrization: Literal["chord_length", "centripetal", "uniform"] = "chord_length"
-
-
-class TriangularPole(_Model):
-    index: Annotated[list[int], Field(min_length=3, max_length=3)] = Field(description="[i, j, k], i + j + k = degree")
-    point: Point
-    weight: float | None = Field(None, description="> 0; rational iff any pole has a weight (then all must)")
-
-
-class TriangularBezierModel(_Model):
-    """A (rational) triangular Bernstein–Bézier patch of degree n (Ch.7 §7.3)."""
-
-    kind: Literal["triangular_bezier"]
-    degree: int = Field(ge=1, le=limits.MAX_DEGREE)
-    poles: list[TriangularPole] = Field(description="(n+1)(n+2)/2 poles, every index exactly once")
-    domain_triangle: list[Annotated[list[float], Field(min_length=2, max_length=2)]] | None = Field(
-        None,
-        min_length=3,
-        max_length=3,
-        description="[[x1,y1],[x2,y2],[x3,y3]]: params are then Cartesian (x, y) in this triangle",
-    )
-    conversion: Literal["degenerate", "three_quads"] = Field(
-        "degenerate", description="one n x n patch with a collapsed edge, or three quads without one"
-    )
-
-
-class TVertex(_Model):
-    s: float
-    t: float
-    point: Point
-    weight: float | None = Field(None, description="> 0 (default 1)")
-
-
-class TSplineModel(_Model):
-    """A bicubic T-spline: a T-mesh of vertices at knot coordinates (s, t) and edges between them."""
-
-    kind: Literal["tspline"]
-    vertices: list[TVertex] = Field(min_length=4)
-    edges: list[Annotated[list[int], Field(min_length=2, max_length=2)]] = Field(
-        description="pairs of vertex indices on a common s or t line"
-    )
-    conversion: Literal["nurbs", "bezier_extraction"] = Field(
-        "nurbs", description="one clamped NURBS by global refinement, or one rational bicubic Bézier patch per element"
-    )
-
-
-class TSplineSkinningModel(_Model):
-    """A bicubic T-spline through section curves, each keeping its own knots on its own T-mesh lines."""
-
-    kind: Literal["tspline_skinning"]
-    sections: list[CurveModel] = Field(min_length=2, description="C_k(v), k = 0..K, each with its own knots")
-    u_params: list[float] | None = Field(
-        None, description="u_k, strictly increasing, one per section (normalized onto [0, 1])"
-    )
-    mode: Literal["interpolate", "approximate"] = "interpolate"
-    tolerance: float | None = Field(
-        None,
-        description='mode "approximate" only: largest distance of a simplified section from its input; '
-        "default 1e-4 x the sections' bounding-box diagonal",
-    )
-    layout: Literal["split", "full"] = Field(
-        "split", description="each section's knots split between its two auxiliary lines, or on both"
-    )
-
-
-class PolyKnot(_Model):
-    poly: list[float] = Field(
-        min_length=1, description="coefficients c0, c1, ... of a polynomial in the other parameter"
-    )
-
-
-class CurvedKnotModel(_Model):
-    """A B-spline surface whose interior knots may be polynomials in the other parameter (Ch.9 §5)."""
-
-    kind: Literal["curved_knot"]
-    u_degree: int = Field(ge=1, le=limits.MAX_DEGREE)
-    v_degree: int = Field(ge=1, le=limits.MAX_DEGREE)
-    poles: list[list[Point]]
-    weights: list[list[float]] | None = None
-    u_knot_vector: list[float | PolyKnot] = Field(description="flat; interior entries may be {poly: [...]} in v")
-    v_knot_vector: list[float | PolyKnot] = Field(description="flat; interior entries may be {poly: [...]} in u")
-    tolerance: float | None = Field(
-        None, gt=0, description="requested approximation tolerance, absolute in model units (422 if not met)"
-    )
-
-
-class Displacement(_Model):
-    index: list[int] = Field(min_length=2, max_length=3)
-    offset: list[float] = Field(min_length=2, max_length=3)
-
-
-class LatticeModel(_Model):
-    """A Bézier lattice (Sederberg–Parry): 3-D with three axes, or 2-D on a rectangle."""
-
-    origin: list[float] = Field(min_length=2, max_length=3)
-    axes: list[list[float]] = Field(min_length=2, max_length=3, description="edge vectors S, T (, U); not coplanar")
-    degrees: list[int] = Field(min_length=2, max_length=3, description="l, m (, n) >= 1")
-    poles: list[Any] | None = Field(None, description="the full displaced lattice (l+1) x (m+1) (x (n+1)) x dim")
-    displacements: list[Displacement] | None = Field(None, description="sparse offsets from the identity lattice")
-    outside: Literal["extrapolate", "unchanged"] = "extrapolate"
-
-
-class FFDModel(_Model):
-    """Free-form deformation of a target surface by a lattice."""
-
-    kind: Literal["ffd"]
-    lattice: LatticeModel
-    target: SurfaceModel
-    tolerance: float | None = Field(None, gt=0, description="for approximate compositions (degree above 25)")
-
-
-SurfaceModel = Annotated[
-    BezierModel
-    | BSplineModel
-    | FunctionModel
-    | CoonsBilinearModel
-    | CoonsBicubicModel
-    | CoonsBiquinticModel
-    | TranslationalModel
-    | RevolutionModel
-    | SphereOctantModel
-    | HemisphereModel
-    | SphereModel
-    | TorusModel
-    | EllipsoidModel
-    | InterpolationModel
-    | SkinningModel
-    | TSplineModel
-    | TSplineSkinningModel
-    | CurvedKnotModel
-    | FFDModel
-    | TriangularBezierModel,
-    Field(discriminator="kind"),
-]
-FFDModel.model_rebuild()  # its target is a SurfaceModel (recursive)
 
 
 class Grid(_Model):

@@ -3,7 +3,7 @@
 The public API:
 
 - ``build(spec)``: a surface object (JSON-like dict) -> a ``Surface`` (its construction's class);
-- ``KINDS``: the one registry of surface kinds;
+- ``KINDS``: the one registry of surface kinds (name -> ``Kind``: its pydantic model and its class);
 - ``example(name)``, ``example_names()``: the built-in textbook examples;
 - ``crosscheck(surface, occt)``: the native evaluator against OCCT;
 - ``Surface``, ``BSplineSurface`` and the error tree (``SurfbridgeError`` > ``InvalidInput``,
@@ -21,7 +21,6 @@ from typing import TYPE_CHECKING, Any
 
 from .converters import (
     EXAMPLES,
-    KINDS,
     BSplineSurface,
     CrosscheckReport,
     InvalidInput,
@@ -30,11 +29,11 @@ from .converters import (
     Surface,
     SurfbridgeError,
     Unsupported,
-    build,
     crosscheck,
     example,
     example_names,
 )
+from .schema import KINDS, Kind, build
 
 if TYPE_CHECKING:
     from .converters import occt
@@ -42,6 +41,7 @@ if TYPE_CHECKING:
 __all__ = [
     "EXAMPLES",
     "KINDS",
+    "Kind",
     "BSplineSurface",
     "CrosscheckReport",
     "InvalidInput",

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 import pytest
 
+from surfbridge import build
 from surfbridge.converters.core.bspline import BSplineSurface
 
 
@@ -13,6 +17,14 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     from surfbridge import converters
 
     converters.warm()
+
+
+def spec_build(cls: type[Any], spec: Mapping[str, Any]) -> Any:
+    """``cls``'s construction from a surface object (its ``kind`` filled in), through the one path the
+    library and the API share (``surfbridge.build``: the kind's model, then its ``build()``)."""
+    s = build({**spec, "kind": spec.get("kind", cls.kind)})
+    assert isinstance(s, cls), (type(s).__name__, cls.__name__)
+    return s
 
 
 def random_knots(rng: np.random.Generator, degree: int, n_spans: int, repeated: bool) -> tuple[list[float], list[int]]:

@@ -11,11 +11,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from surfbridge import build
 from surfbridge.converters.constructions.interpolation import EXAMPLES, InterpolationSurface, SkinningSurface
 from surfbridge.converters.core.bezier import BezierSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.examples import EXAMPLES as BASE_EXAMPLES
-from surfbridge.converters.kinds import build
 from surfbridge.converters.ops.analysis import (
     analyze,
     convexity_condition,
@@ -25,7 +25,7 @@ from surfbridge.converters.ops.analysis import (
     normal_surface_net,
 )
 
-from .conftest import random_nurbs
+from .conftest import random_nurbs, spec_build
 
 KEYS = {
     "kind",
@@ -111,7 +111,7 @@ def test_rational_and_constructed_kinds() -> None:
     assert octant["convex_hull"]["holds"]
     for name in EXAMPLES:
         spec = EXAMPLES[name][1]()
-        s = (InterpolationSurface if spec["kind"] == "interpolation" else SkinningSurface).from_spec(spec)
+        s = spec_build(InterpolationSurface if spec["kind"] == "interpolation" else SkinningSurface, spec)
         rep = _json(analyze(s, grid=9))
         assert set(rep) == KEYS and rep["kind"] == spec["kind"]
         assert rep["convex_hull"]["holds"], name

@@ -1,4 +1,4 @@
-"""Bases: partition of unity, derivatives against finite differences and closed forms."""
+"""Bases: partition of unity, derivatives against finite differences, closed forms and a second implementation."""
 
 from __future__ import annotations
 
@@ -12,11 +12,15 @@ from hypothesis import strategies as st
 from surfbridge.converters.core.basis import (
     basis_derivatives,
     bernstein,
+    bernstein_triangle,
+    binomials,
     collocation_matrix,
     compress_knots,
+    derivative_net,
     expand_knots,
     find_spans,
     greville,
+    triangle_indices,
 )
 
 
@@ -27,6 +31,74 @@ def test_bernstein_closed_form_and_partition(rng: np.random.Generator) -> None:
         assert np.allclose(b.sum(axis=1), 1.0, atol=1e-14)
         i = 4 % (n + 1)
         assert np.allclose(b[:, i], comb(n, i) * t**i * (1 - t) ** (n - i), rtol=1e-13)
+
+
+def test_binomials_are_pascal_rows() -> None:
+    for n in (0, 1, 5, 25, 49):
+        b = binomials(n)
+        assert b.tolist() == [float(comb(n, i)) for i in range(n + 1)]
+        assert b.sum() == 2.0**n
+
+
+@pytest.mark.parametrize("n", [1, 2, 5, 12, 25])
+def test_bernstein_derivatives_equal_the_clamped_bspline_basis(n: int, rng: np.random.Generator) -> None:
+    """Second implementation: on the knots [0^(n+1), 1^(n+1)] the B-spline basis (P&T A2.3) is Bernstein's."""
+    t = np.concatenate((rng.uniform(size=40), [0.0, 1.0]))
+    flat = np.array([0.0] * (n + 1) + [1.0] * (n + 1))
+    ref = basis_derivatives(flat, n, find_spans(flat, n, n + 1, t), t, n + 1)
+    for r in range(n + 2):
+        got = bernstein(n, t, r)
+        scale = max(1.0, float(np.abs(ref[:, r]).max()))
+        assert got.shape == (t.size, n + 1)
+        assert np.abs(got - ref[:, r]).max() <= 1e-12 * scale, (n, r)
+    assert np.array_equal(bernstein(n, t, 0), bernstein(n, t))
+    assert not bernstein(n, t, n + 1).any()  # above the degree: zero
+
+
+def test_bernstein_derivative_closed_form(rng: np.random.Generator) -> None:
+    """d/dt C(3,1) t (1-t)² = 3 (1 - 4t + 3t²); d²/dt² = 3 (6t - 4)."""
+    t = rng.uniform(size=30)
+    assert np.abs(bernstein(3, t, 1)[:, 1] - 3 * (1 - 4 * t + 3 * t * t)).max() <= 1e-14
+    assert np.abs(bernstein(3, t, 2)[:, 1] - 3 * (6 * t - 4)).max() <= 1e-13
+    with pytest.raises(ValueError, match="nder must be >= 0"):
+        bernstein(3, t, -1)
+
+
+def test_triangular_bernstein_partition_linear_precision_and_closed_form(rng: np.random.Generator) -> None:
+    b = rng.uniform(size=(40, 3))
+    b /= b.sum(axis=1, keepdims=True)
+    for n in (1, 2, 4, 9):
+        tb = bernstein_triangle(n, b)
+        idx = triangle_indices(n)
+        assert tb.shape == (40, idx.shape[0])
+        assert np.abs(tb.sum(axis=1) - 1.0).max() <= 1e-14
+        assert np.abs(tb @ (idx / n) - b).max() <= 1e-14  # Σ (i/n, j/n, k/n) B_ijk = (u, v, w)
+    u, v, w = b.T
+    quad = bernstein_triangle(2, b)  # order (0,0,2), (0,1,1), (0,2,0), (1,0,1), (1,1,0), (2,0,0)
+    assert triangle_indices(2).tolist() == [[0, 0, 2], [0, 1, 1], [0, 2, 0], [1, 0, 1], [1, 1, 0], [2, 0, 0]]
+    want = np.stack([w * w, 2 * v * w, v * v, 2 * u * w, 2 * u * v, u * u], axis=1)
+    assert np.abs(quad - want).max() <= 1e-15
+
+
+def test_derivative_net_is_the_coefficient_side_of_bernstein_derivatives(rng: np.random.Generator) -> None:
+    """``Σ Δ-net_i B_i^{m-d} = Σ c_i (B_i^m)^(d)``, on tensor nets too; the linear function t has net i/m."""
+    t = rng.uniform(size=25)
+    for m in (1, 3, 8):
+        c = rng.normal(size=(m + 1, 2))
+        for d in range(m + 1):
+            lhs = bernstein(m - d, t) @ derivative_net(c, d)
+            rhs = bernstein(m, t, d) @ c
+            assert np.abs(lhs - rhs).max() <= 1e-11 * max(1.0, float(np.abs(rhs).max())), (m, d)
+    line = np.arange(6) / 5.0
+    assert np.allclose(derivative_net(line, 1), 1.0, rtol=0, atol=1e-15)
+    assert np.allclose(derivative_net(line, 2), 0.0, rtol=0, atol=1e-13)
+    net = rng.normal(size=(4, 3, 3))
+    u, v = rng.uniform(size=(2, 10))
+    got = np.einsum("ka,abc,kb->kc", bernstein(2, u), derivative_net(net, 1, 1), bernstein(1, v))
+    want = np.einsum("ka,abc,kb->kc", bernstein(3, u, 1), net, bernstein(2, v, 1))
+    assert np.abs(got - want).max() <= 1e-12
+    with pytest.raises(ValueError, match="derivative orders"):
+        derivative_net(net, 4, 0)
 
 
 def test_knot_compression_round_trip() -> None:

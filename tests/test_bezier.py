@@ -7,10 +7,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from surfbridge import build
 from surfbridge.converters.core.bezier import BezierSurface, bicubic_matrix_form, split_net
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.examples import example
-from surfbridge.converters.kinds import build
 
 TV11 = np.array([[0, 10, 20, 30], [1, 12, 23, 34], [2, 16, 30, 44], [3, 22, 41, 60]], dtype=float)
 
@@ -184,7 +184,7 @@ def test_bilinear_precision_every_degree(rng: np.random.Generator) -> None:
             ("weights", 1),
         ),
         ({"kind": "bezier", "poles": np.zeros((27, 2, 3)).tolist()}, "degree_out_of_range", ("poles",)),
-        ({"kind": "nurbs"}, "unknown_kind", ("kind",)),
+        ({"kind": "nurbs"}, "schema_union_tag_invalid", ()),
     ],
 )
 def test_bad_bezier_inputs(spec: dict, code: str, field: tuple) -> None:

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from surfbridge import build
 from surfbridge.converters import BSplineSurface, InvalidInput
 from surfbridge.converters.core.operations import clamp
-from surfbridge.converters.kinds import build
 
 from .conftest import random_nurbs
 
@@ -89,7 +89,7 @@ def test_periodic_matches_its_unrolled_form_and_is_periodic(rng: np.random.Gener
         ({"weights": [[1, 1], [1, 1]]}, "shape_mismatch", ("weights",)),
         ({"u_knot_vector": [0, 0, 0, 1, 1, 1]}, "conflicting_fields", ("u_knot_vector",)),
         ({"u_knots": None}, "missing_field", ("u_knots",)),
-        ({"u_mults": [3, 1.5, 3]}, "bad_type", ("u_mults",)),
+        ({"u_mults": [3, 1.5, 3]}, "schema_int_type", ("u_mults", 1)),
         (
             {"poles": [[[0, 0, 0], [1, 1, 1]], [[0, 0, 0]], [[0, 0, 0], [1, 1, 1]], [[0, 0, 0], [1, 1, 1]]]},
             "ragged_array",

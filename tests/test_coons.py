@@ -32,6 +32,8 @@ from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 CORNERS = {
     "00": np.array([0.0, 0.0, 0.0]),
     "10": np.array([1.0, 0.0, 0.2]),
@@ -41,7 +43,7 @@ CORNERS = {
 
 
 def _build(spec: dict) -> CoonsBilinear | CoonsBicubic:  # type: ignore[type-arg]
-    from surfbridge.converters.kinds import build
+    from surfbridge import build
 
     return build(spec)  # type: ignore[return-value]  # each example through its own kind
 
@@ -348,7 +350,7 @@ def test_corner_tolerance_and_snapping() -> None:
 @pytest.mark.parametrize(
     ("kind", "mutate", "code", "field"),
     [
-        ("coons_bilinear_tv71", lambda s: s.pop("at_v1"), "missing_field", ("at_v1",)),
+        ("coons_bilinear_tv71", lambda s: s.pop("at_v1"), "schema_missing", ("at_v1",)),
         (
             "coons_bilinear_tv71",
             lambda s: s["at_u0"]["poles"][2].__setitem__(1, float("inf")),
@@ -356,8 +358,8 @@ def test_corner_tolerance_and_snapping() -> None:
             ("at_u0", "poles", 2),
         ),
         ("coons_bilinear_tv71", lambda s: s["at_v0"].update(degree=0), "degree_out_of_range", ("at_v0", "degree")),
-        ("coons_bicubic_tv72", lambda s: s.pop("du_at_u1"), "missing_field", ("du_at_u1",)),
-        ("coons_bicubic_tv72", lambda s: s.update(twists=[[1, 2, 3]]), "bad_shape", ("twists",)),
+        ("coons_bicubic_tv72", lambda s: s.pop("du_at_u1"), "schema_missing", ("du_at_u1",)),
+        ("coons_bicubic_tv72", lambda s: s.update(twists=[[1, 2, 3]]), "schema_list_type", ("twists", 0, 0)),
     ],
 )
 def test_bad_inputs(kind: str, mutate, code: str, field: tuple) -> None:  # type: ignore[no-untyped-def,type-arg]
@@ -531,7 +533,7 @@ def test_bicubic_precision(seed: int, p: int, q: int, v_spans: int) -> None:
     i, j = np.meshgrid(np.arange(p + 1), np.arange(nv), indexing="ij")
     poles = np.stack([i / p, j / max(nv - 1, 1), 0 * i], -1) + r.normal(scale=0.3, size=(p + 1, nv, 3))
     f = BSplineSurface(p, q, [0, 1], [p + 1, p + 1], v_knots, v_mults, poles)
-    s = CoonsBicubic.from_spec(_boundary_data(f))
+    s = spec_build(CoonsBicubic, _boundary_data(f))
     u, v = r.uniform(size=80), r.uniform(size=80)
     ref = f.derivatives(u, v, 2)
     scale = max(1.0, np.abs(ref).max())
@@ -544,7 +546,7 @@ def test_bicubic_precision_random_bicubic_bezier(kernel, rng: np.random.Generato
         rng.normal(size=(4, 4, 3))
         + np.stack(np.meshgrid(np.arange(4), np.arange(4), [0], indexing="ij"), -1)[..., 0, :]
     )
-    s = CoonsBicubic.from_spec(bezier_boundary_data(f_net))
+    s = spec_build(CoonsBicubic, bezier_boundary_data(f_net))
     f = BSplineSurface(3, 3, [0, 1], [4, 4], [0, 1], [4, 4], f_net)
     g = np.linspace(0, 1, 13)
     uu, vv = (a.ravel() for a in np.meshgrid(g, g, indexing="ij"))
@@ -586,7 +588,7 @@ def test_bicubic_with_a_rational_boundary(kernel) -> None:  # type: ignore[no-un
     w = [1.0, 2.0, 0.5, 2.0, 1.0]  # rational Bézier: C'(0) = 4 (w1/w0)(P1 - P0)
     poles = [a, a + t0 / 8, [0.5, 0.1, 0.4], b - t1 / 8, b]
     spec["at_v0"] = {"kind": "bezier_curve", "poles": np.asarray(poles).tolist(), "weights": w}
-    s = CoonsBicubic.from_spec(spec)
+    s = spec_build(CoonsBicubic, spec)
     conv = s.to_bspline()
     assert conv.exact and "common-denominator" in conv.method
     rep = crosscheck(s, kernel, samples=15)
@@ -652,20 +654,20 @@ def test_bicubic_consistency_rules(mutate, code: str, field: tuple) -> None:  # 
     spec = EXAMPLES["coons_bicubic_tv72"][1]()
     mutate(spec)
     with pytest.raises(InvalidInput) as info:
-        CoonsBicubic.from_spec(spec)
+        spec_build(CoonsBicubic, spec)
     assert info.value.code == code and info.value.field == field, info.value
 
 
 def test_bicubic_without_twists_and_reversed_boundary() -> None:
     spec = EXAMPLES["coons_bicubic_tv72"][1]()
-    ref = CoonsBicubic.from_spec(spec)
+    ref = spec_build(CoonsBicubic, spec)
     spec.pop("twists")
-    s = CoonsBicubic.from_spec(spec)
+    s = spec_build(CoonsBicubic, spec)
     assert s.twists is None and np.abs(s.data().corners - ref.data().corners).max() <= 1e-13
     # at_u1 and its derivative curve given backwards: both are reversed, the patch is unchanged
     spec["at_u1"] = reversed_curve(ref.at_u1).to_spec()
     spec["du_at_u1"] = reversed_curve(ref.du_at_u1).to_spec()
-    t = CoonsBicubic.from_spec(spec)
+    t = spec_build(CoonsBicubic, spec)
     assert t.reversed_on_input == ("at_u1",)
     g = np.linspace(0, 1, 7)
     assert np.abs(t.derivatives(g, g[::-1], 2) - ref.derivatives(g, g[::-1], 2)).max() <= 1e-13
@@ -681,7 +683,7 @@ def test_degenerate_boundary_is_allowed(kernel) -> None:  # type: ignore[no-unty
         "at_u0": {"kind": "bezier_curve", "poles": [[0, 0, 0], [0.1, 0.5, 0.6], apex]},
         "at_u1": {"kind": "bezier_curve", "poles": [[1, 0, 0], [0.9, 0.6, 0.5], apex]},
     }
-    s = CoonsBilinear.from_spec(spec)
+    s = spec_build(CoonsBilinear, spec)
     t = np.linspace(0, 1, 9)
     assert np.abs(s.derivatives(t, np.ones_like(t), 0)[:, 0, 0] - apex).max() <= 1e-15
     rep = crosscheck(s, kernel, samples=15, step_roundtrip=True)

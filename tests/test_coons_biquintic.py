@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from surfbridge import KINDS
 from surfbridge.converters.constructions.coons import (
     EXAMPLES,
     CoonsBicubic,
@@ -19,6 +20,8 @@ from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
+
+from .conftest import spec_build
 
 EXAMPLE = "coons_biquintic_from_surface"
 CORNER_FIELDS = {(1, 1): "twists", (2, 1): "duuv_at_corners", (1, 2): "duvv_at_corners", (2, 2): "duuvv_at_corners"}
@@ -56,7 +59,7 @@ def boundary_data(f: BSplineSurface) -> dict:  # type: ignore[type-arg]
 
 
 def _example() -> CoonsBiquintic:
-    return CoonsBiquintic.from_spec(EXAMPLES[EXAMPLE][1]())
+    return spec_build(CoonsBiquintic, EXAMPLES[EXAMPLE][1]())
 
 
 # ----------------------------------------------------------------- the corner information matrix
@@ -66,7 +69,7 @@ def test_corner_matrix_is_the_surface_derivatives_at_the_corners() -> None:
     spec = boundary_data(f)
     for name in CORNER_FIELDS.values():
         spec.pop(name)
-    s = CoonsBiquintic.from_spec(spec)
+    s = spec_build(CoonsBiquintic, spec)
     k_mat = s.data().corners
     assert k_mat.shape == (6, 6, 3) and s.data().order == 2
     ends = np.array([0.0, 1.0])
@@ -78,7 +81,7 @@ def test_corner_matrix_is_the_surface_derivatives_at_the_corners() -> None:
                     want = d[e, g, k, l]
                     assert np.abs(k_mat[2 * k + e, 2 * l + g] - want).max() <= 1e-11 * max(1, np.abs(want).max())
     # given corner data agreeing with the curves changes nothing
-    t = CoonsBiquintic.from_spec(boundary_data(f))
+    t = spec_build(CoonsBiquintic, boundary_data(f))
     assert np.abs(t.data().corners - k_mat).max() <= 1e-11 * np.abs(k_mat).max()
     assert t.twists is not None and t.twists.shape == (2, 2, 3) and not t.twists.flags.writeable
 
@@ -93,7 +96,7 @@ def test_reproduces_a_biquintic_bezier_from_its_own_data(rng: np.random.Generato
     )
     f = BSplineSurface(5, 5, [0, 1], [6, 6], [0, 1], [6, 6], net)
     for spec in (bezier_boundary_data(net, order=2), boundary_data(f)):
-        s = CoonsBiquintic.from_spec(spec)
+        s = spec_build(CoonsBiquintic, spec)
         g = np.linspace(0, 1, 11)
         uu, vv = (a.ravel() for a in np.meshgrid(g, g, indexing="ij"))
         ref = f.derivatives(uu, vv, 2)
@@ -119,7 +122,7 @@ def test_quintic_precision_along_u_with_a_spline_along_v(seed: int, p: int, q: i
     i, j = np.meshgrid(np.arange(p + 1), np.arange(nv), indexing="ij")
     poles = np.stack([i / p, j / max(nv - 1, 1), 0 * i], -1) + r.normal(scale=0.3, size=(p + 1, nv, 3))
     f = BSplineSurface(p, q, [0, 1], [p + 1, p + 1], v_knots, v_mults, poles)
-    s = CoonsBiquintic.from_spec(boundary_data(f))
+    s = spec_build(CoonsBiquintic, boundary_data(f))
     u, v = r.uniform(size=60), r.uniform(size=60)
     ref = f.derivatives(u, v, 2)
     scale = max(1.0, np.abs(ref).max())
@@ -133,7 +136,9 @@ def test_bicubic_patch_of_the_same_data_is_not_the_surface() -> None:
     """The second derivative data matter: on the bisextic example the biquintic interpolates S_uu at the
     boundary, the bicubic of the same first-order data does not."""
     spec = EXAMPLES[EXAMPLE][1]()
-    quintic, cubic = CoonsBiquintic.from_spec(spec), CoonsBicubic.from_spec(spec)
+    cubic_fields = set(KINDS["coons_bicubic"].model.model_fields)
+    first_order = {k: v for k, v in spec.items() if k in cubic_fields} | {"kind": "coons_bicubic"}
+    quintic, cubic = spec_build(CoonsBiquintic, spec), spec_build(CoonsBicubic, first_order)
     t = np.linspace(0, 1, 21)
     want = quintic.duu_at_u0(t)
     assert np.abs(quintic.derivatives(0 * t, t, 2)[:, 2, 0] - want).max() <= 1e-12
@@ -197,7 +202,7 @@ def test_rational_boundary_common_denominator(kernel) -> None:  # type: ignore[n
     spec = EXAMPLES[EXAMPLE][1]()
     w = [1.0, 1.0, 1.0, 2.5, 1.0, 1.0, 1.0]
     spec["at_v0"] = {**spec["at_v0"], "weights": w}
-    s = CoonsBiquintic.from_spec(spec)
+    s = spec_build(CoonsBiquintic, spec)
     conv = s.to_bspline()
     assert conv.exact and "common-denominator" in conv.method
     assert conv.patches[0].rational and (conv.patches[0].u_degree, conv.patches[0].v_degree) == (12, 6)
@@ -236,9 +241,9 @@ def test_rational_boundary_common_denominator(kernel) -> None:  # type: ignore[n
             "inconsistent_twist",
             ("duuvv_at_corners", 1, 0),
         ),
-        (lambda s: s.pop("duu_at_u1"), "missing_field", ("duu_at_u1",)),
-        (lambda s: s.pop("dvv_at_v0"), "missing_field", ("dvv_at_v0",)),
-        (lambda s: s.update(duvv_at_corners=[[1, 2, 3]]), "bad_shape", ("duvv_at_corners",)),
+        (lambda s: s.pop("duu_at_u1"), "schema_missing", ("duu_at_u1",)),
+        (lambda s: s.pop("dvv_at_v0"), "schema_missing", ("dvv_at_v0",)),
+        (lambda s: s.update(duvv_at_corners=[[1, 2, 3]]), "schema_list_type", ("duvv_at_corners", 0, 0)),
         (lambda s: s.update(duuvv_at_corners=[[[1, 2]] * 2] * 2), "bad_shape", ("duuvv_at_corners",)),
         (
             lambda s: s.update(
@@ -254,19 +259,19 @@ def test_consistency_rules_and_bad_inputs(mutate, code: str, field: tuple) -> No
     spec = EXAMPLES[EXAMPLE][1]()
     mutate(spec)
     with pytest.raises(InvalidInput) as info:
-        CoonsBiquintic.from_spec(spec)
+        spec_build(CoonsBiquintic, spec)
     assert info.value.code == code and info.value.field == field, info.value
 
 
 def test_reversed_boundary_is_reoriented_with_its_derivative_curves() -> None:
     spec = EXAMPLES[EXAMPLE][1]()
-    ref = CoonsBiquintic.from_spec(spec)
+    ref = spec_build(CoonsBiquintic, spec)
     assert ref.reversed_on_input == ()
     for boundary, companions in (("at_v1", ("dv_at_v1", "dvv_at_v1")), ("at_u0", ("du_at_u0", "duu_at_u0"))):
         flipped = dict(spec)
         for name in (boundary, *companions):
             flipped[name] = reversed_curve(getattr(ref, name)).to_spec()
-        s = CoonsBiquintic.from_spec(flipped)
+        s = spec_build(CoonsBiquintic, flipped)
         assert s.reversed_on_input == (boundary,)
         assert f"boundaries reversed on input: {boundary}" in s.to_bspline().method
         g = np.linspace(0, 1, 7)
@@ -277,12 +282,12 @@ def test_spec_round_trips_and_corner_fields_are_optional() -> None:
     s = _example()
     spec = s.to_spec()
     assert spec["kind"] == "coons_biquintic" and set(CORNER_FIELDS.values()) <= set(spec)
-    t = CoonsBiquintic.from_spec(spec)
+    t = spec_build(CoonsBiquintic, spec)
     assert t.to_spec() == spec
     g = np.linspace(0, 1, 5)
     assert np.abs(t.derivatives(g, g[::-1], 2) - s.derivatives(g, g[::-1], 2)).max() == 0.0
     bare = {k: v for k, v in spec.items() if k not in CORNER_FIELDS.values()}
-    b = CoonsBiquintic.from_spec(bare)
+    b = spec_build(CoonsBiquintic, bare)
     assert all(getattr(b, n) is None for n in CORNER_FIELDS.values())
     assert set(b.to_spec()) == set(bare)
     assert np.abs(b.data().corners - s.data().corners).max() <= 1e-12 * np.abs(s.data().corners).max()

@@ -23,11 +23,13 @@ from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 
 def build(name: str, **kw: Any) -> CurvedKnotSurface:
     spec = EXAMPLES[name][1]()
     spec.update(kw)
-    return CurvedKnotSurface.from_spec(spec)
+    return spec_build(CurvedKnotSurface, spec)
 
 
 def frozen_tensor(s: CurvedKnotSurface, u: float, v: float) -> BSplineSurface:
@@ -92,7 +94,7 @@ def rational_crease() -> CurvedKnotSurface:
     spec = EXAMPLES["curved_knot_crease"][1]()
     nu, nv = np.asarray(spec["poles"]).shape[:2]
     spec["weights"] = (1.0 + 0.6 * np.sin(np.add.outer(np.arange(nu), 2 * np.arange(nv))) ** 2).tolist()
-    return CurvedKnotSurface.from_spec(spec)
+    return spec_build(CurvedKnotSurface, spec)
 
 
 # ----------------------------------------------------------------- test vectors
@@ -160,7 +162,7 @@ def test_constant_knots_equal_the_tensor_spline_to_second_order() -> None:
         }
         if w is not None:
             spec["weights"] = w.tolist()
-        s = CurvedKnotSurface.from_spec(spec)
+        s = spec_build(CurvedKnotSurface, spec)
         t = BSplineSurface.from_flat(3, 2, uv, vv, poles, w)
         u, v = r.uniform(size=(2, 300))
         d1, d2 = s.derivatives(u, v, 2), t.derivatives(u, v, 2)
@@ -252,7 +254,7 @@ def test_random_curved_knots_partition_affine_frozen(
     }
     if rational:
         spec["weights"] = r.uniform(0.3, 3.0, size=(nu, nv)).tolist()
-    s = CurvedKnotSurface.from_spec(spec)
+    s = spec_build(CurvedKnotSurface, spec)
     u, v = r.uniform(size=(2, 40))
     np.testing.assert_allclose(s.basis_sum(u, v), 1.0, atol=1e-13)
     pts = s.derivatives(u, v, 1)
@@ -261,11 +263,11 @@ def test_random_curved_knots_partition_affine_frozen(
         assert np.abs(pts[k, 0, 0] - ref).max() <= 1e-12
     m = r.normal(size=(3, 3)) + 2 * np.eye(3)
     b = r.normal(size=3)
-    moved = CurvedKnotSurface.from_spec({**spec, "poles": (np.asarray(spec["poles"]) @ m.T + b).tolist()})
+    moved = spec_build(CurvedKnotSurface, {**spec, "poles": (np.asarray(spec["poles"]) @ m.T + b).tolist()})
     got = moved.derivatives(u, v, 1)
     assert np.abs(got[:, 0, 0] - (pts[:, 0, 0] @ m.T + b)).max() <= 1e-11
     assert np.abs(got[:, 0, 1] - pts[:, 0, 1] @ m.T).max() <= 1e-9 * max(1.0, np.abs(pts[:, 0, 1]).max())
-    again = CurvedKnotSurface.from_spec(json.loads(json.dumps(s.to_spec())))
+    again = spec_build(CurvedKnotSurface, json.loads(json.dumps(s.to_spec())))
     assert again.to_spec() == s.to_spec()
 
 
@@ -305,19 +307,19 @@ def test_knots_that_cross_are_refused_with_entry_and_parameter() -> None:
     spec = _spec([0, 0, 0, 0.5, {"poly": [0.9, -0.8]}, 1, 1, 1])
     spec["poles"] = np.random.default_rng(0).normal(size=(5, 4, 3)).tolist()
     with pytest.raises(InvalidInput, match=r"entries 3 and 4 cross at v = 0\.5\b.* -0\.4 at v = 1\b") as e:
-        CurvedKnotSurface.from_spec(spec)
+        spec_build(CurvedKnotSurface, spec)
     assert e.value.code == "knots_cross" and e.value.field == ("u_knot_vector", 4)
     # a crossing only in the interior of the domain (a bump of a quadratic; both ends are in order)
     spec = _spec([0, 0, 0, {"poly": [0.4, 0.4, -0.4]}, {"poly": [0.45]}, 1, 1, 1])
     spec["poles"] = np.random.default_rng(0).normal(size=(5, 4, 3)).tolist()
     with pytest.raises(InvalidInput, match=r"cross at v = 0\.14644660\d*.* -0\.05 at v = 0\.5\b") as e:
-        CurvedKnotSurface.from_spec(spec)
+        spec_build(CurvedKnotSurface, spec)
     assert e.value.code == "knots_cross" and e.value.field == ("u_knot_vector", 4)
     # v-knots are checked over the u-domain
     spec = EXAMPLES["curved_knot_tv_9_2"][1]()
     spec["v_knot_vector"] = [0, 0, 0, {"poly": [1.2, -1.0]}, 1, 1, 1]
     with pytest.raises(InvalidInput, match=r"cross at u = 0\.2\b") as e:
-        CurvedKnotSurface.from_spec(spec)
+        spec_build(CurvedKnotSurface, spec)
     assert e.value.code == "knots_cross" and e.value.field == ("v_knot_vector", 4)
 
 
@@ -325,7 +327,7 @@ def test_touching_knots_are_allowed_and_raise_the_multiplicity_there() -> None:
     # (v - 0.5)^2 apart: a double knot at v = 0.5 only
     spec = _spec([0, 0, 0, {"poly": [0.45]}, {"poly": [0.7, -1.0, 1.0]}, 1, 1, 1])
     spec["poles"] = np.random.default_rng(0).normal(size=(5, 4, 3)).tolist()
-    s = CurvedKnotSurface.from_spec(spec)
+    s = spec_build(CurvedKnotSurface, spec)
     eps = 1e-9
     # C0 across u = 0.45 at v = 0.5 (multiplicity 2 = degree), C1 elsewhere
     at = s.derivatives(np.array([0.45 - eps, 0.45 + eps]), np.full(2, 0.5), 1)[:, 1, 0]
@@ -343,14 +345,14 @@ def test_touching_knots_are_allowed_and_raise_the_multiplicity_there() -> None:
         ([0, 0, {"poly": [0.0, 0.1]}, 0.5, 1, 1, 1], "curved_boundary_knot", ("u_knot_vector", 2)),
         ([0, 0, 0, 0.5, {"poly": [1, 0.1]}, 1, 1], "curved_boundary_knot", ("u_knot_vector", 4)),
         ([0, 0, 0, 0.5, 1, 1], "knot_count_mismatch", ("u_knot_vector",)),
-        ([0, 0, 0, {"poly": []}, 1, 1, 1], "empty_array", ("u_knot_vector", 3, "poly")),
-        ([0, 0, 0, {"poly": [0.5], "x": 1}, 1, 1, 1], "bad_type", ("u_knot_vector", 3)),
-        ([0, 0, 0, "0.5", 1, 1, 1], "bad_type", ("u_knot_vector", 3)),
-        ([0, 0, 0, True, 1, 1, 1], "bad_type", ("u_knot_vector", 3)),
+        # structure: the knot entry's union (a number or {poly}); pydantic reports the number's rule first
+        ([0, 0, 0, {"poly": []}, 1, 1, 1], "schema_float_type", ("u_knot_vector", 3)),
+        ([0, 0, 0, {"poly": [0.5], "x": 1}, 1, 1, 1], "schema_float_type", ("u_knot_vector", 3)),
+        ([0, 0, 0, [0.5], 1, 1, 1], "schema_float_type", ("u_knot_vector", 3)),
         ([0, 0, 0, {"poly": [0.5, float("nan")]}, 1, 1, 1], "not_finite", ("u_knot_vector", 3, "poly", 1)),
         ([0, 0, 0, {"poly": [0.5] + [0.0] * 12 + [1e-3]}, 1, 1, 1], "poly_degree_too_high", ("u_knot_vector", 3)),
         ([1, 1, 1, 0.5, 0, 0, 0], "empty_domain", ("u_knot_vector",)),
-        ("abc", "bad_type", ("u_knot_vector",)),
+        ("abc", "schema_list_type", ("u_knot_vector",)),
     ],
 )
 def test_bad_knot_vectors(u_vector: Any, code: str, field: tuple[Any, ...]) -> None:
@@ -359,20 +361,20 @@ def test_bad_knot_vectors(u_vector: Any, code: str, field: tuple[Any, ...]) -> N
     if code not in ("knot_count_mismatch",) and isinstance(u_vector, list):
         spec["poles"] = np.random.default_rng(0).normal(size=(n, 4, 3)).tolist()
     with pytest.raises(InvalidInput) as e:
-        CurvedKnotSurface.from_spec(spec)
+        spec_build(CurvedKnotSurface, spec)
     assert (e.value.code, e.value.field) == (code, field), str(e.value)
 
 
 def test_other_bad_inputs() -> None:
     good = EXAMPLES["curved_knot_tv_9_1"][1]()
     cases: list[tuple[dict[str, Any], str, tuple[Any, ...]]] = [
-        ({**good, "color": 1}, "unknown_field", ("color",)),
-        ({k: v for k, v in good.items() if k != "v_knot_vector"}, "missing_field", ("v_knot_vector",)),
-        ({**good, "kind": "bspline"}, "wrong_kind", ("kind",)),
-        ({**good, "u_degree": 0}, "degree_out_of_range", ("u_degree",)),
+        ({**good, "color": 1}, "schema_extra_forbidden", ("color",)),
+        ({k: v for k, v in good.items() if k != "v_knot_vector"}, "schema_missing", ("v_knot_vector",)),
+        ({**good, "kind": "bspline"}, "schema_float_type", ("u_knot_vector", 3)),  # a bspline's knots are numbers
+        ({**good, "u_degree": 0}, "schema_greater_than_equal", ("u_degree",)),
         ({**good, "poles": [[[0, 0, 0]] * 4] * 2, "u_knot_vector": [0, 0, 0, 1, 1]}, "too_few_poles", ("poles",)),
         ({**good, "weights": [[1.0] * 4] * 3 + [[1, 1, 0, 1]]}, "weight_not_positive", ("weights", 3)),
-        ({**good, "tolerance": 0.0}, "bad_tolerance", ("tolerance",)),
+        ({**good, "tolerance": 0.0}, "schema_greater_than", ("tolerance",)),
         ({**good, "tolerance": float("inf")}, "bad_tolerance", ("tolerance",)),
         (
             {**good, "u_knot_vector": [0, 0, 0, {"poly": [0.3, 2e9]}, 1, 1, 1]},
@@ -382,7 +384,7 @@ def test_other_bad_inputs() -> None:
     ]
     for spec, code, field in cases:
         with pytest.raises(InvalidInput) as e:
-            CurvedKnotSurface.from_spec(spec)
+            spec_build(CurvedKnotSurface, spec)
         assert (e.value.code, e.value.field) == (code, field), (code, str(e.value))
 
 
@@ -453,7 +455,7 @@ def test_steep_crossing_curves_fall_back_to_the_plain_fit() -> None:
     spec = EXAMPLES["curved_knot_tv_9_2"][1]()
     spec["u_knot_vector"] = [0, 0, 0, {"poly": [0.02, 0.96]}, 1, 1, 1]
     spec["v_knot_vector"] = [0, 0, 0, {"poly": [0.02, 0.96]}, 1, 1, 1]
-    s = CurvedKnotSurface.from_spec(spec)
+    s = spec_build(CurvedKnotSurface, spec)
     assert not s.reparametrization().invertible()
     conv = s.to_bspline()
     assert "in (u, v)" in conv.method and "knot curves" in conv.method
@@ -519,8 +521,8 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
     assert name.startswith("curved_knot_")
     spec = EXAMPLES[name][1]()
     assert json.loads(json.dumps(spec)) == spec
-    s = CurvedKnotSurface.from_spec(spec)
-    again = CurvedKnotSurface.from_spec(json.loads(json.dumps(s.to_spec())))
+    s = spec_build(CurvedKnotSurface, spec)
+    again = spec_build(CurvedKnotSurface, json.loads(json.dumps(s.to_spec())))
     assert again.to_spec() == s.to_spec()
     u, v = np.random.default_rng(0).uniform(size=(2, 20))
     np.testing.assert_array_equal(again.derivatives(u, v, 2), s.derivatives(u, v, 2))
@@ -530,19 +532,19 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
 def _u_curved_v_straight() -> CurvedKnotSurface:
     spec = EXAMPLES["curved_knot_tv_9_2"][1]()
     spec["u_knot_vector"] = [0, 0, 0, 0.5, 1, 1, 1]  # only the v-knot is curved (in u)
-    return CurvedKnotSurface.from_spec(spec)
+    return spec_build(CurvedKnotSurface, spec)
 
 
 def _weighted(s: CurvedKnotSurface) -> CurvedKnotSurface:
     nu, nv = s.poles.shape[:2]
     w = 1.0 + 0.7 * np.cos(np.add.outer(1.3 * np.arange(nu), 0.9 * np.arange(nv))) ** 2
-    return CurvedKnotSurface.from_spec({**s.to_spec(), "weights": w.tolist()})
+    return spec_build(CurvedKnotSurface, {**s.to_spec(), "weights": w.tolist()})
 
 
 def _grid_cases() -> dict[str, CurvedKnotSurface]:
     base = {name: build(name) for name in sorted(EXAMPLES)}  # u-curved (9.1, crease), both (9.2)
     base["v_curved_only"] = _u_curved_v_straight()
-    base["straight"] = CurvedKnotSurface.from_spec(
+    base["straight"] = spec_build(CurvedKnotSurface,
         {**EXAMPLES["curved_knot_tv_9_1"][1](), "u_knot_vector": [0, 0, 0, 0.3, 1, 1, 1]}
     )
     return {**base, **{f"{k}_rational": _weighted(s) for k, s in base.items()}}
@@ -632,7 +634,7 @@ def test_random_grids_equal_the_pointwise_evaluator(
     }
     if rational:
         spec["weights"] = r.uniform(0.3, 3.0, size=(nu, nv)).tolist()
-    s = CurvedKnotSurface.from_spec(spec)
+    s = spec_build(CurvedKnotSurface, spec)
     us = np.concatenate([[0.0, 1.0], r.uniform(size=9)])  # unsorted, ends included
     vs = np.concatenate([r.uniform(size=7), [1.0, 0.0]])
     cu, cv = s.knot_curves(vs[:3], us[:3])

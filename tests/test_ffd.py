@@ -14,6 +14,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from surfbridge import build
 from surfbridge.converters.constructions.curved_knot import EXAMPLES as CURVED_EXAMPLES
 from surfbridge.converters.constructions.curved_knot import CurvedKnotSurface
 from surfbridge.converters.constructions.ffd import (
@@ -23,14 +24,15 @@ from surfbridge.converters.constructions.ffd import (
     bernstein_product,
     compose_bezier,
     deform_points,
-    lattice_from_spec,
 )
 from surfbridge.converters.core.basis import bernstein
 from surfbridge.converters.core.bezier import BezierSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
 from surfbridge.converters.examples import EXAMPLES as BASE_EXAMPLES
-from surfbridge.converters.kinds import build
+from surfbridge.schema import build_lattice
+
+from .conftest import spec_build
 
 TV_8_2 = {
     "origin": [1.0, 2.0, 0.0],
@@ -40,7 +42,7 @@ TV_8_2 = {
 
 
 def ffd(name: str) -> FFDSurface:
-    return FFDSurface.from_spec(EXAMPLES[name][1]())
+    return spec_build(FFDSurface, EXAMPLES[name][1]())
 
 
 def converted(s: FFDSurface, u: np.ndarray, v: np.ndarray, nder: int = 0) -> np.ndarray:
@@ -76,7 +78,7 @@ def box_lattice(points: np.ndarray, degrees: list[int], r: np.random.Generator, 
 
 # ----------------------------------------------------------------- test vectors
 def test_tv_8_1_planar() -> None:
-    lat = lattice_from_spec(
+    lat = build_lattice(
         {
             "origin": [0, 0],
             "axes": [[1, 0], [0, 1]],
@@ -98,7 +100,7 @@ def test_tv_8_1_planar() -> None:
 
 def test_tv_8_2_local_coordinates_identity_and_moved_pole() -> None:
     x = np.array([[2.1, 2.9, 0.55]])
-    lat = lattice_from_spec(TV_8_2)
+    lat = build_lattice(TV_8_2)
     s_, t_, u_ = lat.local(x)[0]
     # Sederberg–Parry's cross-product formulas
     x0, (sa, ta, ua) = np.array(TV_8_2["origin"]), np.array(TV_8_2["axes"])
@@ -111,7 +113,7 @@ def test_tv_8_2_local_coordinates_identity_and_moved_pole() -> None:
     np.testing.assert_allclose((s_, t_, u_), ref, atol=1e-15)
     np.testing.assert_allclose((s_, t_, u_), (0.4275, 0.49, 0.55), atol=1e-14)
     np.testing.assert_allclose(deform_points(lat, x), x, atol=1e-14)
-    moved = lattice_from_spec({**TV_8_2, "displacements": [{"index": [1, 1, 2], "offset": [0, 0, 0.5]}]})
+    moved = build_lattice({**TV_8_2, "displacements": [{"index": [1, 1, 2], "offset": [0, 0, 0.5]}]})
     got = deform_points(moved, x)[0]
     np.testing.assert_allclose(got, [2.1, 2.9, 0.5989741421641], atol=1e-12)
     # closed form: X + B_1^2(s) B_1^1(t) B_2^3(u) · offset
@@ -210,7 +212,7 @@ def test_exact_composition_equals_pointwise_deformation(target: str) -> None:
     spec = BASE_EXAMPLES[target][1]()
     r = np.random.default_rng(3)
     lat = box_lattice(build(spec).control_points(), [2, 1, 2], r)
-    s = FFDSurface.from_spec({"kind": "ffd", "lattice": lat, "target": spec})
+    s = spec_build(FFDSurface, {"kind": "ffd", "lattice": lat, "target": spec})
     conv = s.to_bspline()
     assert conv.exact and conv.max_error == 0.0
     assert len(conv.patches) == len(s.target.to_bspline().patches)
@@ -272,7 +274,7 @@ def test_examples_pass_the_crosscheck(name: str, kernel: Any) -> None:
 def test_rational_multi_patch_target_crosscheck(kernel: Any) -> None:
     spec = BASE_EXAMPLES["sphere_octants"][1]()
     lat = box_lattice(build(spec).control_points(), [1, 2, 1], np.random.default_rng(8))
-    s = FFDSurface.from_spec({"kind": "ffd", "lattice": lat, "target": spec})
+    s = spec_build(FFDSurface, {"kind": "ffd", "lattice": lat, "target": spec})
     rep = crosscheck(s, kernel, samples=13, step_roundtrip=True, operations_check=False)
     assert rep.passed and rep.patches == 8, [c for c in rep.checks if not c.passed]
 
@@ -285,9 +287,9 @@ def test_outside_unchanged_and_the_continuity_caveat() -> None:
         "degrees": [2, 2, 2],
         "outside": "unchanged",
     }
-    inner = lattice_from_spec({**base, "displacements": [{"index": [1, 1, 1], "offset": [0.0, 0.0, 0.3]}]})
-    edge = lattice_from_spec({**base, "displacements": [{"index": [1, 1, 2], "offset": [0.0, 0.0, 0.3]}]})
-    extrap = lattice_from_spec(
+    inner = build_lattice({**base, "displacements": [{"index": [1, 1, 1], "offset": [0.0, 0.0, 0.3]}]})
+    edge = build_lattice({**base, "displacements": [{"index": [1, 1, 2], "offset": [0.0, 0.0, 0.3]}]})
+    extrap = build_lattice(
         {**base, "outside": "extrapolate", "displacements": [{"index": [1, 1, 2], "offset": [0, 0, 0.3]}]}
     )
     out = np.array([[0.5, 0.5, 1.2], [1.5, 0.2, 0.3], [-0.1, -0.1, -0.1]])
@@ -310,7 +312,7 @@ def test_unchanged_target_inside_is_exact_and_straddling_is_approximated() -> No
         "outside": "unchanged",
     }
     big["displacements"] = [{"index": [1, 1, 1], "offset": [0.0, 0.0, 0.4]}]
-    s = FFDSurface.from_spec({"kind": "ffd", "lattice": big, "target": target})
+    s = spec_build(FFDSurface, {"kind": "ffd", "lattice": big, "target": target})
     assert s.to_bspline().exact
     small = {
         "origin": [2, 1.5, -1],
@@ -319,7 +321,7 @@ def test_unchanged_target_inside_is_exact_and_straddling_is_approximated() -> No
         "outside": "unchanged",
     }
     small["displacements"] = [{"index": [1, 1, 1], "offset": [0.0, 0.0, 0.4]}]
-    s = FFDSurface.from_spec({"kind": "ffd", "lattice": small, "target": target})
+    s = spec_build(FFDSurface, {"kind": "ffd", "lattice": small, "target": target})
     conv = s.to_bspline()
     assert not conv.exact and "leaves the lattice box" in conv.method
     r = np.random.default_rng(4)
@@ -327,7 +329,7 @@ def test_unchanged_target_inside_is_exact_and_straddling_is_approximated() -> No
     true = float(np.linalg.norm(converted(s, u, v)[:, 0, 0] - s.derivatives(u, v, 0)[:, 0, 0], axis=-1).max())
     assert 1e-5 < true and conv.max_error >= 0.9 * true
     with pytest.raises(InvalidInput, match=r"cannot be met: the approximation deviates by \d") as e:
-        FFDSurface.from_spec({"kind": "ffd", "lattice": small, "target": target, "tolerance": 1e-6}).to_bspline()
+        spec_build(FFDSurface, {"kind": "ffd", "lattice": small, "target": target, "tolerance": 1e-6}).to_bspline()
     assert e.value.code == "tolerance_not_met" and e.value.field == ("tolerance",)
 
 
@@ -335,7 +337,7 @@ def test_composite_degree_above_25_is_approximated_and_reported() -> None:
     target = BASE_EXAMPLES["nurbs_wave"][1]()  # bicubic: D = 9 gives bidegree 27
     lat = {"origin": [-0.5, -0.5, -1], "axes": [[7, 0, 0], [0, 6, 0], [0, 0, 2]], "degrees": [3, 3, 3]}
     lat["displacements"] = [{"index": [1, 2, 2], "offset": [0.3, 0.2, 0.5]}]
-    s = FFDSurface.from_spec({"kind": "ffd", "lattice": lat, "target": target})
+    s = spec_build(FFDSurface, {"kind": "ffd", "lattice": lat, "target": target})
     conv = s.to_bspline()
     assert not conv.exact and "exceeds OCCT's 25" in conv.method
     assert all(max(p.u_degree, p.v_degree) <= 25 for p in conv.patches)
@@ -349,7 +351,7 @@ def test_composite_degree_above_25_is_approximated_and_reported() -> None:
 
 def test_approximate_target_is_reported() -> None:
     """A curved-knot target (itself a fit): the composition of its patch is exact, the whole is not."""
-    target = CurvedKnotSurface.from_spec(CURVED_EXAMPLES["curved_knot_crease"][1]())
+    target = spec_build(CurvedKnotSurface, CURVED_EXAMPLES["curved_knot_crease"][1]())
     lat = Lattice.from_displacements(
         [-0.1, -0.1, -0.5], np.diag([1.2, 1.2, 1.5]), (1, 1, 2), [([1, 1, 1], [0.0, 0.0, 0.2])]
     )
@@ -364,8 +366,8 @@ def test_approximate_target_is_reported() -> None:
 def test_examples_round_trip_through_json(name: str) -> None:
     spec = EXAMPLES[name][1]()
     assert json.loads(json.dumps(spec)) == spec
-    s = FFDSurface.from_spec(spec)
-    again = FFDSurface.from_spec(json.loads(json.dumps(s.to_spec())))
+    s = spec_build(FFDSurface, spec)
+    again = spec_build(FFDSurface, json.loads(json.dumps(s.to_spec())))
     assert again.to_spec() == s.to_spec()
     np.testing.assert_array_equal(again.lattice.poles, s.lattice.poles)
     u, v = np.random.default_rng(0).uniform(size=(2, 20))
@@ -373,7 +375,7 @@ def test_examples_round_trip_through_json(name: str) -> None:
 
 
 def test_deform_points_large_and_bad() -> None:
-    lat = lattice_from_spec({**TV_8_2, "displacements": [{"index": [1, 1, 2], "offset": [0, 0, 0.5]}]})
+    lat = build_lattice({**TV_8_2, "displacements": [{"index": [1, 1, 2], "offset": [0, 0, 0.5]}]})
     pts = np.random.default_rng(1).uniform(0, 3, size=(150_000, 3))
     got = deform_points(lat, pts)
     np.testing.assert_allclose(got[70_000:70_010], deform_points(lat, pts[70_000:70_010]), atol=1e-15)
@@ -391,9 +393,9 @@ def test_deform_points_large_and_bad() -> None:
         ({"origin": [0, 0], "axes": [[1, 2], [2, 4]], "degrees": [2, 2]}, "degenerate_lattice", ("axes",)),
         ({**TV_8_2, "origin": [0, 0]}, "dimension_mismatch", ("origin",)),
         ({**TV_8_2, "axes": [[1, 0], [0, 1]]}, "dimension_mismatch", ("axes",)),
-        ({**TV_8_2, "degrees": [1, 1, 1, 1]}, "dimension_mismatch", ("degrees",)),
+        ({**TV_8_2, "degrees": [1, 1, 1, 1]}, "schema_too_long", ("degrees",)),
         ({**TV_8_2, "degrees": [2, 0, 3]}, "degree_out_of_range", ("degrees", 1)),
-        ({**TV_8_2, "outside": "clip"}, "bad_value", ("outside",)),
+        ({**TV_8_2, "outside": "clip"}, "schema_literal_error", ("outside",)),
         ({**TV_8_2, "poles": [[[0, 0, 0]]]}, "bad_shape", ("poles",)),
         (
             {**TV_8_2, "displacements": [{"index": [1, 1], "offset": [0, 0, 1]}]},
@@ -418,10 +420,10 @@ def test_deform_points_large_and_bad() -> None:
             "duplicate_index",
             ("displacements", 1, "index"),
         ),
-        ({**TV_8_2, "displacements": [{"index": [0, 0, 0]}]}, "bad_type", ("displacements", 0)),
+        ({**TV_8_2, "displacements": [{"index": [0, 0, 0]}]}, "schema_missing", ("displacements", 0, "offset")),
         ({**TV_8_2, "displacements": [], "poles": [[[[0, 0, 0]]]]}, "conflicting_fields", ("displacements",)),
-        ({**TV_8_2, "colour": "red"}, "unknown_field", ("colour",)),
-        ({"axes": TV_8_2["axes"], "degrees": [1, 1, 1]}, "missing_field", ("origin",)),
+        ({**TV_8_2, "colour": "red"}, "schema_extra_forbidden", ("colour",)),
+        ({"axes": TV_8_2["axes"], "degrees": [1, 1, 1]}, "schema_missing", ("origin",)),
     ],
 )
 def test_bad_lattices(lattice: dict[str, Any], code: str, field: tuple[Any, ...]) -> None:
@@ -431,7 +433,7 @@ def test_bad_lattices(lattice: dict[str, Any], code: str, field: tuple[Any, ...]
         "target": {"kind": "bezier", "poles": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]},
     }
     with pytest.raises(InvalidInput) as e:
-        FFDSurface.from_spec(spec)
+        spec_build(FFDSurface, spec)
     assert (e.value.code, e.value.field) == (code, ("lattice",) + field), str(e.value)
 
 
@@ -443,13 +445,13 @@ def test_bad_ffd_fields() -> None:
             "not_finite",
             ("target", "poles", 0),
         ),
-        ({**good, "target": {"kind": "teapot"}}, "unknown_kind", ("target", "kind")),
-        ({k: v for k, v in good.items() if k != "target"}, "missing_field", ("target",)),
-        ({**good, "scale": 2}, "unknown_field", ("scale",)),
-        ({**good, "tolerance": -1.0}, "bad_tolerance", ("tolerance",)),
-        ({**good, "lattice": [1, 2]}, "bad_type", ("lattice",)),
+        ({**good, "target": {"kind": "teapot"}}, "schema_union_tag_invalid", ("target",)),
+        ({k: v for k, v in good.items() if k != "target"}, "schema_missing", ("target",)),
+        ({**good, "scale": 2}, "schema_extra_forbidden", ("scale",)),
+        ({**good, "tolerance": -1.0}, "schema_greater_than", ("tolerance",)),
+        ({**good, "lattice": [1, 2]}, "schema_model_attributes_type", ("lattice",)),
     ]
     for spec, code, field in cases:
         with pytest.raises(InvalidInput) as e:
-            FFDSurface.from_spec(spec)
+            spec_build(FFDSurface, spec)
         assert (e.value.code, e.value.field) == (code, field), (code, str(e.value))

@@ -14,9 +14,11 @@ from surfbridge.converters.core.bezier import BezierSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 
 def _example() -> FunctionSurface:
-    return FunctionSurface.from_spec(EXAMPLES["function_bicubic"][1]())
+    return spec_build(FunctionSurface, EXAMPLES["function_bicubic"][1]())
 
 
 def _f_closed(b: np.ndarray, xr: tuple[float, float], yr: tuple[float, float], x: float, y: float) -> float:
@@ -113,9 +115,9 @@ def test_native_equals_conversion_and_affine_invariance(
 
 def test_spec_round_trip_and_defaults() -> None:
     s = _example()
-    t = FunctionSurface.from_spec(s.to_spec())
+    t = spec_build(FunctionSurface, s.to_spec())
     assert t.to_spec() == s.to_spec()
-    d = FunctionSurface.from_spec({"kind": "function", "coefficients": [[0, 1], [2, 3]]})
+    d = spec_build(FunctionSurface, {"kind": "function", "coefficients": [[0, 1], [2, 3]]})
     assert d.x_range.tolist() == [0, 1] and d.y_range.tolist() == [0, 1]
     assert np.allclose(d.derivatives([0.5], [0.5], 0)[0, 0, 0], [0.5, 0.5, 1.5])
 
@@ -123,21 +125,21 @@ def test_spec_round_trip_and_defaults() -> None:
 @pytest.mark.parametrize(
     ("patch", "code", "field"),
     [
-        ({"coefficients": None}, "missing_field", ("coefficients",)),
+        ({"coefficients": None}, "schema_list_type", ("coefficients",)),
         ({"coefficients": [[0, 1], [2]]}, "ragged_array", ("coefficients",)),
-        ({"coefficients": [0, 1, 2]}, "bad_shape", ("coefficients",)),
+        ({"coefficients": [0, 1, 2]}, "schema_list_type", ("coefficients", 0)),
         ({"coefficients": [[0, 1, 2]]}, "degree_out_of_range", ("coefficients",)),
         ({"coefficients": np.zeros((27, 2)).tolist()}, "degree_out_of_range", ("coefficients",)),
         ({"coefficients": [[0, 1], [float("nan"), 3]]}, "not_finite", ("coefficients", 1)),
         ({"coefficients": [[0, 1], [2, 1e12]]}, "coordinate_too_large", ("coefficients", 1)),
         ({"x_range": [1, 1]}, "empty_range", ("x_range", 1)),
         ({"y_range": [2, -1]}, "empty_range", ("y_range", 1)),
-        ({"x_range": [0, 1, 2]}, "bad_shape", ("x_range",)),
+        ({"x_range": [0, 1, 2]}, "schema_too_long", ("x_range",)),
         ({"y_range": [0, float("inf")]}, "not_finite", ("y_range", 1)),
     ],
 )
 def test_bad_inputs(patch: dict, code: str, field: tuple) -> None:  # type: ignore[type-arg]
     spec = {"kind": "function", "coefficients": [[0, 1], [2, 3]], **patch}
     with pytest.raises(InvalidInput) as info:
-        FunctionSurface.from_spec(spec)
+        spec_build(FunctionSurface, spec)
     assert info.value.code == code and info.value.field == field, info.value

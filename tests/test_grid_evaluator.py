@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surfbridge.converters import build, example
+from surfbridge import build
+from surfbridge.converters import example
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.core.surface import Surface
 from surfbridge.converters.examples import EXAMPLES

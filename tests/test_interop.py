@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from surfbridge.converters import build, crosscheck, example, occt
+from surfbridge import build
+from surfbridge.converters import crosscheck, example, occt
 from surfbridge.converters.examples import example_names
 
 from .conftest import random_nurbs

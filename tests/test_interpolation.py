@@ -24,15 +24,17 @@ from surfbridge.converters.constructions.interpolation import (
 from surfbridge.converters.core.basis import bernstein, collocation_matrix
 from surfbridge.converters.core.bezier import BezierSurface
 from surfbridge.converters.core.bspline import BSplineSurface
-from surfbridge.converters.core.curves import curve_from_spec
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
+from surfbridge.schema import build_curve
+
+from .conftest import spec_build
 
 
 def _build(name: str) -> InterpolationSurface | SkinningSurface:
     spec = EXAMPLES[name][1]()
     cls = InterpolationSurface if spec["kind"] == "interpolation" else SkinningSurface
-    return cls.from_spec(spec)
+    return spec_build(cls, spec)
 
 
 def _data_size(points: np.ndarray) -> float:
@@ -43,8 +45,8 @@ def _data_size(points: np.ndarray) -> float:
 # ----------------------------------------------------------------- TV-1.5 and the two Bézier solvers
 def test_tv_1_5_bezier_interpolation_both_solvers() -> None:
     spec = EXAMPLES["interpolation_tv_1_5"][1]()
-    mat = InterpolationSurface.from_spec({**spec, "bezier_solver": "matrix"})
-    two = InterpolationSurface.from_spec({**spec, "bezier_solver": "two_pass"})
+    mat = spec_build(InterpolationSurface, {**spec, "bezier_solver": "matrix"})
+    two = spec_build(InterpolationSurface, {**spec, "bezier_solver": "two_pass"})
     for s in (mat, two):
         assert isinstance(s.interpolant, BezierSurface)
         net = s.interpolant.poles
@@ -100,7 +102,7 @@ def test_bspline_method_parameters_knots_and_poles_from_first_principles() -> No
 
 def test_bspline_degree_is_lowered_and_reported() -> None:
     pts = np.random.default_rng(5).normal(size=(3, 2, 3))
-    s = InterpolationSurface.from_spec({"kind": "interpolation", "points": pts.tolist(), "u_degree": 4})
+    s = spec_build(InterpolationSurface, {"kind": "interpolation", "points": pts.tolist(), "u_degree": 4})
     assert s.degrees == (2, 1)
     assert "u lowered from 4 (3 points)" in s.to_bspline().method
     assert "v lowered from 3 (2 points)" in s.to_bspline().method
@@ -140,9 +142,9 @@ def test_interpolation_reproduces_its_points(nu: int, nv: int, method: str, par:
         spec["v_params"] = np.cumsum(rng.uniform(0.2, 1.0, nv)).tolist()
     else:
         spec["parametrization"] = par
-    s = InterpolationSurface.from_spec(spec)
+    s = spec_build(InterpolationSurface, spec)
     assert s.residuals().max() <= 1e-12 * _data_size(pts)
-    again = InterpolationSurface.from_spec(s.to_spec())
+    again = spec_build(InterpolationSurface, s.to_spec())
     assert again.to_spec() == s.to_spec()
     np.testing.assert_array_equal(again.control_points(), s.control_points())
 
@@ -264,7 +266,7 @@ def test_rational_circle_sections_give_a_surface_of_revolution(kernel: Any) -> N
         }
         for r, z in zip(radii, heights, strict=True)
     ]
-    s = SkinningSurface.from_spec({"kind": "skinning", "sections": secs, "u_degree": 3})
+    s = spec_build(SkinningSurface, {"kind": "skinning", "sections": secs, "u_degree": 3})
     patch = s.to_bspline().patches[0]
     us, vs = np.linspace(0, 1, 9), np.linspace(0, 1, 11)
     uu, vv = np.meshgrid(us, vs, indexing="ij")
@@ -279,13 +281,13 @@ def test_rational_circle_sections_give_a_surface_of_revolution(kernel: Any) -> N
 
 def test_skinning_lowers_the_degree_and_round_trips() -> None:
     spec = EXAMPLES["skinning_tv_5_1"][1]()
-    s = SkinningSurface.from_spec({**spec, "u_degree": 5})
+    s = spec_build(SkinningSurface, {**spec, "u_degree": 5})
     assert s.surface.u_degree == 2 and "lowered from 5" in s.to_bspline().method
-    again = SkinningSurface.from_spec(s.to_spec())
+    again = spec_build(SkinningSurface, s.to_spec())
     assert again.to_spec() == s.to_spec()
     np.testing.assert_array_equal(again.surface.poles, s.surface.poles)
     # chord-length parameters over the compatible pole columns (P&T §10.3)
-    t = SkinningSurface.from_spec({**spec, "u_params": None})
+    t = spec_build(SkinningSurface, {**spec, "u_params": None})
     q = np.stack([c.poles for c in t.compatible_sections])
     d = np.linalg.norm(np.diff(q, axis=0), axis=-1)
     ref = np.mean(np.concatenate([np.zeros((1, q.shape[1])), np.cumsum(d, 0)]) / d.sum(0), axis=1)
@@ -296,8 +298,8 @@ def test_skinning_equals_interpolating_the_section_poles_as_a_grid() -> None:
     """For non-rational sections on common knots, skinning with u_k = interpolation of the pole grid in u
     (same u-degree and parameters) followed by the sections' own v basis."""
     spec = EXAMPLES["skinning_tv_5_1"][1]()
-    s = SkinningSurface.from_spec(spec)
-    q = np.stack([curve_from_spec(c).poles for c in spec["sections"]])
+    s = spec_build(SkinningSurface, spec)
+    q = np.stack([build_curve(c).poles for c in spec["sections"]])
     u = np.array(spec["u_params"])
     a = collocation_matrix(averaged_knots(u, 2), 2, 3, u)
     np.testing.assert_allclose(s.surface.poles, np.linalg.solve(a, q.reshape(3, -1)).reshape(q.shape), atol=1e-14)
@@ -327,16 +329,16 @@ _COINCIDENT[1] = _COINCIDENT[0]
             ("points",),
         ),
         ({"points": _COINCIDENT.tolist(), "u_params": None}, "repeated_params", ("points", 1)),
-        ({"method": "nurbs"}, "bad_value", ("method",)),
-        ({"parametrization": "foley"}, "bad_value", ("parametrization",)),
-        ({"bezier_solver": "lu"}, "bad_value", ("bezier_solver",)),
-        ({"method": "bspline", "u_degree": 0}, "degree_out_of_range", ("u_degree",)),
-        ({"method": "bspline", "v_degree": 2.5}, "bad_type", ("v_degree",)),
+        ({"method": "nurbs"}, "schema_literal_error", ("method",)),
+        ({"parametrization": "foley"}, "schema_literal_error", ("parametrization",)),
+        ({"bezier_solver": "lu"}, "schema_literal_error", ("bezier_solver",)),
+        ({"method": "bspline", "u_degree": 0}, "schema_greater_than_equal", ("u_degree",)),
+        ({"method": "bspline", "v_degree": 2.5}, "schema_int_type", ("v_degree",)),
     ],
 )
 def test_bad_interpolation_inputs(changes: dict[str, Any], code: str, field: tuple[Any, ...]) -> None:
     with pytest.raises(InvalidInput) as err:
-        InterpolationSurface.from_spec({**_TV15, **changes})
+        spec_build(InterpolationSurface, {**_TV15, **changes})
     assert err.value.code == code
     assert err.value.field == field
 
@@ -356,21 +358,21 @@ def test_degenerate_chord_length_is_refused() -> None:
     [
         ({"u_params": [0, 0, 1]}, "repeated_params", ("u_params", 1)),
         ({"u_params": [0, 1]}, "length_mismatch", ("u_params",)),
-        ({"sections": [_TV51["sections"][0], 5]}, "bad_type", ("sections", 1)),
+        ({"sections": [_TV51["sections"][0], 5]}, "schema_model_attributes_type", ("sections", 1)),
         (
             {"sections": [_TV51["sections"][0], {"kind": "bezier", "poles": [[[0, 0, 0]]]}]},
-            "unknown_kind",
-            ("sections", 1, "kind"),
+            "schema_union_tag_invalid",
+            ("sections", 1),
         ),
-        ({"sections": _TV51["sections"][:1], "u_params": None}, "too_few_sections", ("sections",)),
-        ({"sections": "abc"}, "bad_type", ("sections",)),
+        ({"sections": _TV51["sections"][:1], "u_params": None}, "schema_too_short", ("sections",)),
+        ({"sections": "abc"}, "schema_list_type", ("sections",)),
         (
             {"sections": [_TV51["sections"][0]] * 2 + [_TV51["sections"][1]], "u_params": None},
             "repeated_params",
             ("sections", 1),
         ),
-        ({"u_degree": 26}, "degree_out_of_range", ("u_degree",)),
-        ({"parametrization": "chordal"}, "bad_value", ("parametrization",)),
+        ({"u_degree": 26}, "schema_less_than_equal", ("u_degree",)),
+        ({"parametrization": "chordal"}, "schema_literal_error", ("parametrization",)),
         (
             {"sections": [_TV51["sections"][0], {**_TV51["sections"][1], "poles": [[0, 0, float("inf")]] * 4}]},
             "not_finite",
@@ -380,7 +382,7 @@ def test_degenerate_chord_length_is_refused() -> None:
 )
 def test_bad_skinning_inputs(changes: dict[str, Any], code: str, field: tuple[Any, ...]) -> None:
     with pytest.raises(InvalidInput) as err:
-        SkinningSurface.from_spec({**_TV51, **changes})
+        spec_build(SkinningSurface, {**_TV51, **changes})
     assert err.value.code == code
     assert err.value.field == field
 
@@ -390,11 +392,11 @@ def test_skinning_refuses_non_positive_interpolated_weights() -> None:
     heavy = {"kind": "bezier_curve", "poles": [[1, 0, 1], [1, 1, 1], [0, 1, 1]], "weights": [1e-3, 1e-3 * s2, 1e-3]}
     light = {"kind": "bezier_curve", "poles": [[1, 0, 0], [1, 1, 0], [0, 1, 0]], "weights": [1, s2, 1]}
     with pytest.raises(InvalidInput) as err:
-        SkinningSurface.from_spec({"sections": [light, heavy, light, light], "u_params": [0, 0.45, 0.55, 1]})
+        spec_build(SkinningSurface, {"sections": [light, heavy, light, light], "u_params": [0, 0.45, 0.55, 1]})
     assert err.value.code == "weight_not_positive" and err.value.field == ("sections",)
 
 
 def test_sections_must_be_curve_objects() -> None:
     with pytest.raises(InvalidInput) as err:
-        SkinningSurface((curve_from_spec(_TV51["sections"][0]), "x"))  # type: ignore[arg-type]
+        SkinningSurface((build_curve(_TV51["sections"][0]), "x"))  # type: ignore[arg-type]
     assert err.value.code == "bad_type" and err.value.field == ("sections", 1)

@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from surfbridge import build
 from surfbridge.converters.constructions.coons import EXAMPLES as COONS_EXAMPLES
 from surfbridge.converters.constructions.coons import CoonsBilinear, CoonsBiquintic
 from surfbridge.converters.core.basis import bernstein
@@ -17,7 +18,6 @@ from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.core.surface import Conversion, Surface
 from surfbridge.converters.examples import EXAMPLES, example
-from surfbridge.converters.kinds import build
 from surfbridge.converters.ops.isocurve import (
     control_curve_poles,
     curve_pole_deviation,
@@ -27,6 +27,8 @@ from surfbridge.converters.ops.isocurve import (
     patch_isocurve,
 )
 from tests.conftest import random_nurbs
+
+from .conftest import spec_build
 
 ALL_EXAMPLES = sorted(set(EXAMPLES) | {"coons_biquintic_from_surface"})
 
@@ -41,7 +43,7 @@ def occt_curves():  # type: ignore[no-untyped-def]
 
 def _build(name: str):  # type: ignore[no-untyped-def]
     if name == "coons_biquintic_from_surface":  # not yet registered in converters.kinds
-        return CoonsBiquintic.from_spec(COONS_EXAMPLES[name][1]())
+        return spec_build(CoonsBiquintic, COONS_EXAMPLES[name][1]())
     return build(example(name))
 
 
@@ -73,7 +75,7 @@ def test_bezier_isocurve_is_the_surface_line_rational(rng: np.random.Generator) 
         assert np.abs(c(t) - s.derivatives(uu, vv, 0)[:, 0, 0]).max() <= 1e-14
         assert meta["native_max_deviation"] <= 1e-14 and meta["exact"] and meta["pieces"][0]["range"] == [0.0, 1.0]
     # the TV-1.4 net: S(0.37, 0.61) = (1.11, 1.22, 0.0372424) lies on both iso-curves through it
-    tv = BezierSurface.from_spec(example("twist_net"))
+    tv = spec_build(BezierSurface, example("twist_net"))
     cu, _ = isocurve(tv, "u", 0.37)
     cv, _ = isocurve(tv, "v", 0.61)
     expect = [1.11, 1.22, 0.0372424]

@@ -8,10 +8,11 @@ import io
 import numpy as np
 import pytest
 
+from surfbridge import build
+from surfbridge.converters.core.basis import bernstein
 from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.examples import example, example_names
-from surfbridge.converters.kinds import build
 from surfbridge.converters.meshing import mesher
 
 from .conftest import random_nurbs
@@ -139,6 +140,16 @@ def test_chord_constants_bound_the_second_derivatives() -> None:
             )
             assert np.all(c[n] >= dense * (1 - 1e-12)), (n, c[n], dense)
             assert np.all(c[n] <= 3.0 * dense + 1e-12), (n, c[n], dense)
+
+
+def test_product_form_bernstein_is_the_basis_bernstein() -> None:
+    """The mesher's product-form twin (kept for its rational bound's rounding) stays the same basis."""
+    t = np.linspace(-0.1, 1.1, 37)
+    for n in (1, 2, 5, 12, 25, 75):
+        for r in range(min(n, 2) + 1):
+            ref = bernstein(n, t, r)
+            scale = max(1.0, float(np.abs(ref).max()))
+            assert np.abs(mesher._bernstein(n, t, r) - ref).max() <= 64 * n * np.finfo(float).eps * scale, (n, r)
 
 
 def test_bezier_pieces_reproduce_the_patch() -> None:

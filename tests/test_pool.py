@@ -13,6 +13,7 @@ from fastapi.testclient import TestClient
 
 from surfbridge.converters import InvalidInput, example
 from surfbridge.converters.core.errors import OutOfDomain
+from surfbridge.service import jobs
 from surfbridge.service.app import create_app
 from surfbridge.service.pool import JobTimeout, PoolConfig, WorkerCrashed, WorkerPool
 from surfbridge.service.settings import Settings
@@ -20,7 +21,7 @@ from surfbridge.service.settings import Settings
 
 @pytest.fixture(scope="module")
 def pool() -> Iterator[WorkerPool]:
-    p = WorkerPool(PoolConfig(workers=1, job_timeout=20.0, max_jobs=4))
+    p = WorkerPool(jobs.run, PoolConfig(workers=1, job_timeout=20.0, max_jobs=4), jobs.warm_up)
     p.wait_ready()
     yield p
     p.close()

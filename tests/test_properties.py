@@ -11,17 +11,20 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from surfbridge import KINDS, build
 from surfbridge.converters.constructions.coons import EXAMPLES as COONS_EXAMPLES
 from surfbridge.converters.constructions.coons import CoonsBiquintic, bezier_boundary_data
 from surfbridge.converters.constructions.interpolation import averaged_knots
 from surfbridge.converters.core.basis import compress_knots
 from surfbridge.converters.core.bspline import BSplineSurface
-from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.surface import Surface
 from surfbridge.converters.examples import EXAMPLES, example
-from surfbridge.converters.kinds import KINDS, build
 from surfbridge.converters.ops.isocurve import patch_isocurve
+from surfbridge.schema import build_curve
 from tests.conftest import random_nurbs
+
+from .conftest import spec_build
 
 Spec = dict[str, Any]
 SEEDS = st.integers(0, 2**31 - 1)
@@ -43,7 +46,7 @@ _BOUNDARIES = ("at_u0", "at_u1", "at_v0", "at_v1")
 def make(spec: Mapping[str, Any]) -> Surface:
     """converters.kinds.build, with coons_biquintic until the lead registers it."""
     if spec["kind"] == "coons_biquintic" and "coons_biquintic" not in KINDS:
-        return CoonsBiquintic.from_spec(spec)
+        return spec_build(CoonsBiquintic, spec)
     return build(spec)
 
 
@@ -58,7 +61,7 @@ def _example(name: str) -> Spec:
 
 # ----------------------------------------------------------------- spec transforms
 def _curve(spec: Mapping[str, Any], fn: Callable[[np.ndarray], np.ndarray]) -> Spec:
-    c = curve_from_spec(spec)
+    c = build_curve(spec)
     return BSplineCurve(c.degree, c.knots, c.mults, fn(c.poles), c.weights).to_spec()
 
 
@@ -157,8 +160,8 @@ def variant(kind: str, r: np.random.Generator, general_affine: bool = True) -> S
         return random_nurbs(r, int(r.integers(1, 5)), int(r.integers(1, 5)), rational=bool(r.random() < 0.5)).to_spec()
     if kind == "translational":
         s = _example(str(r.choice(names)))
-        c1 = curve_from_spec(_noisy_curve(s["c1"], r, 0.1, keep_ends=False))
-        c2 = curve_from_spec(_noisy_curve(s["c2"], r, 0.1, keep_ends=False))
+        c1 = build_curve(_noisy_curve(s["c1"], r, 0.1, keep_ends=False))
+        c2 = build_curve(_noisy_curve(s["c2"], r, 0.1, keep_ends=False))
         poles2 = np.array(c2.poles)
         poles2[0] = c1.poles[0]  # c1(0) = c2(0)
         return {

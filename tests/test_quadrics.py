@@ -27,6 +27,8 @@ from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.core.surface import Conversion, Surface
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 S = 1 / math.sqrt(2.0)
 CLASSES: dict[str, type] = {
     "sphere_octant": SphereOctantSurface,
@@ -37,7 +39,7 @@ CLASSES: dict[str, type] = {
 
 
 def build(spec: dict) -> Surface:
-    return CLASSES[spec["kind"]].from_spec(spec)  # type: ignore[no-any-return]
+    return spec_build(CLASSES[spec["kind"]], spec)  # type: ignore[no-any-return]
 
 
 def patch_derivatives(conv: Conversion, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
@@ -348,47 +350,71 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
 
 
 def test_defaults() -> None:
-    assert SphereOctantSurface.from_spec({"kind": "sphere_octant"}).to_spec() == {
+    assert spec_build(SphereOctantSurface, {"kind": "sphere_octant"}).to_spec() == {
         "kind": "sphere_octant",
         "radius": 1.0,
         "center": [0.0, 0.0, 0.0],
     }
-    assert HemisphereSurface.from_spec({}).radius == 1.0
-    assert SphereSurface.from_spec({"kind": "sphere"}).method == "revolution"
-    assert EllipsoidSurface.from_spec({"a": 1, "b": 2, "c": 3}).method == "affine_sphere"
+    assert spec_build(HemisphereSurface, {}).radius == 1.0
+    assert spec_build(SphereSurface, {"kind": "sphere"}).method == "revolution"
+    assert spec_build(EllipsoidSurface, {"a": 1, "b": 2, "c": 3}).method == "affine_sphere"
 
 
 def _raises(cls: type, spec: dict, code: str, fld: tuple, match: str) -> None:
     with pytest.raises(InvalidInput, match=match) as e:
-        cls.from_spec(spec)
+        spec_build(cls, spec)
     assert e.value.code == code
     assert e.value.field == fld
 
 
 @pytest.mark.parametrize("cls", [SphereOctantSurface, HemisphereSurface, SphereSurface])
 def test_bad_sphere_inputs(cls: type) -> None:
-    _raises(cls, {"radius": 0.0}, "not_positive", ("radius",), "> 0")
-    _raises(cls, {"radius": -2.0}, "not_positive", ("radius",), "> 0")
-    _raises(cls, {"radius": float("nan")}, "not_finite", ("radius",), "finite")
-    _raises(cls, {"radius": True}, "bad_type", ("radius",), "must be a number")
-    _raises(cls, {"radius": "1"}, "bad_type", ("radius",), "must be a number")
+    _raises(cls, {"radius": 0.0}, "schema_greater_than", ("radius",), "Input should be greater than 0")
+    _raises(cls, {"radius": -2.0}, "schema_greater_than", ("radius",), "Input should be greater than 0")
+    _raises(cls, {"radius": float("nan")}, "schema_greater_than", ("radius",), "Input should be greater than 0")
+    _raises(cls, {"radius": True}, "schema_float_type", ("radius",), "Input should be a valid number")
+    _raises(cls, {"radius": "1"}, "schema_float_type", ("radius",), "Input should be a valid number")
     _raises(cls, {"center": [0, 0]}, "bad_shape", ("center",), r"\[x, y, z\]")
     _raises(cls, {"center": [0, 0, float("inf")]}, "not_finite", ("center", 2), "finite")
     _raises(cls, {"center": [0, 0, 1e12]}, "coordinate_too_large", ("center",), "<=")
-    _raises(cls, {"kind": "torus"}, "wrong_kind", ("kind",), "expected kind")
-    _raises(cls, {"weights": [1, 2]}, "unknown_field", ("weights",), "unknown field")
+    _raises(cls, {"kind": "torus"}, "schema_missing", ("major_radius",), "Field required")
+    _raises(cls, {"weights": [1, 2]}, "schema_extra_forbidden", ("weights",), "Extra inputs are not permitted")
     with pytest.raises(InvalidInput) as e:
         cls().derivatives(np.array([0.5]), np.array([0.5]), 3)
     assert e.value.code == "bad_derivative_order"
 
 
 def test_bad_method_and_ellipsoid_inputs() -> None:
-    _raises(HemisphereSurface, {"method": "revolution"}, "unknown_field", ("method",), "unknown field")
-    _raises(SphereSurface, {"method": "cube"}, "unknown_method", ("method",), "revolution, octants, hemispheres")
+    _raises(
+        HemisphereSurface,
+        {"method": "revolution"},
+        "schema_extra_forbidden",
+        ("method",),
+        "Extra inputs are not permitted",
+    )
+    _raises(
+        SphereSurface,
+        {"method": "cube"},
+        "schema_literal_error",
+        ("method",),
+        "Input should be 'revolution', 'octants' ",
+    )
     base = {"kind": "ellipsoid", "a": 3.0, "b": 2.0, "c": 1.5}
-    _raises(EllipsoidSurface, {**base, "c": None}, "missing_field", ("c",), "required")
-    _raises(EllipsoidSurface, {"kind": "ellipsoid", "a": 1.0, "b": 1.0}, "missing_field", ("c",), "required")
-    _raises(EllipsoidSurface, {**base, "a": -3.0}, "not_positive", ("a",), "> 0")
-    _raises(EllipsoidSurface, {**base, "b": 0}, "not_positive", ("b",), "> 0")
-    _raises(EllipsoidSurface, {**base, "method": "stereo"}, "unknown_method", ("method",), "affine_sphere, quadric")
-    _raises(EllipsoidSurface, {**base, "radius": 1.0}, "unknown_field", ("radius",), "unknown field")
+    _raises(EllipsoidSurface, {**base, "c": None}, "schema_float_type", ("c",), "Input should be a valid number")
+    _raises(EllipsoidSurface, {"kind": "ellipsoid", "a": 1.0, "b": 1.0}, "schema_missing", ("c",), "Field required")
+    _raises(EllipsoidSurface, {**base, "a": -3.0}, "schema_greater_than", ("a",), "Input should be greater than 0")
+    _raises(EllipsoidSurface, {**base, "b": 0}, "schema_greater_than", ("b",), "Input should be greater than 0")
+    _raises(
+        EllipsoidSurface,
+        {**base, "method": "stereo"},
+        "schema_literal_error",
+        ("method",),
+        "Input should be 'affine_sphere' or 'quad",
+    )
+    _raises(
+        EllipsoidSurface,
+        {**base, "radius": 1.0},
+        "schema_extra_forbidden",
+        ("radius",),
+        "Extra inputs are not permitted",
+    )

@@ -31,11 +31,13 @@ from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.core.surface import Conversion
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 SQ2 = math.sqrt(2.0)
 
 
 def build(spec: dict) -> RevolutionSurface | TorusSurface:
-    return TorusSurface.from_spec(spec) if spec["kind"] == "torus" else RevolutionSurface.from_spec(spec)
+    return spec_build(TorusSurface, spec) if spec["kind"] == "torus" else spec_build(RevolutionSurface, spec)
 
 
 def patch_derivatives(conv: Conversion, u: np.ndarray, v: np.ndarray, nder: int) -> np.ndarray:
@@ -202,7 +204,9 @@ def test_revolution_patches_are_the_theorems_nets() -> None:
     """For a generatrix in the xz-plane the pieces equal Thm 7.5.1 / 7.5.3 applied to its poles (turned)."""
     gen = {"kind": "bezier_curve", "poles": [[0.5, 0, 0], [1.5, 0, 0.7], [0.8, 0, 1.2]], "weights": [1, 0.6, 1]}
     x, z, g = [0.5, 1.5, 0.8], [0, 0.7, 1.2], [1, 0.6, 1]
-    quad = RevolutionSurface.from_spec({"kind": "revolution", "generatrix": gen, "angle": 1.2, "method": "biquadratic"})
+    quad = spec_build(
+        RevolutionSurface, {"kind": "revolution", "generatrix": gen, "angle": 1.2, "method": "biquadratic"}
+    )
     (patch,) = quad.to_bspline().patches
     poles, weights = biquadratic_revolution_net(x, z, g, 0.6)
     # theorem frame: rotation about z from 90°+θ to 90°−θ; ours runs from 0 to 1.2: turn by θ − 90°, reverse j
@@ -210,7 +214,9 @@ def test_revolution_patches_are_the_theorems_nets() -> None:
     turned = np.stack([c * poles[..., 0] - s * poles[..., 1], s * poles[..., 0] + c * poles[..., 1], poles[..., 2]], -1)
     assert np.abs(patch.poles - np.swapaxes(turned[:, ::-1], 0, 1)).max() <= 1e-15
     assert np.abs(patch.weights - weights[:, ::-1].T).max() <= 1e-15
-    half = RevolutionSurface.from_spec({"kind": "revolution", "generatrix": gen, "angle": math.pi, "method": "bicubic"})
+    half = spec_build(
+        RevolutionSurface, {"kind": "revolution", "generatrix": gen, "angle": math.pi, "method": "bicubic"}
+    )
     (patch,) = half.to_bspline().patches
     poles, weights = bicubic_half_revolution_net(x, z, g, [1, 1 / 3, 1 / 3, 1])
     # theorem frame runs from −x through +y to +x; ours from +x through +y to −x: mirror x
@@ -432,11 +438,11 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
 
 
 def test_defaults() -> None:
-    s = RevolutionSurface.from_spec({"kind": "revolution", "generatrix": vase()["generatrix"]})
+    s = spec_build(RevolutionSurface, {"kind": "revolution", "generatrix": vase()["generatrix"]})
     assert s.to_spec()["angle"] == TAU and s.method == "auto" and s.scheme.name == "seven_point"
     assert s.axis_origin.tolist() == [0, 0, 0] and s.axis_direction.tolist() == [0, 0, 1]
     assert build(vase(angle=2.0, method="auto")).scheme.name == "biquadratic"
-    t = TorusSurface.from_spec({"kind": "torus", "major_radius": 2, "minor_radius": 1})
+    t = spec_build(TorusSurface, {"kind": "torus", "major_radius": 2, "minor_radius": 1})
     assert t.method == "seven_point" and t.center.tolist() == [0, 0, 0]
 
 
@@ -450,7 +456,7 @@ def test_touching_the_axis_gives_a_collapsed_pole_row() -> None:
 
 def _raises(spec: dict, code: str, fld: tuple, match: str, cls: type = RevolutionSurface) -> None:
     with pytest.raises(InvalidInput, match=match) as e:
-        cls.from_spec(spec)
+        spec_build(cls, spec)
     assert e.value.code == code
     assert e.value.field == fld
 
@@ -470,16 +476,17 @@ def test_bad_revolution_inputs() -> None:
     _raises(vase(axis_direction=[0, 0, 0]), "zero_axis", ("axis_direction",), "zero vector")
     _raises(vase(axis_direction=[0, 1]), "bad_shape", ("axis_direction",), r"\[x, y, z\]")
     _raises(vase(axis_origin=[0, float("nan"), 0]), "not_finite", ("axis_origin", 1), "finite")
-    for angle in (0.0, -1.0, 7.0):
-        _raises(vase(angle=angle), "angle_out_of_range", ("angle",), r"\(0, 2π\]")
-    _raises(vase(angle="half"), "bad_type", ("angle",), "must be a number")
-    _raises(vase(angle=True), "bad_type", ("angle",), "must be a number")
+    for angle in (0.0, -1.0):
+        _raises(vase(angle=angle), "schema_greater_than", ("angle",), "greater than 0")
+    _raises(vase(angle=7.0), "schema_less_than_equal", ("angle",), "less than or equal to 6.28318530718")
+    _raises(vase(angle="half"), "schema_float_type", ("angle",), "Input should be a valid number")
+    _raises(vase(angle=True), "schema_float_type", ("angle",), "Input should be a valid number")
     _raises(vase(angle=2.0, method="seven_point"), "method_needs_full_turn", ("method",), "full circle")
     _raises(vase(angle=2.0, method="nine_point"), "method_needs_full_turn", ("method",), "full circle")
-    _raises(vase(method="octic"), "unknown_method", ("method",), "must be one of")
-    _raises({"kind": "revolution"}, "missing_field", ("generatrix",), "required")
-    _raises(vase(axis=[0, 0, 1]), "unknown_field", ("axis",), "unknown field")
-    _raises({**vase(), "kind": "torus"}, "wrong_kind", ("kind",), "expected kind")
+    _raises(vase(method="octic"), "schema_literal_error", ("method",), "Input should be 'auto', 'seven_point', '")
+    _raises({"kind": "revolution"}, "schema_missing", ("generatrix",), "Field required")
+    _raises(vase(axis=[0, 0, 1]), "schema_extra_forbidden", ("axis",), "Extra inputs are not permitted")
+    _raises({**vase(), "kind": "torus"}, "schema_missing", ("major_radius",), "Field required")
     bad_knots = json.loads(json.dumps(gen))
     bad_knots["knots"] = [0.0, 0.7, 0.4, 1.0]
     _raises({**vase(), "generatrix": bad_knots}, "knots_not_increasing", ("generatrix", "knots", 2), "increasing")
@@ -494,10 +501,30 @@ def test_bad_torus_inputs() -> None:
         {**base, "minor_radius": 3.0}, "not_ring_torus", ("minor_radius",), "minor_radius < major_radius", TorusSurface
     )
     _raises({**base, "minor_radius": 4.0}, "not_ring_torus", ("minor_radius",), "ring torus", TorusSurface)
-    _raises({**base, "major_radius": -3.0}, "not_positive", ("major_radius",), "> 0", TorusSurface)
-    _raises({**base, "minor_radius": 0.0}, "not_positive", ("minor_radius",), "> 0", TorusSurface)
+    _raises(
+        {**base, "major_radius": -3.0},
+        "schema_greater_than",
+        ("major_radius",),
+        "Input should be greater than 0",
+        TorusSurface,
+    )
+    _raises(
+        {**base, "minor_radius": 0.0},
+        "schema_greater_than",
+        ("minor_radius",),
+        "Input should be greater than 0",
+        TorusSurface,
+    )
     _raises({**base, "minor_radius": float("inf")}, "not_finite", ("minor_radius",), "finite", TorusSurface)
-    _raises({"kind": "torus", "minor_radius": 1.0}, "missing_field", ("major_radius",), "required", TorusSurface)
-    _raises({**base, "method": "biquadratic"}, "unknown_method", ("method",), "seven_point", TorusSurface)
+    _raises({"kind": "torus", "minor_radius": 1.0}, "schema_missing", ("major_radius",), "Field required", TorusSurface)
+    _raises(
+        {**base, "method": "biquadratic"},
+        "schema_literal_error",
+        ("method",),
+        "Input should be 'seven_point' or 'nine_p",
+        TorusSurface,
+    )
     _raises({**base, "center": [1, 2, 3, 4]}, "bad_shape", ("center",), r"\[x, y, z\]", TorusSurface)
-    _raises({**base, "angle": 1.0}, "unknown_field", ("angle",), "unknown field", TorusSurface)
+    _raises(
+        {**base, "angle": 1.0}, "schema_extra_forbidden", ("angle",), "Extra inputs are not permitted", TorusSurface
+    )

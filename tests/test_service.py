@@ -11,12 +11,13 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
-from surfbridge.converters import build, example, occt
+from surfbridge import build
+from surfbridge.converters import example, occt
 from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.service.app import create_app
 from surfbridge.service.settings import Settings
 
-from .conftest import random_nurbs
+from .conftest import random_nurbs, spec_build
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -94,7 +95,7 @@ def test_evaluate_domain_rule_and_clamp(client: TestClient) -> None:
         ({"u_degree": 0}, "degree_out_of_range", "surface.u_degree"),
         ({"v_degree": 30}, "degree_out_of_range", "surface.v_degree"),
         ({"kind": "nurbs"}, "schema_union_tag_invalid", "surface"),
-        ({"u_degree": "two"}, "schema_int_parsing", "surface.u_degree"),
+        ({"u_degree": "two"}, "schema_int_type", "surface.u_degree"),
         ({"colour": "red"}, "schema_extra_forbidden", "surface.colour"),
     ],
 )
@@ -132,7 +133,7 @@ def test_body_limit_is_413(client: TestClient) -> None:
 def test_convert_is_exact_bspline(client: TestClient) -> None:
     r = client.post("/v1/convert", json={"surface": example("hemisphere_bezier")}).json()
     assert r["exact"] is True and r["max_error"] == 0.0 and len(r["patches"]) == 1
-    p = BSplineSurface.from_spec(r["patches"][0])
+    p = spec_build(BSplineSurface, r["patches"][0])
     g = np.linspace(0, 1, 9)
     pts = p.evaluate_grid(g, g)["points"]
     assert np.abs(np.sum(pts**2, axis=-1) - 1).max() < 1e-14
@@ -231,7 +232,7 @@ def test_step_export_then_import_round_trip(client: TestClient, rng: np.random.G
     assert r.status_code == 200, r.text
     body = r.json()
     assert body["format"] == "step" and len(body["patches"]) == 1
-    back = BSplineSurface.from_spec(body["patches"][0])
+    back = spec_build(BSplineSurface, body["patches"][0])
     g = np.linspace(0, 1, 15)
     assert np.abs(back.evaluate_grid(g, g)["points"] - s.evaluate_grid(g, g)["points"]).max() <= 1e-12 * s.size()
     assert back.weights is not None and np.allclose(back.weights, s.weights, rtol=1e-12)
@@ -371,7 +372,8 @@ def test_tspline_refine_keeps_the_surface(client: TestClient) -> None:
 def test_ffd_mesh_upload_round_trip(client: TestClient) -> None:
     import trimesh
 
-    from surfbridge.converters.constructions.ffd import deform_points, lattice_from_spec
+    from surfbridge.converters.constructions.ffd import deform_points
+    from surfbridge.schema import build_lattice
 
     lattice = {
         "origin": [0, 0, 0],
@@ -388,7 +390,7 @@ def test_ffd_mesh_upload_round_trip(client: TestClient) -> None:
         assert r.status_code == 200, r.text
         back = trimesh.load(io.BytesIO(r.content), file_type=fmt, process=False, force="mesh")
         src = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-        expect = deform_points(lattice_from_spec(lattice), np.asarray(src.vertices, dtype=float))
+        expect = deform_points(build_lattice(lattice), np.asarray(src.vertices, dtype=float))
         assert len(back.faces) == len(src.faces)
         assert np.abs(np.asarray(back.vertices) - expect).max() < 1e-5  # STL stores float32
         assert float(r.headers["x-surfbridge-max-displacement"]) > 0.01
@@ -415,9 +417,9 @@ def test_triangular_and_isocurve_and_analyze_over_http(client: TestClient) -> No
     assert iso.status_code == 200, iso.text
     body = iso.json()
     assert body["passed"] and body["occt"]["max_pole_deviation"] <= 1e-12 * body["size"]
-    from surfbridge.converters.core.curves import curve_from_spec
+    from surfbridge.schema import build_curve
 
-    c = curve_from_spec(body["curves"][0])
+    c = build_curve(body["curves"][0])
     t = np.linspace(0, 1, 7)
     ref = build(example("nurbs_wave")).evaluate(np.full(7, 0.3), t)["points"]
     assert np.abs(c(t) - ref).max() < 1e-12

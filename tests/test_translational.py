@@ -8,9 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from surfbridge.converters.constructions.translational import EXAMPLES, TranslationalSurface, curves_size
-from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
+from surfbridge.schema import build_curve
+
+from .conftest import spec_build
 
 TV61 = {
     "translational_tv61": (0.8685756499954, 0.4412674277526, 1.8),
@@ -33,7 +36,7 @@ def random_curve(r: np.random.Generator, start: np.ndarray, rational: bool) -> B
 
 @pytest.mark.parametrize("name", sorted(TV61))
 def test_tv61_native_conversion_and_occt(name: str, kernel) -> None:  # type: ignore[no-untyped-def]
-    s = TranslationalSurface.from_spec(EXAMPLES[name][1]())
+    s = spec_build(TranslationalSurface, EXAMPLES[name][1]())
     u, v = np.array([0.3]), np.array([0.6])
     expect = np.array(TV61[name])
     assert np.abs(s.derivatives(u, v, 0)[0, 0, 0] - expect).max() <= 1e-12
@@ -54,7 +57,7 @@ def test_tv61_native_conversion_and_occt(name: str, kernel) -> None:  # type: ig
 
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
 def test_crosscheck_with_step(name: str, kernel) -> None:  # type: ignore[no-untyped-def]
-    s = TranslationalSurface.from_spec(EXAMPLES[name][1]())
+    s = spec_build(TranslationalSurface, EXAMPLES[name][1]())
     rep = crosscheck(s, kernel, samples=21, step_roundtrip=True)
     assert rep.passed, [c for c in rep.checks if not c.passed]
     assert rep.exact and rep.max_point_deviation <= 1e-12 * rep.size
@@ -66,7 +69,7 @@ def test_crosscheck_with_step(name: str, kernel) -> None:  # type: ignore[no-unt
 
 
 def test_twist_vanishes_natively_and_in_occt(kernel, rng: np.random.Generator) -> None:  # type: ignore[no-untyped-def]
-    s = TranslationalSurface.from_spec(EXAMPLES["translational_tv61_rational"][1]())
+    s = spec_build(TranslationalSurface, EXAMPLES["translational_tv61_rational"][1]())
     u, v = rng.uniform(size=30), rng.uniform(size=30)
     native = s.derivatives(u, v, 2)
     assert np.all(native[:, 1, 1] == 0.0)
@@ -106,21 +109,22 @@ def test_random_curves_native_equals_conversion_and_affine_invariance(seed: int,
 def test_curves_are_reparametrized_onto_the_unit_interval() -> None:
     spec = EXAMPLES["translational_tv61"][1]()
     spec["c2"] = {**spec["c2"], "knot_vector": [2, 2, 2, 2, 5, 5, 5, 5]}
-    s = TranslationalSurface.from_spec(spec)
+    s = spec_build(TranslationalSurface, spec)
     assert s.c2.domain() == (0.0, 1.0)
     assert np.abs(s.derivatives([0.3], [0.6], 0)[0, 0, 0] - TV61["translational_tv61"]).max() <= 1e-12
     # round trip through the canonical spec
-    t = TranslationalSurface.from_spec(s.to_spec())
+    t = spec_build(TranslationalSurface, s.to_spec())
     assert t.to_spec() == s.to_spec()
 
 
 def test_bezier_curves_accepted() -> None:
-    s = TranslationalSurface.from_spec(
+    s = spec_build(
+        TranslationalSurface,
         {
             "kind": "translational",
             "c1": {"kind": "bezier_curve", "poles": [[0, 0, 0], [1, 0, 1], [2, 0, 0]]},
             "c2": {"kind": "bezier_curve", "poles": [[0, 0, 0], [0, 1, 0.5]]},
-        }
+        },
     )
     # t(u, v) = (2u, v, 2u(1-u) + 0.5 v)
     u, v = np.array([0.25, 0.8]), np.array([0.5, 0.1])
@@ -131,9 +135,9 @@ def test_bezier_curves_accepted() -> None:
 @pytest.mark.parametrize(
     ("mutate", "code", "field"),
     [
-        (lambda s: s.pop("c1"), "missing_field", ("c1",)),
-        (lambda s: s.update(c2=[1, 2]), "bad_type", ("c2",)),
-        (lambda s: s["c2"].update(kind="nurbs"), "unknown_kind", ("c2", "kind")),
+        (lambda s: s.pop("c1"), "schema_missing", ("c1",)),
+        (lambda s: s.update(c2=[1, 2]), "schema_model_attributes_type", ("c2",)),
+        (lambda s: s["c2"].update(kind="nurbs"), "schema_union_tag_invalid", ("c2",)),
         (lambda s: s["c1"]["poles"][1].__setitem__(0, float("nan")), "not_finite", ("c1", "poles", 1)),
         (lambda s: s["c1"]["weights"].__setitem__(1, -1.0), "weight_not_positive", ("c1", "weights", 1)),
         (lambda s: s["c2"]["poles"].__setitem__(0, [1, 0, 0.01]), "curves_not_joined", ("c2",)),
@@ -143,17 +147,17 @@ def test_bad_inputs(mutate, code: str, field: tuple) -> None:  # type: ignore[no
     spec = EXAMPLES["translational_tv61"][1]()
     mutate(spec)
     with pytest.raises(InvalidInput) as info:
-        TranslationalSurface.from_spec(spec)
+        spec_build(TranslationalSurface, spec)
     assert info.value.code == code and info.value.field == field, info.value
 
 
 def test_join_tolerance_is_relative_to_size() -> None:
     spec = EXAMPLES["translational_tv61"][1]()
-    size = curves_size([curve_from_spec(spec["c1"]), curve_from_spec(spec["c2"])])  # sqrt(1.2² + 1² + 3²)
+    size = curves_size([build_curve(spec["c1"]), build_curve(spec["c2"])])  # sqrt(1.2² + 1² + 3²)
     assert size == pytest.approx(np.sqrt(1.44 + 1 + 9))
     spec["c2"]["poles"][0] = [1 + 0.2e-9 * size, 0, 0]
-    s = TranslationalSurface.from_spec(spec)  # within 1e-9 x size: accepted, a = c1(0)
+    s = spec_build(TranslationalSurface, spec)  # within 1e-9 x size: accepted, a = c1(0)
     assert np.array_equal(s.origin, [1, 0, 0])
     spec["c2"]["poles"][0] = [1 + 2e-9 * size, 0, 0]
     with pytest.raises(InvalidInput, match="c2 must start where c1 starts"):
-        TranslationalSurface.from_spec(spec)
+        spec_build(TranslationalSurface, spec)

@@ -36,11 +36,13 @@ from surfbridge.converters.core.errors import InvalidInput, OutOfDomain
 from surfbridge.converters.core.evaluation import rational_quotient, unit_normals
 from surfbridge.converters.crosscheck import crosscheck
 
+from .conftest import spec_build
+
 CUBIC = EXAMPLES["triangular_cubic"][1]
 
 
 def build(spec: dict) -> TriangularBezierSurface:
-    return TriangularBezierSurface.from_spec(spec)
+    return spec_build(TriangularBezierSurface, spec)
 
 
 def random_patch(
@@ -632,11 +634,11 @@ def _bad(spec: dict, code: str, field: tuple) -> None:
 def test_bad_inputs() -> None:
     good = CUBIC()
     poles = good["poles"]
-    _bad({k: v for k, v in good.items() if k != "degree"}, "missing_field", ("degree",))
-    _bad(good | {"degree": 0}, "degree_out_of_range", ("degree",))
-    _bad(good | {"degree": 26}, "degree_out_of_range", ("degree",))
-    _bad(good | {"degree": 2.0}, "bad_type", ("degree",))
-    _bad(good | {"poles": "abc"}, "bad_type", ("poles",))
+    _bad({k: v for k, v in good.items() if k != "degree"}, "schema_missing", ("degree",))
+    _bad(good | {"degree": 0}, "schema_greater_than_equal", ("degree",))
+    _bad(good | {"degree": 26}, "schema_less_than_equal", ("degree",))
+    _bad(good | {"degree": 2.0}, "schema_int_type", ("degree",))
+    _bad(good | {"poles": "abc"}, "schema_list_type", ("poles",))
     _bad(good | {"poles": poles[:-1]}, "missing_index", ("poles",))
     dup = [dict(p) for p in poles]
     dup[4] = dict(dup[4], index=dup[2]["index"])
@@ -661,13 +663,13 @@ def test_bad_inputs() -> None:
     zero_w[6] = dict(zero_w[6], weight=0.0)
     _bad(good | {"poles": zero_w}, "weight_not_positive", ("poles", 6, "weight"))
     _bad(good | {"domain_triangle": [[0, 0], [1, 1], [2, 2]]}, "degenerate_triangle", ("domain_triangle",))
-    _bad(good | {"domain_triangle": [[0, 0], [1, 1]]}, "bad_shape", ("domain_triangle",))
-    _bad(good | {"conversion": "quads"}, "unknown_method", ("conversion",))
-    _bad(good | {"colour": "red"}, "unknown_field", ("colour",))
-    _bad(good | {"kind": "bezier"}, "wrong_kind", ("kind",))
+    _bad(good | {"domain_triangle": [[0, 0], [1, 1]]}, "schema_too_short", ("domain_triangle",))
+    _bad(good | {"conversion": "quads"}, "schema_literal_error", ("conversion",))
+    _bad(good | {"colour": "red"}, "schema_extra_forbidden", ("colour",))
+    _bad(good | {"kind": "bezier"}, "schema_list_type", ("poles", 0))
     extra = [dict(p) for p in poles]
     extra[0] = dict(extra[0], colour=1)
-    _bad(good | {"poles": extra}, "unknown_field", ("poles", 0, "colour"))
+    _bad(good | {"poles": extra}, "schema_extra_forbidden", ("poles", 0, "colour"))
     with pytest.raises(InvalidInput) as e:
         TriangularBezierSurface(3, np.zeros((9, 3)))
     assert e.value.code == "wrong_pole_count"

@@ -31,6 +31,8 @@ from surfbridge.converters.ops.triangular_analysis import (
     weak_convexity,
 )
 
+from .conftest import spec_build
+
 UNIT = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
 IDX2 = [tuple(x) for x in triangle_indices(2).tolist()]
 
@@ -187,7 +189,7 @@ def test_minus_u2_plus_2v2_plus_2w2() -> None:
 
 
 def test_figure_7_3_7_convex_data_with_a_non_convex_bernstein_polynomial(rng: np.random.Generator) -> None:
-    s = TriangularBezierSurface.from_spec(EXAMPLES["triangular_convexity_counterexample"][1]())
+    s = spec_build(TriangularBezierSurface, EXAMPLES["triangular_convexity_counterexample"][1]())
 
     def data(b: np.ndarray) -> np.ndarray:  # f = max(0, v - w): zero on T1 M T3, the plane T1 M A on T1 M T2
         return np.maximum(0.0, b[..., 1] - b[..., 2])
@@ -316,11 +318,11 @@ def test_functional_detection_and_errors(rng: np.random.Generator) -> None:
     bumped[4, 0] += 1e-6
     rep = analyze_triangular(TriangularBezierSurface(3, bumped))
     assert rep == {"functional": False, "reason": rep["reason"]} and "linear-precision" in rep["reason"]
-    octant = TriangularBezierSurface.from_spec(EXAMPLES["triangular_octant_quartic"][1]())
+    octant = spec_build(TriangularBezierSurface, EXAMPLES["triangular_octant_quartic"][1]())
     assert "rational" in analyze_triangular(octant)["reason"]
     same_w = TriangularBezierSurface(3, s.poles, np.full(10, 2.0))
     assert analyze_triangular(same_w)["functional"]
-    cubic = TriangularBezierSurface.from_spec(EXAMPLES["triangular_cubic"][1]())
+    cubic = spec_build(TriangularBezierSurface, EXAMPLES["triangular_cubic"][1]())
     rep = analyze_triangular(cubic)  # its (x, y) = ((j + 2k)/3, k/3) are linear: functional over (0,0), (1,0), (2,1)
     assert rep["functional"] and np.allclose(rep["triangle"], [[0, 0], [1, 0], [2, 1]])
     collinear = TriangularBezierSurface(1, [[0, 0, 0], [1, 1, 0], [2, 2, 1]])

@@ -32,9 +32,11 @@ from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck, pole_deviation
 
+from .conftest import spec_build
+
 
 def _tv(junction: bool = True, rational: bool = True, conversion: str = "nurbs") -> TSplineSurface:
-    return TSplineSurface.from_spec({**tv_mesh(junction, rational), "conversion": conversion})
+    return spec_build(TSplineSurface, {**tv_mesh(junction, rational), "conversion": conversion})
 
 
 def _vertex(s: TSplineSurface, a: int, b: int) -> int:
@@ -166,7 +168,7 @@ TV_11_3 = {
 
 
 def test_tv_11_3_full_grid_equals_the_nurbs_to_1e_13() -> None:
-    s = TSplineSurface.from_spec(EXAMPLES["tspline_full_grid"][1]())
+    s = spec_build(TSplineSurface, EXAMPLES["tspline_full_grid"][1]())
     grid = np.array([[[a, b, 0.1 * a * b - 0.05 * a * a + 0.3 * np.sin(b)] for b in TV_T] for a in TV_S])
     w = np.array([[1.0 + 0.5 * ((i + 2 * j) % 3) for j in range(9)] for i in range(9)])
     u_flat = [0, 0, 0, *TV_S[1:-1], 9, 9, 9]
@@ -203,7 +205,7 @@ def test_tv_11_4_t_junction_mesh_values(rational: bool) -> None:
 
 @pytest.mark.parametrize("name", ["tspline_one_junction", "tspline_several_junctions", "tspline_full_grid"])
 def test_partition_of_unity_on_analysis_suitable_meshes(name: str) -> None:
-    s = TSplineSurface.from_spec(EXAMPLES[name][1]())
+    s = spec_build(TSplineSurface, EXAMPLES[name][1]())
     u, v = s.samples(61)
     b = s.blending_values(u, v)
     assert np.abs(b.sum(axis=1) - 1.0).max() <= 1e-14
@@ -213,7 +215,7 @@ def test_partition_of_unity_on_analysis_suitable_meshes(name: str) -> None:
     for vx in spec["vertices"]:
         vx["point"] = [2.0, -1.0, 0.5]
         vx.pop("weight", None)
-    const = TSplineSurface.from_spec(spec)
+    const = spec_build(TSplineSurface, spec)
     assert np.abs(const.derivatives(u, v, 0)[:, 0, 0] - [2.0, -1.0, 0.5]).max() <= 1e-14
 
 
@@ -222,12 +224,12 @@ def test_bilinear_precision_with_control_points_at_the_greville_abscissae(name: 
     """P_i = (ξ_i, η_i, ξ_i η_i / 10) with ξ_i = (s_i1 + s_i2 + s_i3)/3 reproduces (s, t, s t / 10): a closed
     form that tests the inferred knots, the padding and the blending functions together."""
     spec = EXAMPLES[name][1]()
-    sk, tk = TSplineSurface.from_spec(spec).knot_vectors()
+    sk, tk = spec_build(TSplineSurface, spec).knot_vectors()
     xi, eta = sk[:, 1:4].mean(axis=1), tk[:, 1:4].mean(axis=1)
     for vx, x, y in zip(spec["vertices"], xi, eta, strict=True):
         vx["point"] = [x, y, 0.1 * x * y]
         vx.pop("weight", None)
-    s = TSplineSurface.from_spec(spec)
+    s = spec_build(TSplineSurface, spec)
     u, v = s.samples(31)
     d = s.derivatives(u, v, 1)
     assert np.abs(d[:, 0, 0] - np.stack([u, v, 0.1 * u * v], -1)).max() <= 1e-13
@@ -348,7 +350,7 @@ def test_bezier_extraction_equals_extracting_the_nurbs_and_the_native_surface() 
 @pytest.mark.parametrize("conversion", ["nurbs", "bezier_extraction"])
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
 def test_crosscheck_through_occt(name: str, conversion: str, kernel) -> None:  # type: ignore[no-untyped-def]
-    s = TSplineSurface.from_spec({**EXAMPLES[name][1](), "conversion": conversion})
+    s = spec_build(TSplineSurface, {**EXAMPLES[name][1](), "conversion": conversion})
     rep = crosscheck(s, kernel, samples=17, step_roundtrip=True)
     assert rep.passed, [c for c in rep.checks if not c.passed]
     assert rep.exact and rep.max_error == 0.0
@@ -393,7 +395,7 @@ def test_refinement_leaves_the_surface_unchanged(insert: list[tuple[float, float
     assert np.abs(old.blending_values(u, v) - new.blending_values(u, v) @ m).max() <= 1e-14
     assert np.abs(new.homogeneous_points() - m @ old.homogeneous_points()).max() <= 1e-13
     # the result is a valid T-mesh that round-trips through its spec
-    back = TSplineSurface.from_spec(json.loads(json.dumps(new.to_spec())))
+    back = spec_build(TSplineSurface, json.loads(json.dumps(new.to_spec())))
     assert np.array_equal(back.st, new.st) and np.abs(back.derivatives(u, v, 1) - new.derivatives(u, v, 1)).max() == 0.0
     rep = refine_report(old, new)
     assert rep["max_deviation"] <= 1e-12 * rep["size"] and rep["same_domain"]
@@ -413,7 +415,7 @@ def test_rational_refinement_needs_homogeneous_updates_e14() -> None:
 
 
 def test_refining_a_full_grid_by_a_line_equals_nurbs_knot_insertion() -> None:
-    old = TSplineSurface.from_spec(EXAMPLES["tspline_full_grid"][1]())
+    old = spec_build(TSplineSurface, EXAMPLES["tspline_full_grid"][1]())
     k = 5.2
     new = refine(old, [(k, t) for t in TV_T[1:-1]])
     expected = operations.insert_knots(old.to_nurbs(), "u", [k])
@@ -478,8 +480,8 @@ def test_refine_errors_name_the_insert() -> None:
 def test_examples_are_json_ready_and_round_trip(name: str) -> None:
     assert name.startswith("tspline_")
     spec = json.loads(json.dumps(EXAMPLES[name][1]()))
-    s = TSplineSurface.from_spec(spec)
-    back = TSplineSurface.from_spec(json.loads(json.dumps(s.to_spec())))
+    s = spec_build(TSplineSurface, spec)
+    back = spec_build(TSplineSurface, json.loads(json.dumps(s.to_spec())))
     u, v = s.samples(11)
     assert np.array_equal(back.derivatives(u, v, 2), s.derivatives(u, v, 2))
     assert back.to_spec() == s.to_spec()
@@ -488,7 +490,7 @@ def test_examples_are_json_ready_and_round_trip(name: str) -> None:
 
 def test_defaults_and_protocol_hooks() -> None:
     spec = _grid_spec()
-    s = TSplineSurface.from_spec(spec)
+    s = spec_build(TSplineSurface, spec)
     assert s.conversion == "nurbs" and s.weights is None and not s.rational
     assert s.domain() == ((1.0, 3.0), (1.0, 3.0))
     ku, kv = s.knot_lines()
@@ -503,13 +505,13 @@ def test_defaults_and_protocol_hooks() -> None:
     # an edge through intermediate vertices is split there
     n = 5
     long = [e for e in spec["edges"] if not (e[0] // n == 0 and e[1] // n == 0)] + [[0, 4]]
-    same = TSplineSurface.from_spec({**spec, "edges": long})
+    same = spec_build(TSplineSurface, {**spec, "edges": long})
     assert np.array_equal(same.derivatives(u, v, 1), s.derivatives(u, v, 1))
 
 
 def _expect(spec: dict[str, Any], code: str, where: tuple[Any, ...], match: str | None = None) -> None:
     with pytest.raises(InvalidInput, match=match) as exc:
-        TSplineSurface.from_spec(spec)
+        spec_build(TSplineSurface, spec)
     assert exc.value.code == code, exc.value
     assert exc.value.field == where, exc.value
 
@@ -565,9 +567,9 @@ def test_bad_meshes() -> None:
     _expect({**base, "edges": [*edges, [0, 99]]}, "bad_index", ("edges", len(edges), 1))
     _expect({**base, "edges": [*edges, [1, 0]]}, "duplicate_edge", ("edges", len(edges)))
     _expect({**base, "edges": [*edges, [0, 2]]}, "duplicate_edge", ("edges", len(edges)))  # overlaps two edges
-    _expect({**base, "edges": [*edges, [0]]}, "bad_shape", ("edges", len(edges)))
-    _expect({**base, "edges": [*edges, [0, 1.5]]}, "bad_type", ("edges", len(edges), 1))
-    _expect({**base, "edges": None}, "bad_type", ("edges",))
+    _expect({**base, "edges": [*edges, [0]]}, "schema_too_short", ("edges", len(edges)))
+    _expect({**base, "edges": [*edges, [0, 1.5]]}, "schema_int_type", ("edges", len(edges), 1))
+    _expect({**base, "edges": None}, "schema_list_type", ("edges",))
 
 
 def test_bad_vertices_and_fields() -> None:
@@ -583,16 +585,16 @@ def test_bad_vertices_and_fields() -> None:
     _expect(with_vertex(7, weight=0.0), "weight_not_positive", ("vertices", 7, "weight"))
     _expect(with_vertex(7, weight=-2.0), "weight_not_positive", ("vertices", 7, "weight"))
     _expect(with_vertex(7, s=float("nan")), "not_finite", ("vertices", 7, "s"))
-    _expect(with_vertex(7, t="x"), "bad_type", ("vertices", 7, "t"))
+    _expect(with_vertex(7, t="x"), "schema_float_type", ("vertices", 7, "t"))
     _expect(with_vertex(7, point=[1, 2]), "bad_shape", ("vertices", 7, "point"))
     _expect(with_vertex(7, point=[1, 2, float("inf")]), "not_finite", ("vertices", 7, "point", 2))
     vs = [dict(v) for v in verts]
     del vs[4]["point"]
-    _expect({**base, "vertices": vs}, "missing_field", ("vertices", 4, "point"))
-    _expect({**base, "vertices": "abc"}, "bad_type", ("vertices",))
-    _expect({**base, "vertices": [*verts[:-1], 7]}, "bad_type", ("vertices", 24))
-    _expect({**base, "conversion": "iges"}, "bad_value", ("conversion",))
-    _expect({**base, "vertices": verts[:3], "edges": [[0, 1], [1, 2]]}, "too_few_vertices", ("vertices",))
+    _expect({**base, "vertices": vs}, "schema_missing", ("vertices", 4, "point"))
+    _expect({**base, "vertices": "abc"}, "schema_list_type", ("vertices",))
+    _expect({**base, "vertices": [*verts[:-1], 7]}, "schema_model_attributes_type", ("vertices", 24))
+    _expect({**base, "conversion": "iges"}, "schema_literal_error", ("conversion",))
+    _expect({**base, "vertices": verts[:3], "edges": [[0, 1], [1, 2]]}, "schema_too_short", ("vertices",))
     small = _grid_spec(3)
     _expect(small, "too_few_lines", ("vertices",))
     # a coordinate within 1e-9 x the range of another (here: s = 1 + 1e-12 on a shifted vertex)
@@ -607,7 +609,7 @@ def test_a_vertex_of_degree_two_on_a_line_is_an_anchor() -> None:
     verts = [*base["vertices"], {"s": 2.5, "t": 2.0, "point": [2.5, 2.0, 1.0], "weight": 2.0}]
     edges = [e for e in base["edges"] if sorted(e) != sorted([2 * 6 + 2, 3 * 6 + 2])]
     edges += [[2 * 6 + 2, 36], [36, 3 * 6 + 2]]
-    s = TSplineSurface.from_spec({**base, "vertices": verts, "edges": edges})
+    s = spec_build(TSplineSurface, {**base, "vertices": verts, "edges": edges})
     sk, tk = s.knot_vectors()
     assert sk[36].tolist() == [1, 2, 2.5, 3, 4] and tk[36].tolist() == [0, 1, 2, 3, 4]
     assert sk[2 * 6 + 2].tolist() == [0, 1, 2, 3, 4]

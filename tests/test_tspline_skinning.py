@@ -21,20 +21,23 @@ from surfbridge.converters.constructions.tspline_skinning import (
     simplify_section,
     skinning_report,
 )
-from surfbridge.converters.core.curves import BSplineCurve, curve_from_spec
+from surfbridge.converters.core.curves import BSplineCurve
 from surfbridge.converters.core.errors import InvalidInput
 from surfbridge.converters.crosscheck import crosscheck
+from surfbridge.schema import build_curve
+
+from .conftest import spec_build
 
 EXACT = ("tspline_skinning_four_sections", "tspline_skinning_six_sections", "tspline_skinning_rational_mix")
 
 
 def _build(name: str, **extra: Any) -> TSplineSkinningSurface:
-    return TSplineSkinningSurface.from_spec({**EXAMPLES[name][1](), **extra})
+    return spec_build(TSplineSkinningSurface, {**EXAMPLES[name][1](), **extra})
 
 
 def _input_section(spec: dict[str, Any], k: int, v: np.ndarray) -> np.ndarray:
     """C_k(v) with its own domain mapped onto [0, 1], from the spec (independent of the construction)."""
-    c = curve_from_spec(spec["sections"][k])
+    c = build_curve(spec["sections"][k])
     a, b = c.domain()
     return c(a + v * (b - a))
 
@@ -48,7 +51,7 @@ def _curve(knots: list[float], poles: np.ndarray, weights: np.ndarray | None = N
 @pytest.mark.parametrize("layout", ["split", "full"])
 def test_every_section_is_interpolated_exactly_by_the_native_evaluator(name: str, layout: str) -> None:
     spec = EXAMPLES[name][1]()
-    s = TSplineSkinningSurface.from_spec({**spec, "layout": layout})
+    s = spec_build(TSplineSkinningSurface, {**spec, "layout": layout})
     size = s.size()
     v = np.unique(np.concatenate([np.linspace(0.0, 1.0, 301), np.random.default_rng(7).uniform(size=200)]))
     for k, uk in enumerate(s.params.tolist()):
@@ -61,7 +64,7 @@ def test_every_section_is_interpolated_exactly_by_the_native_evaluator(name: str
 @pytest.mark.parametrize("name", EXACT)
 def test_every_section_is_interpolated_exactly_through_occt(name: str, kernel) -> None:  # type: ignore[no-untyped-def]
     spec = EXAMPLES[name][1]()
-    s = TSplineSkinningSurface.from_spec(spec)
+    s = spec_build(TSplineSkinningSurface, spec)
     conv = s.to_bspline()
     assert conv.exact and conv.max_error == 0.0 and len(conv.patches) == 1
     v = np.linspace(0.0, 1.0, 157)
@@ -265,11 +268,11 @@ def test_bessel_weights_differentiate_quadratics_exactly() -> None:
 
 def test_default_parameters_are_the_averaged_chord_length_of_the_sampled_sections() -> None:
     spec = EXAMPLES["tspline_skinning_four_sections"][1]()
-    s = TSplineSkinningSurface.from_spec(spec)
+    s = spec_build(TSplineSkinningSurface, spec)
     vs = np.linspace(0.0, 1.0, 65)
     pts = np.stack([_input_section(spec, k, vs) for k in range(4)])
     np.testing.assert_allclose(s.params, averaged_parameters(pts, "chord_length"), atol=1e-15)
-    given = TSplineSkinningSurface.from_spec({**spec, "u_params": [2.0, 3.0, 5.0, 6.0]})
+    given = spec_build(TSplineSkinningSurface, {**spec, "u_params": [2.0, 3.0, 5.0, 6.0]})
     np.testing.assert_allclose(given.params, [0.0, 0.25, 0.75, 1.0])
 
 
@@ -301,17 +304,17 @@ def test_approximate_mode_accepts_any_degree_and_continuity() -> None:
     arc = {"kind": "bezier_curve", "poles": [[0, 2, 0], [2.5, 2, 2.5], [5, 2, 0]], "weights": [1, 0.7, 1]}
     for secs in ([quintic, c1], [c1, arc, quintic]):
         with pytest.raises(InvalidInput) as e:
-            TSplineSkinningSurface.from_spec({"sections": secs})
+            spec_build(TSplineSkinningSurface, {"sections": secs})
         assert e.value.code in ("degree_too_high", "section_not_c2")
-        s = TSplineSkinningSurface.from_spec({"sections": secs, "mode": "approximate", "tolerance": 2e-3})
+        s = spec_build(TSplineSkinningSurface, {"sections": secs, "mode": "approximate", "tolerance": 2e-3})
         assert s.effective_tolerance == 2e-3 and s.as_tspline().weights is None
         assert s.approximation_errors.max() <= 0.9 * 2e-3
         v = np.linspace(0.0, 1.0, 401)
         for k, uk in enumerate(s.params.tolist()):
             got = s.derivatives(np.full(v.size, uk), v, 0)[:, 0, 0]
-            c = curve_from_spec(secs[k])
+            c = build_curve(secs[k])
             assert np.linalg.norm(got - c(v), axis=-1).max() <= 2e-3
-    d = TSplineSkinningSurface.from_spec({"sections": [quintic, c1], "mode": "approximate"})
+    d = spec_build(TSplineSkinningSurface, {"sections": [quintic, c1], "mode": "approximate"})
     assert d.effective_tolerance == pytest.approx(1e-4 * np.linalg.norm([5.0, 1.0, 2.0]))
     assert d.to_spec().get("tolerance") is None
 
@@ -321,8 +324,8 @@ def test_approximate_mode_accepts_any_degree_and_continuity() -> None:
 def test_examples_are_json_ready_and_round_trip(name: str) -> None:
     spec = EXAMPLES[name][1]()
     assert json.loads(json.dumps(spec)) == spec and name.startswith("tspline_skinning_")
-    s = TSplineSkinningSurface.from_spec(spec)
-    again = TSplineSkinningSurface.from_spec(json.loads(json.dumps(s.to_spec())))
+    s = spec_build(TSplineSkinningSurface, spec)
+    again = spec_build(TSplineSkinningSurface, json.loads(json.dumps(s.to_spec())))
     assert again.to_spec() == s.to_spec()
     np.testing.assert_array_equal(again.as_tspline().points, s.as_tspline().points)
     np.testing.assert_array_equal(again.params, s.params)
@@ -356,12 +359,12 @@ def _sec(z: float, knots: list[float] | None = None) -> dict[str, Any]:
 @pytest.mark.parametrize(
     ("spec", "code", "field"),
     [
-        ({"sections": [_sec(0)]}, "too_few_sections", ("sections",)),
-        ({"sections": []}, "too_few_sections", ("sections",)),
-        ({"sections": "no"}, "bad_type", ("sections",)),
-        ({"sections": {"kind": "bezier_curve"}}, "bad_type", ("sections",)),
-        ({"sections": [_sec(0), 3.0]}, "bad_type", ("sections", 1)),
-        ({"sections": [_sec(0), {"kind": "bspline", "poles": []}]}, "unknown_kind", ("sections", 1, "kind")),
+        ({"sections": [_sec(0)]}, "schema_too_short", ("sections",)),
+        ({"sections": []}, "schema_too_short", ("sections",)),
+        ({"sections": "no"}, "schema_list_type", ("sections",)),
+        ({"sections": {"kind": "bezier_curve"}}, "schema_list_type", ("sections",)),
+        ({"sections": [_sec(0), 3.0]}, "schema_model_attributes_type", ("sections", 1)),
+        ({"sections": [_sec(0), {"kind": "bspline", "poles": []}]}, "schema_union_tag_invalid", ("sections", 1)),
         ({"sections": [_sec(0), {**_sec(1), "poles": [[0, 0, 0]] * 3}]}, None, ("sections", 1)),
         (
             {"sections": [_sec(0), _sec(1), _sec(2)], "u_params": [0.0, 0.6, 0.5]},
@@ -372,11 +375,15 @@ def _sec(z: float, knots: list[float] | None = None) -> dict[str, Any]:
         ({"sections": [_sec(0), _sec(1), _sec(2)], "u_params": [0.0, 1.0]}, "length_mismatch", ("u_params",)),
         ({"sections": [_sec(0), _sec(0)]}, "degenerate_parametrization", ("sections",)),
         ({"sections": [_sec(0), _sec(0), _sec(1)]}, "repeated_params", ("sections", 1)),
-        ({"sections": [_sec(0), _sec(1)], "mode": "loft"}, "bad_value", ("mode",)),
-        ({"sections": [_sec(0), _sec(1)], "layout": "dense"}, "bad_value", ("layout",)),
+        ({"sections": [_sec(0), _sec(1)], "mode": "loft"}, "schema_literal_error", ("mode",)),
+        ({"sections": [_sec(0), _sec(1)], "layout": "dense"}, "schema_literal_error", ("layout",)),
         ({"sections": [_sec(0), _sec(1)], "tolerance": 1e-3}, "conflicting_fields", ("tolerance",)),
         ({"sections": [_sec(0), _sec(1)], "mode": "approximate", "tolerance": 0.0}, "bad_value", ("tolerance",)),
-        ({"sections": [_sec(0), _sec(1)], "mode": "approximate", "tolerance": "x"}, "bad_type", ("tolerance",)),
+        (
+            {"sections": [_sec(0), _sec(1)], "mode": "approximate", "tolerance": "x"},
+            "schema_float_type",
+            ("tolerance",),
+        ),
         ({"sections": [_sec(0), _sec(1, [0.5 + 1e-10])]}, "knots_too_close", ("sections", 1)),
         ({"sections": [_sec(0), _sec(1, [1e-10, 0.5])]}, "knots_too_close", ("sections", 1)),
         (
@@ -398,7 +405,7 @@ def _sec(z: float, knots: list[float] | None = None) -> dict[str, Any]:
 )
 def test_bad_inputs_name_the_rule_and_the_field(spec: dict[str, Any], code: str | None, field: tuple[Any, ...]) -> None:
     with pytest.raises(InvalidInput) as e:
-        TSplineSkinningSurface.from_spec({"kind": "tspline_skinning", **spec})
+        spec_build(TSplineSkinningSurface, {"kind": "tspline_skinning", **spec})
     if code is not None:
         assert e.value.code == code, e.value
     assert e.value.field[: len(field)] == field, e.value
@@ -406,20 +413,21 @@ def test_bad_inputs_name_the_rule_and_the_field(spec: dict[str, Any], code: str 
 
 def test_direct_construction_refuses_non_curves() -> None:
     with pytest.raises(InvalidInput) as e:
-        TSplineSkinningSurface((curve_from_spec(_sec(0)), "curve"))  # type: ignore[arg-type]
+        TSplineSkinningSurface((build_curve(_sec(0)), "curve"))  # type: ignore[arg-type]
     assert (e.value.code, e.value.field) == ("bad_type", ("sections", 1))
 
 
 def test_a_quadratic_with_interior_knots_is_not_c2_but_a_bezier_of_any_low_degree_is_fine() -> None:
     quad = {"kind": "bspline_curve", "degree": 2, "knot_vector": [0, 0, 0, 0.5, 1, 1, 1], "poles": [[0, 0, 0]] * 4}
     with pytest.raises(InvalidInput) as e:
-        TSplineSkinningSurface.from_spec(
-            {"sections": [_sec(0), {**quad, "poles": [[0, 1, 0], [1, 1, 1], [2, 1, 1], [3, 1, 0]]}]}
+        spec_build(
+            TSplineSkinningSurface,
+            {"sections": [_sec(0), {**quad, "poles": [[0, 1, 0], [1, 1, 1], [2, 1, 1], [3, 1, 0]]}]},
         )
     assert (e.value.code, e.value.field) == ("section_not_c2", ("sections", 1))
     line = {"kind": "bezier_curve", "poles": [[0, 1, 0], [1, 1, 0.5]]}
     para = {"kind": "bezier_curve", "poles": [[0, 2, 0], [0.5, 2, 1], [1, 2, 0]]}
-    s = TSplineSkinningSurface.from_spec({"sections": [_sec(0), line, para]})
+    s = spec_build(TSplineSkinningSurface, {"sections": [_sec(0), line, para]})
     assert s.section_residuals().max() <= 1e-12 * s.size()
 
 

@@ -28,8 +28,8 @@ from typing import Any
 import numpy as np
 import pytest
 
+from surfbridge import build
 from surfbridge.converters import example, occt
-from surfbridge.converters.kinds import build
 from surfbridge.service.app import create_app
 from surfbridge.service.settings import Settings
 from surfbridge.service.viewer import STATIC

@@ -34,13 +34,14 @@ from typing import Any, ClassVar
 import numpy as np
 
 from ..core import limits
-from ..core.basis import collocation_matrix, compress_knots, expand_knots, greville
+from ..core.basis import collocation_matrix, compress_knots, derivative_net, expand_knots, greville
 from ..core.bspline import BSplineSurface
 from ..core.curves import BSplineCurve, make_compatible
 from ..core.errors import InvalidInput
+from ..core.fitting import fit_grid, lobatto_nodes
 from ..core.surface import Conversion, Domain, Oracle, Surface, identity_map
 from ..core.validate import as_float_array
-from .translational import JOIN_TOLERANCE, curves_size, required_curve
+from .translational import JOIN_TOLERANCE, curves_size
 
 __all__ = [
     "CoonsBilinear",
@@ -529,17 +530,10 @@ def _product_space(curves: Sequence[BSplineCurve], n: int) -> tuple[int, np.ndar
     return deg, expand_knots(knots, target), p, flat, ws
 
 
-def _nodes(flat: np.ndarray, p: int) -> np.ndarray:
-    """Sample parameters of a spline space: p + 2 Chebyshev–Lobatto nodes in every knot span."""
-    knots, _ = compress_knots(flat)
-    x = 0.5 - 0.5 * np.cos(np.pi * np.arange(p + 2) / (p + 1))
-    return np.unique(np.concatenate([a + (b - a) * x for a, b in zip(knots[:-1], knots[1:], strict=True)]))
-
-
 def _project(
     values: Callable[[np.ndarray, np.ndarray], np.ndarray], p: int, u_flat: np.ndarray, q: int, v_flat: np.ndarray
 ) -> np.ndarray:
-    """Homogeneous tensor net (Nu, Nv, 4) fitting ``values(us, vs)`` by least squares on ``_nodes``.
+    """Homogeneous tensor net (Nu, Nv, 4) fitting ``values(us, vs)`` by least squares on ``lobatto_nodes``.
 
     A function of the space is reproduced exactly (every span holds p + 2 nodes, more than a
     degree-p piece needs, so the collocation matrix has full column rank). The per-span Chebyshev
@@ -547,14 +541,8 @@ def _project(
     interpolation at the Greville abscissae was off by 2e-10 (points, relative) and 7e-9 (first
     derivatives); these nodes by 2e-15 and 1e-13 (measured).
     """
-    us, vs = _nodes(u_flat, p), _nodes(v_flat, q)
-    nu, nv = u_flat.size - p - 1, v_flat.size - q - 1
-    g = values(us, vs)
-    au = collocation_matrix(u_flat, p, nu, us)
-    av = collocation_matrix(v_flat, q, nv, vs)
-    h = np.linalg.lstsq(au, g.reshape(us.size, -1), rcond=None)[0].reshape(nu, vs.size, 4)
-    h = np.linalg.lstsq(av, np.swapaxes(h, 0, 1).reshape(vs.size, -1), rcond=None)[0].reshape(nv, nu, 4)
-    return np.swapaxes(h, 0, 1)
+    us, vs = lobatto_nodes(u_flat, p), lobatto_nodes(v_flat, q)
+    return fit_grid(values(us, vs), u_flat, p, us, v_flat, q, vs, "svd")
 
 
 def _grid_points(data: BlendingData, us: np.ndarray, vs: np.ndarray) -> np.ndarray:
@@ -565,7 +553,7 @@ def _check_grid(patch: BSplineSurface, data: BlendingData) -> float:
     """Largest distance between the Boolean sum and ``patch`` on a grid between and at the fitting nodes."""
     axes = []
     for flat, deg in ((patch.flat_knots()[0], patch.u_degree), (patch.flat_knots()[1], patch.v_degree)):
-        nodes = _nodes(flat, deg)
+        nodes = lobatto_nodes(flat, deg)
         t = np.unique(np.concatenate([nodes, 0.5 * (nodes[1:] + nodes[:-1])]))
         axes.append(t if t.size <= 1001 else np.linspace(0.0, 1.0, 1001))
     diff = patch.derivatives_grid(axes[0], axes[1], 0)[:, :, 0, 0] - _grid_points(data, axes[0], axes[1])
@@ -635,8 +623,8 @@ def fitted_patch(data: BlendingData, size: float) -> tuple[BSplineSurface, float
 
     Degree max(3, curve degrees) (at most 25) on the curves' knots, every span split into 1, 2,
     4, ... 64 pieces until the measured error is below ``FIT_RELATIVE_TARGET`` x size or
-    ``FIT_MAX_POLES`` / ``FIT_MAX_SAMPLES`` is reached; least squares on ``_nodes``. Returns (patch, measured max error,
-    description); the best attempt is kept.
+    ``FIT_MAX_POLES`` / ``FIT_MAX_SAMPLES`` is reached; least squares on ``lobatto_nodes``. Returns
+    (patch, measured max error, description); the best attempt is kept.
     """
     p0, cu_flat, _ = _compatible(data.v_curves, 1)
     q0, cv_flat, _ = _compatible(data.u_curves, 1)
@@ -651,7 +639,7 @@ def fitted_patch(data: BlendingData, size: float) -> tuple[BSplineSurface, float
     while pieces <= 64:
         u_flat = _refined_flat(cu_flat, p0, p, pieces)
         v_flat = _refined_flat(cv_flat, q0, q, pieces)
-        samples = _nodes(u_flat, p).size * _nodes(v_flat, q).size
+        samples = lobatto_nodes(u_flat, p).size * lobatto_nodes(v_flat, q).size
         if best is not None and (
             max(u_flat.size - p - 1, v_flat.size - q - 1) > FIT_MAX_POLES or samples > FIT_MAX_SAMPLES
         ):
@@ -836,16 +824,6 @@ class CoonsBilinear(_BlendedCoons):
         self._cache["data"] = BlendingData(0, uc, vc, k_mat)
         self._cache["size"] = size
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> CoonsBilinear:
-        """Build from the API's ``coons_bilinear`` object ``{at_u0, at_u1, at_v0, at_v1}`` (curve objects).
-
-        Raises:
-            InvalidInput: a missing or invalid curve (field names it), ``corner_mismatch``.
-        """
-        c = {name: required_curve(spec, name) for name in ("at_u0", "at_u1", "at_v0", "at_v1")}
-        return cls(at_u0=c["at_u0"], at_u1=c["at_u1"], at_v0=c["at_v0"], at_v1=c["at_v1"])
-
     def to_spec(self) -> dict[str, Any]:
         """The canonical form: curves on [0, 1], oriented, corners snapped."""
         return {"kind": self.kind, **_curves_spec(self, ("at_u0", "at_u1", "at_v0", "at_v1"))}
@@ -860,7 +838,7 @@ class CoonsBilinear(_BlendedCoons):
         Stretch always; Coons style for polynomial boundaries only (for rational ones OCCT blends the
         weights with a Boolean sum too, which can make them non-positive: OCCT then refuses).
         """
-        curves = _curves_spec(self, ("at_u0", "at_u1", "at_v0", "at_v1"))
+        curves = {name: getattr(self, name) for name in ("at_u0", "at_u1", "at_v0", "at_v1")}
         out = [Oracle("geomfill_stretch", {"type": "geomfill_coons", "style": "stretch", **curves}, informative=True)]
         if not self.data().rational:
             out.append(
@@ -929,12 +907,6 @@ class _HermiteCoons(_BlendedCoons):
         first = _COMPANION[boundary]
         return tuple(first[:1] + first[1] * k + first[2:] for k in range(1, self._order + 1))
 
-    @classmethod
-    def _kwargs(cls, spec: Mapping[str, Any]) -> dict[str, Any]:
-        out: dict[str, Any] = {name: required_curve(spec, name) for name in cls._fields}
-        out.update({name: spec.get(name) for name in cls._corner_fields.values()})
-        return out
-
     def to_spec(self) -> dict[str, Any]:
         """The canonical form: curves on [0, 1], oriented, corners snapped; corner data as given."""
         out: dict[str, Any] = {"kind": self.kind, **_curves_spec(self, self._fields)}
@@ -978,18 +950,6 @@ class CoonsBicubic(_HermiteCoons):
 
     def __post_init__(self) -> None:
         self._setup()
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> CoonsBicubic:
-        """Build from the API's ``coons_bicubic`` object (eight curve objects and optional ``twists``).
-
-        Raises:
-            InvalidInput: a missing or invalid curve, ``corner_mismatch``, ``inconsistent_cross_derivative``
-                (a derivative curve's end value differs from the boundary's tangent there),
-                ``inconsistent_twist`` (field ``twists.i.j``), ``bad_shape`` (twists).
-        """
-        return cls(**cls._kwargs(spec))
-
 
 @dataclass(frozen=True, eq=False)
 class CoonsBiquintic(_HermiteCoons):
@@ -1046,22 +1006,6 @@ class CoonsBiquintic(_HermiteCoons):
 
     def __post_init__(self) -> None:
         self._setup()
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> CoonsBiquintic:
-        """Build from the API's ``coons_biquintic`` object (twelve curve objects, optional corner data).
-
-        Raises:
-            InvalidInput: a missing or invalid curve; ``corner_mismatch`` (K[e, f], the boundaries);
-                ``inconsistent_cross_derivative`` (K[2k+e, f] or K[e, 2l+f] with k or l >= 1: a
-                derivative curve's end value differs from the boundary's derivative there, naming the
-                derivative curve); ``inconsistent_twist`` (K[2k+e, 2l+f], k, l >= 1: the u- and
-                v-curves imply different mixed derivatives, or a given corner field disagrees, naming
-                ``twists`` / ``duuv_at_corners`` / ``duvv_at_corners`` / ``duuvv_at_corners`` and the
-                corner ``e, f``); ``bad_shape`` (a corner field that is not 2 x 2 x 3).
-        """
-        return cls(**cls._kwargs(spec))
-
 
 # ----------------------------------------------------------------- examples
 def _bspline(
@@ -1149,8 +1093,7 @@ def bezier_boundary_data(net: np.ndarray, order: int = 1) -> dict[str, Any]:
     def diff(k: int, l: int) -> np.ndarray:
         if k > m or l > n:
             return np.zeros((max(m - k, 0) + 1, max(n - l, 0) + 1, 3))
-        d = np.diff(np.diff(net, n=k, axis=0), n=l, axis=1)
-        return d * (factorial(m) / factorial(m - k)) * (factorial(n) / factorial(n - l))
+        return derivative_net(net, k, l)
 
     def bez(poles: np.ndarray) -> dict[str, Any]:
         return {"kind": "bezier_curve", "poles": poles.tolist()}

@@ -42,7 +42,7 @@ not converge the fit is made in (u, v) itself, with the knot curves sampled as c
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from math import comb, factorial
 from typing import Any, ClassVar
@@ -50,10 +50,11 @@ from typing import Any, ClassVar
 import numpy as np
 
 from ..core import limits
-from ..core.basis import collocation_matrix, expand_knots
+from ..core.basis import expand_knots
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput
 from ..core.evaluation import rational_quotient
+from ..core.fitting import fit_grid, lobatto_nodes
 from ..core.surface import Conversion, Domain, Surface, identity_map
 from ..core.validate import (
     as_float_array,
@@ -63,7 +64,6 @@ from ..core.validate import (
     check_tolerance,
     check_weights,
     frozen,
-    reject_unknown_fields,
 )
 
 __all__ = [
@@ -162,32 +162,19 @@ def _crossing(c: np.ndarray, a: float, b: float, at: float) -> float | None:
     return float(np.clip(before.max() if before.size else re.min(), a, b))
 
 
-def _parse_knot_vector(value: Any, name: str) -> np.ndarray:
-    """JSON entries (numbers or ``{"poly": [c0, c1, ...]}``) -> (L, D+1) coefficients (increasing powers)."""
-    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence):
-        raise InvalidInput(
-            f"{name} must be a list of numbers and {{poly: [...]}} entries", code="bad_type", field=(name,)
-        )
+def knot_coefficients(entries: Sequence[float | Sequence[float]], name: str) -> np.ndarray:
+    """Knot vector entries (numbers, or coefficient lists c0, c1, ... of a polynomial in the other
+    parameter) -> (L, D+1) coefficients in increasing powers.
+
+    Raises:
+        InvalidInput: ``empty_array``, ``not_finite`` (naming ``name.<i>`` or ``name.<i>.poly``).
+    """
     rows: list[np.ndarray] = []
-    for i, entry in enumerate(value):
-        if isinstance(entry, Mapping):
-            extra = set(entry) - {"poly"}
-            if extra or "poly" not in entry:
-                raise InvalidInput(
-                    f"a curved knot is {{poly: [c0, c1, ...]}}; got keys {sorted(map(str, entry))}",
-                    code="bad_type",
-                    field=(name, i),
-                )
-            c = as_float_array(entry["poly"], (name, i, "poly"), ndim=1)
-        elif isinstance(entry, bool) or not isinstance(entry, int | float | np.integer | np.floating):
-            raise InvalidInput(
-                f"knot {i} must be a number or {{poly: [...]}}, got {type(entry).__name__}",
-                code="bad_type",
-                field=(name, i),
-            )
+    for i, entry in enumerate(entries):
+        if isinstance(entry, Sequence):
+            rows.append(as_float_array(list(entry), (name, i, "poly"), ndim=1))
         else:
-            c = as_float_array([entry], (name, i), ndim=1)
-        rows.append(c)
+            rows.append(as_float_array([entry], (name, i), ndim=1))
     if not rows:
         raise InvalidInput(f"{name} must not be empty", code="empty_array", field=(name,))
     width = max(r.size for r in rows)
@@ -418,13 +405,6 @@ class Fit:
     description: str
 
 
-def _lobatto(flat: np.ndarray, p: int) -> np.ndarray:
-    """p + 2 Chebyshev–Lobatto nodes in every knot span (ends included)."""
-    knots = np.unique(flat)
-    x = 0.5 - 0.5 * np.cos(np.pi * np.arange(p + 2) / (p + 1))
-    return np.unique(np.concatenate([a + (b - a) * x for a, b in zip(knots[:-1], knots[1:], strict=True)]))
-
-
 #: span fractions of the check grid (none of them is a Chebyshev–Lobatto node for degrees 1..8).
 _CHECK_FRACTIONS = np.array([0.0, 0.1, 0.3, 0.45, 0.55, 0.7, 0.9])
 #: worst check points refined by the local search, its grid per point and its rounds.
@@ -448,12 +428,6 @@ def _refine(flat: np.ndarray, span_err: np.ndarray, target: float, budget: int) 
     bad = bad[np.argsort(-span_err[bad])][:budget]
     mids = 0.5 * (knots[bad] + knots[bad + 1])
     return np.sort(np.concatenate([flat, mids]))
-
-
-def _least_squares(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """min |a x - b| for a tall full-rank collocation matrix (QR; every span holds enough nodes)."""
-    q, r = np.linalg.qr(a)
-    return np.linalg.solve(r, q.T @ b)  # type: ignore[no-any-return]
 
 
 def _span_of(knots: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -503,8 +477,8 @@ def fit_surface(
     Each step fits the poles on a tensor grid of p + 2 (q + 2) Chebyshev–Lobatto nodes per knot
     span, merged with the parameters of the points that ``curves`` returns at the span ends (so the
     grid contains points of every special curve); the tensor least-squares problem is separable and
-    solved direction by direction (``lstsq``). The error is then measured on a *different* grid
-    (7 points per span at fractions 0, .1, .3, .45, .55, .7, .9, plus the domain end), at the points
+    solved direction by direction (``core.fitting.fit_grid``, QR). The error is then measured on a
+    *different* grid (7 points per span at fractions 0, .1, .3, .45, .55, .7, .9, plus the domain end), at the points
     ``curves`` returns for the check grid's rows and columns, and by a local search (shrinking
     9 x 9 grids) around the 24 worst of those points; spans whose error exceeds ``target`` are
     halved (worst first, within ``max_poles``). The best step is returned.
@@ -525,7 +499,7 @@ def fit_surface(
     step = 0
     box = ((float(u_flat[0]), float(u_flat[-1])), (float(v_flat[0]), float(v_flat[-1])))
     for step in range(1, FIT_MAX_STEPS + 1):
-        us, vs = _lobatto(u_flat, p), _lobatto(v_flat, q)
+        us, vs = lobatto_nodes(u_flat, p), lobatto_nodes(v_flat, q)
         if curves is not None:
             cu, cv = curves(np.unique(u_flat), np.unique(v_flat))
             us = np.unique(np.concatenate([us, cu]))
@@ -533,12 +507,9 @@ def fit_surface(
         nu, nv = u_flat.size - p - 1, v_flat.size - q - 1
         if best is not None and us.size * vs.size > FIT_MAX_GRID:
             break
-        data = grid_values(us, vs)  # (Mu, Mv, 3)
-        au = collocation_matrix(u_flat, p, nu, us)
-        av = collocation_matrix(v_flat, q, nv, vs)
-        tmp = _least_squares(au, data.reshape(us.size, -1)).reshape(nu, vs.size, 3)
-        poles = _least_squares(av, np.swapaxes(tmp, 0, 1).reshape(vs.size, -1))
-        patch = BSplineSurface.from_flat(p, q, u_flat, v_flat, np.swapaxes(poles.reshape(nv, nu, 3), 0, 1))
+        # every span holds p + 2 (q + 2) nodes: full column rank, QR
+        poles = fit_grid(grid_values(us, vs), u_flat, p, us, v_flat, q, vs, "qr")  # data (Mu, Mv, 3)
+        patch = BSplineSurface.from_flat(p, q, u_flat, v_flat, poles)
 
         def err_at(a: np.ndarray, b: np.ndarray, patch: BSplineSurface = patch) -> np.ndarray:
             return np.linalg.norm(patch.derivatives(a, b, 0)[:, 0, 0] - point_values(a, b), axis=-1)  # type: ignore[no-any-return]
@@ -733,31 +704,6 @@ class CurvedKnotSurface(Surface):
                 )
 
     # ----------------------------------------------------------------- spec
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> CurvedKnotSurface:
-        """Build from the API's ``curved_knot`` object (``service.schemas.CurvedKnotModel``).
-
-        Raises:
-            InvalidInput: a field breaks its rule (the field path names it).
-        """
-        spec = reject_unknown_fields(
-            spec,
-            cls.kind,
-            ("u_degree", "v_degree", "poles", "weights", "u_knot_vector", "v_knot_vector", "tolerance"),
-        )
-        for key in ("u_degree", "v_degree", "poles", "u_knot_vector", "v_knot_vector"):
-            if spec.get(key) is None:
-                raise InvalidInput(f"{key} is required", code="missing_field", field=(key,))
-        return cls(
-            spec["u_degree"],
-            spec["v_degree"],
-            _parse_knot_vector(spec["u_knot_vector"], "u_knot_vector"),
-            _parse_knot_vector(spec["v_knot_vector"], "v_knot_vector"),
-            spec["poles"],
-            spec.get("weights"),
-            spec.get("tolerance"),
-        )
-
     def to_spec(self) -> dict[str, Any]:
         def entries(c: np.ndarray) -> list[Any]:
             out: list[Any] = []

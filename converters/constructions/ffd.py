@@ -31,24 +31,22 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from math import comb
 from typing import Any, ClassVar
 
 import numpy as np
 
 from ..core import limits
-from ..core.basis import bernstein, expand_knots
+from ..core.basis import bernstein, binomials, expand_knots
 from ..core.bspline import BSplineSurface
-from ..core.errors import InvalidInput, prefixed
+from ..core.errors import InvalidInput
 from ..core.operations import clamp, extract_bezier
 from ..core.surface import Conversion, Domain, Surface
-from ..core.validate import as_float_array, check_degree, check_nder, check_tolerance, frozen, reject_unknown_fields
+from ..core.validate import as_float_array, check_degree, check_nder, check_tolerance, frozen
 from .curved_knot import fit_surface
 
 __all__ = [
     "Lattice",
     "FFDSurface",
-    "lattice_from_spec",
     "deform_points",
     "bernstein_product",
     "compose_bezier",
@@ -77,24 +75,6 @@ _CHUNK = 65536
 
 
 # ============================================================ Bernstein helpers
-def _bernstein_derivatives(n: int, t: np.ndarray, nder: int) -> np.ndarray:
-    """(k, nder+1, n+1): d^r/dt^r B_i^n(t) = n!/(n-r)! Σ_j (-1)^(r-j) C(r, j) B_{i-j}^{n-r}(t)."""
-    t = np.asarray(t, dtype=np.float64).ravel()
-    out = np.zeros((t.size, nder + 1, n + 1))
-    for r in range(nder + 1):
-        if r > n:
-            break
-        low = bernstein(n - r, t)  # (k, n-r+1)
-        fac = float(np.prod(np.arange(n - r + 1, n + 1))) if r else 1.0
-        for j in range(r + 1):
-            out[:, r, j : j + n - r + 1] += (-1) ** (r - j) * comb(r, j) * fac * low
-    return out
-
-
-def _binomials(n: int) -> np.ndarray:
-    return np.array([comb(n, i) for i in range(n + 1)], dtype=np.float64)
-
-
 def bernstein_product(f: np.ndarray, g: np.ndarray) -> np.ndarray:
     """The product of two tensor Bernstein polynomials, in Bernstein form (exact formula).
 
@@ -108,13 +88,13 @@ def bernstein_product(f: np.ndarray, g: np.ndarray) -> np.ndarray:
     a, b = f.shape[0] - 1, f.shape[1] - 1
     c, d = g.shape[0] - 1, g.shape[1] - 1
     tail = (1,) * (g.ndim - 2)
-    fs = f * _binomials(a)[:, None] * _binomials(b)[None, :]
-    gs = g * (_binomials(c)[:, None] * _binomials(d)[None, :]).reshape((c + 1, d + 1) + tail)
+    fs = f * binomials(a)[:, None] * binomials(b)[None, :]
+    gs = g * (binomials(c)[:, None] * binomials(d)[None, :]).reshape((c + 1, d + 1) + tail)
     h = np.zeros((a + c + 1, b + d + 1) + g.shape[2:])
     for r in range(a + 1):
         for s in range(b + 1):
             h[r : r + c + 1, s : s + d + 1] += fs[r, s] * gs
-    return h / (_binomials(a + c)[:, None] * _binomials(b + d)[None, :]).reshape((a + c + 1, b + d + 1) + tail)
+    return h / (binomials(a + c)[:, None] * binomials(b + d)[None, :]).reshape((a + c + 1, b + d + 1) + tail)
 
 
 # ============================================================ the lattice
@@ -314,7 +294,8 @@ class Lattice:
         values (k, dim), gradient (k, dim_out, dim), Hessian (k, dim_out, dim, dim)."""
         dim = self.dim
         k = c.shape[0]
-        bs = [_bernstein_derivatives(d, c[:, a], nder) for a, d in enumerate(self.degrees)]  # (k, nder+1, d+1)
+        # (k, nder+1, d+1) per axis: the Bernstein basis and its derivatives
+        bs = [np.stack([bernstein(d, c[:, a], r) for r in range(nder + 1)], axis=1) for a, d in enumerate(self.degrees)]
         poles = self.poles
         assert poles is not None
 
@@ -379,50 +360,6 @@ def _identity_poles(origin: np.ndarray, axes: np.ndarray, degrees: tuple[int, ..
     grids = np.meshgrid(*[np.arange(d + 1) / d for d in degrees], indexing="ij")
     local = np.stack(grids, axis=-1)  # (l+1, m+1, (n+1), dim)
     return origin + local @ axes  # type: ignore[no-any-return]
-
-
-def lattice_from_spec(spec: Any) -> Lattice:
-    """Build a ``Lattice`` from the API's lattice object (``service.schemas.LatticeModel``).
-
-    Raises:
-        InvalidInput: a rule of ``Lattice`` broken, ``conflicting_fields`` (both ``poles`` and
-            ``displacements``), ``missing_field``, ``unknown_field``; fields relative to the lattice.
-    """
-    if not isinstance(spec, Mapping):
-        raise InvalidInput("a lattice must be a JSON object", code="bad_type", field=())
-    allowed = ("origin", "axes", "degrees", "poles", "displacements", "outside")
-    for key in spec:
-        if key not in allowed:
-            raise InvalidInput(
-                f"unknown lattice field {key!r}; known fields: {', '.join(allowed)}",
-                code="unknown_field",
-                field=(str(key),),
-            )
-    for key in ("origin", "axes", "degrees"):
-        if spec.get(key) is None:
-            raise InvalidInput(f"{key} is required", code="missing_field", field=(key,))
-    outside = spec.get("outside") or "extrapolate"
-    if spec.get("displacements") is not None:
-        if spec.get("poles") is not None:
-            raise InvalidInput(
-                "give either poles (the full lattice) or displacements (offsets from the identity), not both",
-                code="conflicting_fields",
-                field=("displacements",),
-            )
-        raw = spec["displacements"]
-        if isinstance(raw, str | bytes | Mapping) or not isinstance(raw, Sequence):
-            raise InvalidInput("displacements must be a list", code="bad_type", field=("displacements",))
-        pairs = []
-        for n, d in enumerate(raw):
-            if not isinstance(d, Mapping) or set(d) != {"index", "offset"}:
-                raise InvalidInput(
-                    "a displacement is {index: [i, j(, k)], offset: [dx, dy(, dz)]}",
-                    code="bad_type",
-                    field=("displacements", n),
-                )
-            pairs.append((d["index"], d["offset"]))
-        return Lattice.from_displacements(spec["origin"], spec["axes"], spec["degrees"], pairs, outside)
-    return Lattice(spec["origin"], spec["axes"], spec["degrees"], spec.get("poles"), outside)
 
 
 def deform_points(lattice: Lattice, points: Any) -> np.ndarray:
@@ -522,29 +459,6 @@ class FFDSurface(Surface):
         object.__setattr__(self, "tolerance", tol)
         # the parameter domain is the target's (a triangle for triangular kinds)
         object.__setattr__(self, "tensor_domain", self.target.tensor_domain)
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> FFDSurface:
-        """Build from ``{kind: ffd, lattice, target, tolerance?}`` (``service.schemas.FFDModel``).
-
-        Raises:
-            InvalidInput: a rule broken, with the field path under ``lattice`` or ``target``.
-        """
-        from ..kinds import build  # kinds imports this module
-
-        spec = reject_unknown_fields(spec, cls.kind, ("lattice", "target", "tolerance"))
-        for key in ("lattice", "target"):
-            if spec.get(key) is None:
-                raise InvalidInput(f"{key} is required", code="missing_field", field=(key,))
-        try:
-            lattice = lattice_from_spec(spec["lattice"])
-        except InvalidInput as exc:
-            raise prefixed(exc, "lattice") from None
-        try:
-            target = build(spec["target"])
-        except InvalidInput as exc:
-            raise prefixed(exc, "target") from None
-        return cls(lattice, target, spec.get("tolerance"))
 
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": self.kind, "lattice": self.lattice.to_spec(), "target": self.target.to_spec()}

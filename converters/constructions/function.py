@@ -9,15 +9,14 @@ math-spec §1.6 (Ch.9 §2(4)): ``f(x, y) = Σ b_ij B_i^m(x') B_j^n(y')`` with ``
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from math import factorial
 from typing import Any
 
 import numpy as np
 
 from ..core import limits
-from ..core.basis import bernstein
+from ..core.basis import bernstein, derivative_net
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput
 from ..core.surface import Conversion, Domain, Surface, identity_map
@@ -42,8 +41,7 @@ def bernstein_derivatives(coefficients: np.ndarray, t: np.ndarray, nder: int) ->
     m = c.shape[0] - 1
     out = np.zeros((t.size, nder + 1) + c.shape[1:])
     for d in range(min(nder, m) + 1):
-        diff = np.diff(c, n=d, axis=0) * (factorial(m) / factorial(m - d))
-        out[:, d] = np.tensordot(bernstein(m - d, t), diff, axes=(1, 0))
+        out[:, d] = np.tensordot(bernstein(m - d, t), derivative_net(c, d), axes=(1, 0))
     return out
 
 
@@ -103,21 +101,6 @@ class FunctionSurface(Surface):
         object.__setattr__(self, "x_range", frozen(_range(self.x_range, "x_range")))
         object.__setattr__(self, "y_range", frozen(_range(self.y_range, "y_range")))
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> FunctionSurface:
-        """Build from the API's ``function`` object (``x_range``/``y_range`` default to [0, 1]).
-
-        Raises:
-            InvalidInput: missing or malformed coefficients, degree outside 1..25, an empty range.
-        """
-        if spec.get("coefficients") is None:
-            raise InvalidInput("coefficients are required", code="missing_field", field=("coefficients",))
-        return cls(
-            spec["coefficients"],
-            spec.get("x_range", [0.0, 1.0]),  # type: ignore[arg-type]
-            spec.get("y_range", [0.0, 1.0]),  # type: ignore[arg-type]
-        )
-
     def to_spec(self) -> dict[str, Any]:
         return {
             "kind": self.kind,
@@ -144,7 +127,7 @@ class FunctionSurface(Surface):
         n = self.degrees[1]
         for a in range(nder + 1):
             for b in range(min(nder - a, n) + 1):
-                diff = np.diff(du[:, a], n=b, axis=1) * (factorial(n) / factorial(n - b))  # (k, n-b+1)
+                diff = derivative_net(du[:, a].T, b).T  # (k, n-b+1)
                 out[:, a, b, 2] = np.einsum("kj,kj->k", diff, bernstein(n - b, v))
         out[:, 0, 0, 0] = x0 + u * (x1 - x0)
         out[:, 0, 0, 1] = y0 + v * (y1 - y0)

@@ -22,7 +22,7 @@ from ..core import limits
 from ..core.basis import bernstein, collocation_matrix
 from ..core.bezier import BezierSurface
 from ..core.bspline import BSplineSurface
-from ..core.curves import BSplineCurve, check_sections, curve_from_spec, make_compatible
+from ..core.curves import BSplineCurve, check_sections, make_compatible
 from ..core.errors import InvalidInput, prefixed
 from ..core.surface import Conversion, Domain, Oracle, Surface, identity_map
 from ..core.validate import as_float_array, check_degree, check_points, frozen
@@ -319,20 +319,6 @@ class InterpolationSurface(Surface):
         )
 
     # ----------------------------------------------------------------- spec
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> InterpolationSurface:
-        """Build from the API's ``interpolation`` object (field names of ``service.schemas.InterpolationModel``)."""
-        return cls(
-            spec.get("points"),  # type: ignore[arg-type]
-            spec.get("u_params"),
-            spec.get("v_params"),
-            spec.get("method", "bspline"),
-            spec.get("u_degree", 3),
-            spec.get("v_degree", 3),
-            spec.get("parametrization", "chord_length"),
-            spec.get("bezier_solver", "matrix"),
-        )
-
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {
             "kind": self.kind,
@@ -515,15 +501,6 @@ class SkinningSurface(Surface):
         )
         self._solved.update(u=frozen(u), p=p, surface=surf, compatible=tuple(compat), method=desc)
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> SkinningSurface:
-        """Build from the API's ``skinning`` object (``service.schemas.SkinningModel``)."""
-        raw = spec.get("sections")
-        if isinstance(raw, str | bytes | Mapping) or not isinstance(raw, Sequence):
-            raise InvalidInput("sections must be a list of curves", code="bad_type", field=("sections",))
-        curves = tuple(curve_from_spec(c, ("sections", i)) for i, c in enumerate(raw))
-        return cls(curves, spec.get("u_params"), spec.get("u_degree", 3), spec.get("parametrization", "chord_length"))
-
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {
             "kind": self.kind,
@@ -585,7 +562,7 @@ class SkinningSurface(Surface):
     def oracles(self) -> list[Oracle]:
         s = self.surface
         u_flat, _ = s.flat_knots()
-        sections = [c.to_spec() for c in self.sections]
+        sections = list(self.sections)
         exact = {
             "type": "bspline_interpolation",
             "sections": sections,

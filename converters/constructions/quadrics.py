@@ -11,7 +11,7 @@ parametrization (§2.2), whose native evaluator is the stereographic formula.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -37,9 +37,7 @@ from .revolution import (
     grid_param_map,
     nine_point_circle,
     number_field,
-    optional_field,
     point_field,
-    reject_unknown_fields,
     revolve_derivatives,
     revolve_patches,
 )
@@ -279,10 +277,6 @@ def _sphere_oracle(center: np.ndarray, radius: float) -> list[Oracle]:
     return [Oracle("sphere", {"type": "sphere", "center": center.tolist(), "radius": radius})]
 
 
-def _radius_center(spec: Mapping[str, Any]) -> tuple[Any, Any]:
-    return optional_field(spec, "radius", 1.0), optional_field(spec, "center", [0.0, 0.0, 0.0])
-
-
 class _SpherePiece(Surface):
     """Shared parts of the sphere kinds: radius, center, the closed form and the OCCT sphere."""
 
@@ -301,15 +295,6 @@ class _SpherePiece(Surface):
 
     def __post_init__(self) -> None:
         _validate_sphere(self)
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> Any:
-        """Build from ``{kind, radius?: 1, center?: [0,0,0]}`` (nothing else is accepted).
-
-        Raises:
-            InvalidInput: a field breaks its rule.
-        """
-        return cls(*_radius_center(reject_unknown_fields(spec, cls.kind, ("radius", "center"))))  # type: ignore[call-arg]
 
     def to_spec(self) -> dict[str, Any]:
         return {"kind": self.kind, "radius": float(self.radius), "center": self.center.tolist()}
@@ -440,16 +425,6 @@ class SphereSurface(_SpherePiece):
         object.__setattr__(self, "method", choice_field(self.method, "method", SPHERE_METHODS))
         self._cache["schemes"] = _sphere_schemes(self.method)
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> SphereSurface:
-        """Build from ``{kind: sphere, radius?: 1, center?: [0,0,0], method?: "revolution"}``.
-
-        Raises:
-            InvalidInput: a field breaks its rule.
-        """
-        spec = reject_unknown_fields(spec, cls.kind, ("radius", "center", "method"))
-        return cls(*_radius_center(spec), optional_field(spec, "method", "revolution"))
-
     def to_spec(self) -> dict[str, Any]:
         return {"kind": self.kind, "radius": float(self.radius), "center": self.center.tolist(), "method": self.method}
 
@@ -520,25 +495,6 @@ class EllipsoidSurface(Surface):
             set_(self, name, number_field(getattr(self, name), name, positive=True))
         set_(self, "center", point_field(self.center, "center"))
         set_(self, "method", choice_field(self.method, "method", ELLIPSOID_METHODS))
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> EllipsoidSurface:
-        """Build from ``{kind: ellipsoid, a, b, c, center?: [0,0,0], method?: "affine_sphere"}``.
-
-        Raises:
-            InvalidInput: a field breaks its rule.
-        """
-        spec = reject_unknown_fields(spec, cls.kind, ("a", "b", "c", "center", "method"))
-        for name in ("a", "b", "c"):
-            if spec.get(name) is None:
-                raise InvalidInput(f"semi-axis {name} is required", code="missing_field", field=(name,))
-        return cls(
-            spec["a"],
-            spec["b"],
-            spec["c"],
-            optional_field(spec, "center", [0.0, 0.0, 0.0]),
-            optional_field(spec, "method", "affine_sphere"),
-        )
 
     def to_spec(self) -> dict[str, Any]:
         return {

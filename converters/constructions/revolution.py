@@ -19,7 +19,7 @@ Thm 7.5.3 / corrected Thm 7.5.2 bicubic pieces), so the cross-check compares two
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -27,7 +27,7 @@ import numpy as np
 
 from ..core.bezier import elevate_net
 from ..core.bspline import BSplineSurface
-from ..core.curves import BSplineCurve, curve_from_spec
+from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput
 from ..core.surface import Conversion, Domain, Oracle, ParamMap, Surface, identity_map
 from ..core.validate import (
@@ -36,9 +36,7 @@ from ..core.validate import (
     choice_field,
     frozen,
     number_field,
-    optional_field,
     point_field,
-    reject_unknown_fields,
 )
 
 __all__ = [
@@ -701,25 +699,6 @@ class RevolutionSurface(Surface):
         self._cache["scheme"] = _scheme_for(resolved, angle)
 
     # ----------------------------------------------------------------- spec
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> RevolutionSurface:
-        """Build from ``{kind: revolution, generatrix, axis_origin?, axis_direction?, angle?, method?}``.
-
-        Raises:
-            InvalidInput: a field breaks its rule (the field path names it).
-        """
-        spec = reject_unknown_fields(spec, cls.kind, ("generatrix", "axis_origin", "axis_direction", "angle", "method"))
-        if spec.get("generatrix") is None:
-            raise InvalidInput("generatrix (a curve) is required", code="missing_field", field=("generatrix",))
-        curve = curve_from_spec(spec["generatrix"], ("generatrix",))
-        return cls(
-            curve,
-            optional_field(spec, "axis_origin", [0.0, 0.0, 0.0]),
-            optional_field(spec, "axis_direction", [0.0, 0.0, 1.0]),
-            optional_field(spec, "angle", TAU),
-            optional_field(spec, "method", "auto"),
-        )
-
     def to_spec(self) -> dict[str, Any]:
         return {
             "kind": self.kind,
@@ -796,7 +775,7 @@ class RevolutionSurface(Surface):
                 "revolution",
                 {
                     "type": "revolution",
-                    "generatrix": self.generatrix.to_spec(),
+                    "generatrix": self.generatrix,
                     "axis_origin": self.axis_origin.tolist(),
                     "axis_direction": self.axis_direction.tolist(),
                 },
@@ -896,24 +875,6 @@ class TorusSurface(Surface):
         set_(self, "center", point_field(self.center, "center"))
         set_(self, "method", choice_field(self.method, "method", TORUS_METHODS))
         self._cache["scheme"] = _scheme_for(self.method, TAU)
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> TorusSurface:
-        """Build from ``{kind: torus, major_radius, minor_radius, center?, method?}``.
-
-        Raises:
-            InvalidInput: a field breaks its rule.
-        """
-        spec = reject_unknown_fields(spec, cls.kind, ("major_radius", "minor_radius", "center", "method"))
-        for name in ("major_radius", "minor_radius"):
-            if spec.get(name) is None:
-                raise InvalidInput(f"{name} is required", code="missing_field", field=(name,))
-        return cls(
-            spec["major_radius"],
-            spec["minor_radius"],
-            optional_field(spec, "center", [0.0, 0.0, 0.0]),
-            optional_field(spec, "method", "seven_point"),
-        )
 
     def to_spec(self) -> dict[str, Any]:
         return {

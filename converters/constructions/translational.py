@@ -8,7 +8,7 @@ B-spline has the knots of c1 along u and of c2 along v, poles ``A_i + B_j - a`` 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from math import sqrt
 from typing import Any
@@ -16,26 +16,14 @@ from typing import Any
 import numpy as np
 
 from ..core.bspline import BSplineSurface
-from ..core.curves import BSplineCurve, curve_from_spec
+from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput
 from ..core.surface import Conversion, Domain, Surface, identity_map
 
-__all__ = ["TranslationalSurface", "required_curve", "curves_size", "JOIN_TOLERANCE", "EXAMPLES"]
+__all__ = ["TranslationalSurface", "curves_size", "JOIN_TOLERANCE", "EXAMPLES"]
 
 #: end points of curves that must meet may differ by this much, relative to the curves' size.
 JOIN_TOLERANCE = 1e-9
-
-
-def required_curve(spec: Mapping[str, Any], name: str) -> BSplineCurve:
-    """The curve object ``spec[name]`` (errors name ``(name, ...)``).
-
-    Raises:
-        InvalidInput: the field is missing (``missing_field``) or not a valid curve.
-    """
-    value = spec.get(name)
-    if value is None:
-        raise InvalidInput(f"{name} (a curve) is required", code="missing_field", field=(name,))
-    return curve_from_spec(value, (name,))
 
 
 def curves_size(curves: Sequence[BSplineCurve]) -> float:
@@ -80,16 +68,6 @@ class TranslationalSurface(Surface):
             )
         object.__setattr__(self, "c1", c1)
         object.__setattr__(self, "c2", c2)
-
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> TranslationalSurface:
-        """Build from the API's ``translational`` object ``{c1, c2}`` (curve objects).
-
-        Raises:
-            InvalidInput: a missing or invalid curve; ``curves_not_joined`` (field ``c2``) when
-                c2(0) != c1(0).
-        """
-        return cls(required_curve(spec, "c1"), required_curve(spec, "c2"))
 
     def to_spec(self) -> dict[str, Any]:
         return {"kind": self.kind, "c1": self.c1.to_spec(), "c2": self.c2.to_spec()}

@@ -53,6 +53,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from ..core import limits
+from ..core.basis import bernstein_triangle, triangle_indices
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput, OutOfDomain, prefixed
 from ..core.evaluation import rational_quotient, unit_normals
@@ -64,7 +65,6 @@ from ..core.validate import (
     check_points,
     check_weights,
     frozen,
-    reject_unknown_fields,
 )
 
 __all__ = [
@@ -119,11 +119,6 @@ Spec = dict[str, Any]
 
 
 # ============================================================ index layouts
-def triangle_indices(n: int) -> np.ndarray:
-    """(m, 3) integer array of the indices (i, j, k), i + j + k = n, in canonical order (i outer, j inner)."""
-    return np.array([(i, j, n - i - j) for i in range(n + 1) for j in range(n + 1 - i)], dtype=np.int64)
-
-
 def to_dense(flat: np.ndarray, n: int) -> np.ndarray:
     """Flat (m, d) net in canonical order -> dense (n+1, n+1, d), ``N[i, j] = T_{i, j, n-i-j}``, zeros elsewhere."""
     flat = np.asarray(flat, dtype=np.float64)
@@ -248,12 +243,8 @@ def tangent_plane_points(flat_h: np.ndarray, n: int, bary: np.ndarray) -> np.nda
 
 
 def bernstein_sum(flat: np.ndarray, n: int, bary: np.ndarray) -> np.ndarray:
-    """The direct sum (7.3.5) ``Σ n!/(i! j! k!) u^i v^j w^k T_ijk``: (k, d)."""
-    b = np.asarray(bary, dtype=np.float64).reshape(-1, 3)
-    idx = triangle_indices(n)
-    coef = np.array([factorial(n) // (factorial(i) * factorial(j) * factorial(k)) for i, j, k in idx], dtype=float)
-    basis = coef * np.prod(b[:, None, :] ** idx[None, :, :], axis=-1)
-    return basis @ np.asarray(flat, dtype=np.float64)  # type: ignore[no-any-return]
+    """The direct sum (7.3.5) ``Σ n!/(i! j! k!) u^i v^j w^k T_ijk`` (``basis.bernstein_triangle``): (k, d)."""
+    return bernstein_triangle(n, bary) @ np.asarray(flat, dtype=np.float64)  # type: ignore[no-any-return]
 
 
 def domain_form(flat: np.ndarray, n: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -468,10 +459,6 @@ def _bezier_patch(net_h: np.ndarray, rational: bool) -> BSplineSurface:
 
 
 # ============================================================ field validation
-def _reject_unknown(spec: Any, allowed: Sequence[str]) -> Mapping[str, Any]:
-    return reject_unknown_fields(spec, TriangularBezierSurface.kind, allowed)
-
-
 def _check_triangle(value: Any, name: str = "domain_triangle") -> np.ndarray:
     tri = as_float_array(value, (name,), ndim=2)
     if tri.shape != (3, 2):
@@ -563,44 +550,29 @@ class TriangularBezierSurface(Surface):
 
     # ----------------------------------------------------------------- spec
     @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> TriangularBezierSurface:
-        """Build from ``{kind: triangular_bezier, degree, poles: [{index, point, weight?}], domain_triangle?,
-        conversion?}`` (``service.schemas.TriangularBezierModel``).
+    def from_poles(
+        cls,
+        degree: int,
+        poles: Sequence[tuple[Sequence[int], Any, float | None]],
+        domain_triangle: Any = None,
+        conversion: str = "degenerate",
+    ) -> TriangularBezierSurface:
+        """Build from ``(index [i, j, k], point, weight or None)`` items in any order.
 
         Raises:
-            InvalidInput: ``missing_field``, ``bad_type``, ``degree_out_of_range``, ``bad_index``,
-                ``duplicate_index``, ``missing_index``, ``weights_all_or_none``, ``weight_not_positive``,
-                ``weight_ratio_too_large``, ``not_finite``, ``coordinate_too_large``, ``bad_shape``,
-                ``degenerate_triangle``, ``unknown_method``, ``unknown_field``; the field path names the
-                pole (``poles.<p>.index`` / ``.point`` / ``.weight``).
+            InvalidInput: ``degree_out_of_range``, ``bad_index``, ``duplicate_index``, ``missing_index``,
+                ``weights_all_or_none``, ``weight_not_positive``, ``weight_ratio_too_large``,
+                ``not_finite``, ``coordinate_too_large``, ``bad_shape``, ``degenerate_triangle``,
+                ``unknown_method``; the field path names the pole (``poles.<p>.index`` / ``.point`` /
+                ``.weight``).
         """
-        spec = _reject_unknown(spec, ("degree", "poles", "domain_triangle", "conversion"))
-        if spec.get("degree") is None:
-            raise InvalidInput("degree is required", code="missing_field", field=("degree",))
-        n = check_degree(spec["degree"], ("degree",))
-        raw = spec.get("poles")
-        if raw is None:
-            raise InvalidInput("poles are required", code="missing_field", field=("poles",))
-        if isinstance(raw, str | bytes | Mapping) or not isinstance(raw, Sequence):
-            raise InvalidInput("poles must be a list of {index, point, weight?}", code="bad_type", field=("poles",))
+        n = check_degree(degree, ("degree",))
         m = (n + 1) * (n + 2) // 2
         seen: dict[tuple[int, int, int], int] = {}
         points: list[np.ndarray] = []
         weights: list[float | None] = []
-        for p, item in enumerate(raw):
-            if not isinstance(item, Mapping):
-                raise InvalidInput("a pole must be {index, point, weight?}", code="bad_type", field=("poles", p))
-            for key in item:
-                if key not in ("index", "point", "weight"):
-                    raise InvalidInput(
-                        f"unknown field {key!r} of a pole; known: index, point, weight",
-                        code="unknown_field",
-                        field=("poles", p, str(key)),
-                    )
-            for key in ("index", "point"):
-                if item.get(key) is None:
-                    raise InvalidInput(f"{key} is required", code="missing_field", field=("poles", p, key))
-            ijk = _check_index(item["index"], n, p)
+        for p, (index, point, wt) in enumerate(poles):
+            ijk = _check_index(index, n, p)
             if ijk in seen:
                 raise InvalidInput(
                     f"index {list(ijk)} appears twice (poles {seen[ijk]} and {p}); each index exactly once",
@@ -609,14 +581,11 @@ class TriangularBezierSurface(Surface):
                 )
             seen[ijk] = p
             try:
-                pt = check_points([item["point"]], ("point",), ndim=1)[0]
+                pt = check_points([point], ("point",), ndim=1)[0]
             except InvalidInput as exc:
                 exc.field = ("point",)
                 raise prefixed(exc, "poles", p) from None
             points.append(pt)
-            wt = item.get("weight")
-            if wt is not None and (isinstance(wt, bool) or not isinstance(wt, int | float | np.integer | np.floating)):
-                raise InvalidInput("weight must be a number", code="bad_type", field=("poles", p, "weight"))
             weights.append(None if wt is None else float(wt))
         if len(seen) != m:
             missing = [list(ijk) for ijk in map(tuple, triangle_indices(n).tolist()) if ijk not in seen]
@@ -635,7 +604,7 @@ class TriangularBezierSurface(Surface):
                 field=("poles", p, "weight"),
             )
         order = [seen[tuple(ijk)] for ijk in triangle_indices(n).tolist()]
-        poles = np.array([points[p] for p in order])
+        poles_arr = np.array([points[p] for p in order])
         w_arr = None
         if all(given):
             w_raw = np.array([weights[p] for p in order], dtype=np.float64)
@@ -645,9 +614,8 @@ class TriangularBezierSurface(Surface):
                 pos = exc.field[1] if len(exc.field) > 1 else None
                 exc.field = ("poles",) if pos is None else ("poles", order[int(pos)], "weight")
                 raise
-        tri = spec.get("domain_triangle")
-        conversion = spec.get("conversion")
-        return cls(n, poles, w_arr, tri, "degenerate" if conversion is None else conversion)
+        return cls(n, poles_arr, w_arr, domain_triangle, conversion)
+
 
     def to_spec(self) -> dict[str, Any]:
         items: list[dict[str, Any]] = []
@@ -670,21 +638,9 @@ class TriangularBezierSurface(Surface):
         conversion: str = "degenerate",
     ) -> TriangularBezierSurface:
         """Build from ``{(i, j, k): point}`` (and ``{(i, j, k): weight}``); the degree is i + j + k."""
-        first = next(iter(net))
-        n = int(sum(first))
-        spec: Spec = {
-            "kind": cls.kind,
-            "degree": n,
-            "poles": [
-                {"index": list(ijk), "point": list(np.asarray(pt, dtype=float))}
-                | ({} if weights is None else {"weight": weights[ijk]})
-                for ijk, pt in net.items()
-            ],
-            "conversion": conversion,
-        }
-        if domain_triangle is not None:
-            spec["domain_triangle"] = np.asarray(domain_triangle, dtype=float).tolist()
-        return cls.from_spec(spec)
+        n = int(sum(next(iter(net))))
+        items = [(ijk, pt, None if weights is None else weights[ijk]) for ijk, pt in net.items()]
+        return cls.from_poles(n, items, domain_triangle, conversion)
 
     @classmethod
     def functional(

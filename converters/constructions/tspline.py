@@ -569,37 +569,30 @@ def _topology(st: np.ndarray, edges_in: np.ndarray, elementary: bool = False) ->
     )
 
 
-# ======================================================================= input parsing
-def _vertices_from_spec(raw: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-    if isinstance(raw, str | bytes | Mapping) or not isinstance(raw, Sequence):
-        raise InvalidInput("vertices must be a list of {s, t, point, weight?}", code="bad_type", field=("vertices",))
-    st = np.empty((len(raw), 2))
+# ======================================================================= input arrays
+def vertex_arrays(
+    vertices: Sequence[tuple[float, float, Any, float | None]],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """``(s, t, point, weight or None)`` per vertex -> (n, 2) knot coordinates, (n, 3) points, weights.
+
+    Weights are all-or-default: a vertex without a weight has weight 1 when any other has one.
+
+    Raises:
+        InvalidInput: ``not_finite`` (``vertices.<i>.s`` / ``.t``), a point rule (``vertices.<i>.point``).
+    """
+    st = np.empty((len(vertices), 2))
     pts: list[Any] = []
-    w = np.ones(len(raw))
+    w = np.ones(len(vertices))
     any_weight = False
-    for i, v in enumerate(raw):
-        if not isinstance(v, Mapping):
-            raise InvalidInput(
-                "a vertex must be an object {s, t, point, weight?}", code="bad_type", field=("vertices", i)
-            )
-        for j, name in enumerate(("s", "t")):
-            x = v.get(name)
-            if x is None:
-                raise InvalidInput(f"vertex {i} has no {name}", code="missing_field", field=("vertices", i, name))
-            if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
-                raise InvalidInput(f"{name} must be a number", code="bad_type", field=("vertices", i, name))
+    for i, (s, t, point, weight) in enumerate(vertices):
+        for j, (name, x) in enumerate((("s", s), ("t", t))):
             if not np.isfinite(float(x)):
                 raise InvalidInput(f"{name} must be finite", code="not_finite", field=("vertices", i, name))
             st[i, j] = float(x)
-        if v.get("point") is None:
-            raise InvalidInput(f"vertex {i} has no point", code="missing_field", field=("vertices", i, "point"))
-        pts.append(check_points(v.get("point"), ("vertices", i, "point"), ndim=0))
-        if v.get("weight") is not None:
+        pts.append(check_points(point, ("vertices", i, "point"), ndim=0))
+        if weight is not None:
             any_weight = True
-            x = v.get("weight")
-            if isinstance(x, bool) or not isinstance(x, int | float | np.integer | np.floating):
-                raise InvalidInput("weight must be a number", code="bad_type", field=("vertices", i, "weight"))
-            w[i] = float(x)
+            w[i] = float(weight)
     points = np.array(pts, dtype=np.float64).reshape(-1, 3)
     return st, points, (w if any_weight else None)
 
@@ -759,14 +752,6 @@ class TSplineSurface(Surface):
         self._prepare(topo, gs, gt)
 
     # ----------------------------------------------------------------- spec
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> TSplineSurface:
-        """Build from the API's ``tspline`` object (``service.schemas.TSplineModel``)."""
-        st, points, w = _vertices_from_spec(spec.get("vertices"))
-        raw_edges = spec.get("edges")
-        edges = _edges_array(raw_edges, st.shape[0])
-        return cls(st, points, w, edges, spec.get("conversion", "nurbs"))
-
     def to_spec(self) -> dict[str, Any]:
         verts: list[dict[str, Any]] = []
         for i in range(self.st.shape[0]):

@@ -66,7 +66,7 @@ B-spline with interior knots, a double knot) has no exact place in it -- use the
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from math import pi, sin, sqrt
 from typing import Any, ClassVar, Protocol
@@ -76,8 +76,9 @@ import numpy as np
 from ..core import limits
 from ..core.basis import collocation_matrix
 from ..core.bspline import BSplineSurface
-from ..core.curves import BSplineCurve, check_sections, curve_from_spec
+from ..core.curves import BSplineCurve, check_sections
 from ..core.errors import InvalidInput, prefixed
+from ..core.fitting import least_squares
 from ..core.operations import _segment_1d, insert_knot_1d
 from ..core.surface import Conversion, Domain, Surface, identity_map
 from ..core.validate import frozen
@@ -196,7 +197,7 @@ def _ls_curve(knots: np.ndarray, t: np.ndarray, pts: np.ndarray) -> tuple[BSplin
     flat = np.concatenate([[0.0] * 4, knots, [1.0] * 4])
     n = flat.size - 4
     a = collocation_matrix(flat, 3, n, t)
-    coef, *_ = np.linalg.lstsq(a, pts, rcond=None)
+    coef = least_squares(a, pts, "svd")
     err = float(np.linalg.norm(a @ coef - pts, axis=-1).max())
     c = BSplineCurve(3, np.concatenate([[0.0], knots, [1.0]]), np.array([4] + [1] * knots.size + [4]), coef)
     return c, err
@@ -655,21 +656,6 @@ class TSplineSkinningSurface(Surface):
         )
 
     # ----------------------------------------------------------------- spec
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> TSplineSkinningSurface:
-        """Build from the API's ``tspline_skinning`` object (fields: the class attributes)."""
-        raw = spec.get("sections")
-        if isinstance(raw, str | bytes | Mapping) or not isinstance(raw, Sequence):
-            raise InvalidInput("sections must be a list of curves", code="bad_type", field=("sections",))
-        curves = tuple(curve_from_spec(c, ("sections", i)) for i, c in enumerate(raw))
-        return cls(
-            curves,
-            spec.get("u_params"),
-            spec.get("mode", "interpolate"),
-            spec.get("tolerance"),
-            spec.get("layout", "split"),
-        )
-
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {
             "kind": self.kind,

@@ -1,20 +1,27 @@
-"""Univariate bases, vectorized over many parameters: Bernstein and B-spline, with derivatives.
+"""Bases, vectorized over many parameters: Bernstein (univariate and triangular) and B-spline, with derivatives.
 
 The one place basis functions are computed (B-spline spans and basis: the compiled kernels of
-``_kernels``). Every function takes an array of parameters and returns arrays with the parameter
-axis first.
+``_kernels``). The one exception is the mesher: its compiled loop (``meshing.kernels``) and its
+Python twin ``mesher._bernstein`` take powers by repeated products, which its rational bound
+depends on to the last bit (see there). Every function takes an array of parameters and returns
+arrays with the parameter axis first. ``derivative_net`` is the coefficient side of the same idea:
+the Bernstein coefficients of a derivative (math-spec §1.2).
 """
 
 from __future__ import annotations
 
-from math import comb
+from math import comb, factorial
 
 import numpy as np
 
 from . import _kernels
 
 __all__ = [
+    "binomials",
     "bernstein",
+    "bernstein_triangle",
+    "triangle_indices",
+    "derivative_net",
     "expand_knots",
     "compress_knots",
     "find_spans",
@@ -24,20 +31,88 @@ __all__ = [
 ]
 
 
-def bernstein(n: int, t: np.ndarray) -> np.ndarray:
-    """All Bernstein polynomials of degree ``n`` at ``t``.
+def binomials(n: int) -> np.ndarray:
+    """(n+1,) the binomial coefficients ``C(n, 0), ..., C(n, n)`` as floats (each correctly rounded)."""
+    return np.array([comb(n, i) for i in range(n + 1)], dtype=np.float64)
+
+
+def bernstein(n: int, t: np.ndarray, nder: int = 0) -> np.ndarray:
+    """The Bernstein polynomials of degree ``n`` at ``t``, or their ``nder``-th derivatives.
+
+    Values ``B_i^n(t) = C(n,i) t^i (1-t)^(n-i)``; derivatives by the recurrence
+    ``d/dt B_i^n = n (B_{i-1}^{n-1} - B_i^{n-1})`` (``B_{-1} = B_{n} = 0``) applied ``nder`` times,
+    zero for ``nder > n``.
 
     Args:
         n: degree (>= 0).
         t: parameters, shape (k,).
+        nder: derivative order (>= 0; 0 gives the values).
 
     Returns:
-        (k, n+1) array, ``B[:, i] = C(n,i) t^i (1-t)^(n-i)``.
+        (k, n+1) array, ``B[:, i] = d^nder/dt^nder B_i^n(t)``.
+
+    Raises:
+        ValueError: ``nder < 0``.
     """
-    t = np.asarray(t, dtype=np.float64)
-    i = np.arange(n + 1)
-    c = np.array([comb(n, int(j)) for j in i], dtype=np.float64)
-    return c * t[:, None] ** i * (1.0 - t[:, None]) ** (n - i)
+    t = np.asarray(t, dtype=np.float64).ravel()
+    if nder < 0:
+        raise ValueError(f"nder must be >= 0, got {nder}")
+    if nder == 0:
+        i = np.arange(n + 1)
+        return binomials(n) * t[:, None] ** i * (1.0 - t[:, None]) ** (n - i)  # type: ignore[no-any-return]
+    out = np.zeros((t.size, n + 1))
+    if nder > n:
+        return out
+    low = bernstein(n - 1, t, nder - 1)
+    out[:, :-1] -= low
+    out[:, 1:] += low
+    return out * n  # type: ignore[no-any-return]
+
+
+def triangle_indices(n: int) -> np.ndarray:
+    """(m, 3) integer array of the indices (i, j, k), i + j + k = n, in canonical order (i outer, j inner)."""
+    return np.array([(i, j, n - i - j) for i in range(n + 1) for j in range(n + 1 - i)], dtype=np.int64)
+
+
+def bernstein_triangle(n: int, bary: np.ndarray) -> np.ndarray:
+    """The triangular Bernstein polynomials ``n!/(i! j! k!) u^i v^j w^k`` of degree ``n`` (Ch.7 (7.3.5)).
+
+    Args:
+        n: degree (>= 0).
+        bary: (k, 3) barycentric points (u, v, w) (need not lie in the triangle).
+
+    Returns:
+        (k, m) array, m = (n+1)(n+2)/2, columns in ``triangle_indices(n)`` order.
+    """
+    b = np.asarray(bary, dtype=np.float64).reshape(-1, 3)
+    idx = triangle_indices(n)
+    coef = np.array([factorial(n) // (factorial(i) * factorial(j) * factorial(k)) for i, j, k in idx], dtype=float)
+    return coef * np.prod(b[:, None, :] ** idx[None, :, :], axis=-1)  # type: ignore[no-any-return]
+
+
+def derivative_net(c: np.ndarray, *orders: int) -> np.ndarray:
+    """Bernstein coefficients of a derivative: ``m!/(m-a)! n!/(n-b)! ... Δ1^a Δ2^b ... c`` (math-spec §1.2).
+
+    Args:
+        c: (m+1, n+1, ..., trailing) Bernstein coefficients (a net), one leading axis per order.
+        orders: derivative order along axis 0, 1, ... (each at most that axis' degree).
+
+    Returns:
+        the differenced net, (m-a+1, n-b+1, ..., trailing): ``Σ d_i B_i^{m-a}`` is the derivative of
+        ``Σ c_i B_i^m`` (tensor products alike).
+
+    Raises:
+        ValueError: an order below 0 or above its axis' degree.
+    """
+    d = np.asarray(c, dtype=np.float64)
+    degrees = d.shape[: len(orders)]
+    if len(degrees) < len(orders) or any(a < 0 or a >= size for size, a in zip(degrees, orders, strict=False)):
+        raise ValueError(f"derivative orders {orders} must lie in [0, degree] of a net of shape {d.shape}")
+    for axis, a in enumerate(orders):
+        d = np.diff(d, n=a, axis=axis) if a else d
+    for size, a in zip(degrees, orders, strict=True):
+        d = d * (factorial(size - 1) / factorial(size - 1 - a))
+    return d
 
 
 def expand_knots(knots: np.ndarray, mults: np.ndarray) -> np.ndarray:

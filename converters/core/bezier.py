@@ -1,19 +1,19 @@
 """Tensor-product (rational) Bézier surfaces: de Casteljau, matrix form, elevation, subdivision.
 
 math-spec §1–§2. The defining evaluator is de Casteljau on homogeneous poles; derivatives use the
-forward-difference nets (math-spec §1.2) evaluated the same way.
+forward-difference nets (``basis.derivative_net``, math-spec §1.2) evaluated the same way.
+``elevate_net`` is the one Bézier-net degree elevation (B-spline elevation: ``operations.elevate``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from math import factorial
 from typing import Any
 
 import numpy as np
 
 from . import limits
+from .basis import derivative_net
 from .bspline import BSplineSurface
 from .errors import InvalidInput
 from .evaluation import rational_quotient
@@ -56,14 +56,6 @@ def de_casteljau(points: np.ndarray, t: np.ndarray, axis: int) -> np.ndarray:
     return work[:, 0]
 
 
-def _difference_net(h: np.ndarray, a: int, b: int) -> np.ndarray:
-    """``m!/(m-a)! n!/(n-b)! Δ1^a Δ2^b P`` (math-spec §1.2)."""
-    m, n = h.shape[0] - 1, h.shape[1] - 1
-    d = np.diff(h, n=a, axis=0) if a else h
-    d = np.diff(d, n=b, axis=1) if b else d
-    return d * (factorial(m) / factorial(m - a)) * (factorial(n) / factorial(n - b))
-
-
 def bicubic_matrix_form(poles: np.ndarray, u: float, v: float) -> np.ndarray:
     """``U · M · P · Mᵀ · Vᵀ`` for a bicubic net (P_ij with i along u; erratum E1)."""
     uu = np.array([1.0, u, u * u, u**3])
@@ -74,7 +66,11 @@ def bicubic_matrix_form(poles: np.ndarray, u: float, v: float) -> np.ndarray:
 
 
 def elevate_net(h: np.ndarray, du: int = 1, dv: int = 0) -> np.ndarray:
-    """Raise the degrees of a (homogeneous) net by ``du`` along u and ``dv`` along v (math-spec §1.3)."""
+    """Raise the degrees of a (homogeneous) net by ``du`` along axis 0 and ``dv`` along axis 1 (math-spec §1.3).
+
+    The one tensor Bézier elevation formula ``P*_i = i/(m+1) P_{i-1} + (1 - i/(m+1)) P_i``; any
+    trailing axes (coordinates, batches) ride along.
+    """
     out = h
     for _ in range(du):
         m = out.shape[0] - 1
@@ -141,10 +137,6 @@ class BezierSurface(Surface):
         object.__setattr__(self, "poles", frozen(poles))
         object.__setattr__(self, "weights", None if w is None else frozen(w))
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> BezierSurface:
-        return cls(spec.get("poles"), spec.get("weights"))  # type: ignore[arg-type]
-
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {"kind": "bezier", "poles": self.poles.tolist()}
         if self.weights is not None:
@@ -183,7 +175,7 @@ class BezierSurface(Surface):
         out = np.zeros((u.size, nder + 1, nder + 1, 4))
         for a in range(min(nder, m) + 1):
             for b in range(min(nder - a, n) + 1):
-                net = _difference_net(h, a, b)
+                net = derivative_net(h, a, b)
                 for s in range(0, u.size, _CHUNK):
                     uu, vv = u[s : s + _CHUNK], v[s : s + _CHUNK]
                     tiled = np.broadcast_to(net, (uu.size, *net.shape))
@@ -200,7 +192,7 @@ class BezierSurface(Surface):
         out = np.zeros((us.size, vs.size, nder + 1, nder + 1, 4))
         for a in range(min(nder, m) + 1):
             for b in range(min(nder - a, n) + 1):
-                net = _difference_net(h, a, b)
+                net = derivative_net(h, a, b)
                 rows = de_casteljau(np.broadcast_to(net, (us.size, *net.shape)), us, axis=1)  # (a, n-b+1, 4)
                 for s in range(0, vs.size, max(1, _CHUNK // max(us.size, 1))):
                     vv = vs[s : s + max(1, _CHUNK // max(us.size, 1))]

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -237,24 +237,6 @@ class BSplineSurface(Surface):
         pts = poles_h[..., :3] / w[..., None]
         return cls(u_degree, v_degree, uk, um, vk, vm, pts, w if rational else None)
 
-    @classmethod
-    def from_spec(cls, spec: Mapping[str, Any]) -> BSplineSurface:
-        """Build from the API's ``bspline`` object (knots+mults or a flat knot vector per direction)."""
-        u_knots, u_mults = _knots_from_spec(spec, "u")
-        v_knots, v_mults = _knots_from_spec(spec, "v")
-        return cls(
-            spec.get("u_degree"),  # type: ignore[arg-type]
-            spec.get("v_degree"),  # type: ignore[arg-type]
-            u_knots,
-            u_mults,
-            v_knots,
-            v_mults,
-            spec.get("poles"),  # type: ignore[arg-type]
-            spec.get("weights"),
-            bool(spec.get("u_periodic", False)),
-            bool(spec.get("v_periodic", False)),
-        )
-
     def to_spec(self) -> dict[str, Any]:
         out: dict[str, Any] = {
             "kind": "bspline",
@@ -481,25 +463,38 @@ def _flat_vector(value: Any, name: str) -> np.ndarray:
     return flat
 
 
-def _knots_from_spec(spec: Mapping[str, Any], d: str) -> tuple[Any, Any]:
-    flat = spec.get(f"{d}_knot_vector")
-    knots = spec.get(f"{d}_knots")
-    if flat is not None:
-        if knots is not None or spec.get(f"{d}_mults") is not None:
+def knots_and_mults(
+    knots: Any, mults: Any, knot_vector: Any, periodic: bool = False, prefix: str = ""
+) -> tuple[Any, Any]:
+    """One direction's knots as OCCT's distinct knots + multiplicities, from either form of the API.
+
+    ``prefix`` names the fields (``"u_"`` gives ``u_knots``, ``u_mults``, ``u_knot_vector``; curves use
+    ``""``).
+
+    Raises:
+        InvalidInput: ``conflicting_fields`` (both forms, or a flat vector on a periodic direction),
+            ``missing_field`` (neither), ``knots_not_increasing`` (a decreasing flat vector).
+    """
+    vector_field = f"{prefix}knot_vector"
+    if knot_vector is not None:
+        if knots is not None or mults is not None:
             raise InvalidInput(
-                f"give either {d}_knots + {d}_mults or {d}_knot_vector, not both",
+                f"give either {prefix}knots + {prefix}mults or {vector_field}, not both",
                 code="conflicting_fields",
-                field=(f"{d}_knot_vector",),
+                field=(vector_field,),
             )
-        if spec.get(f"{d}_periodic"):
+        if periodic:
             raise InvalidInput(
-                f"a periodic direction takes {d}_knots + {d}_mults (OCCT's periodic convention), not a flat vector",
+                f"a periodic direction takes {prefix}knots + {prefix}mults (OCCT's periodic convention), not a "
+                "flat vector",
                 code="conflicting_fields",
-                field=(f"{d}_knot_vector",),
+                field=(vector_field,),
             )
-        return compress_knots(_flat_vector(flat, f"{d}_knot_vector"))
-    if knots is None or spec.get(f"{d}_mults") is None:
+        return compress_knots(_flat_vector(knot_vector, vector_field))
+    if knots is None or mults is None:
         raise InvalidInput(
-            f"{d}_knots and {d}_mults (or {d}_knot_vector) are required", code="missing_field", field=(f"{d}_knots",)
+            f"{prefix}knots and {prefix}mults (or {vector_field}) are required",
+            code="missing_field",
+            field=(f"{prefix}knots",),
         )
-    return knots, spec[f"{d}_mults"]
+    return knots, mults

@@ -11,12 +11,12 @@ import numpy as np
 
 from . import limits
 from .basis import basis_derivatives, compress_knots, expand_knots, find_spans
-from .bspline import _flat_vector, check_knots
-from .errors import InvalidInput, prefixed
-from .operations import _elevate_1d, _segment_1d, insert_knot_1d
+from .bspline import check_knots
+from .errors import InvalidInput
+from .operations import _segment_1d, elevate_1d, insert_knot_1d
 from .validate import check_points, check_weights, frozen
 
-__all__ = ["BSplineCurve", "curve_from_spec", "make_compatible", "check_sections"]
+__all__ = ["BSplineCurve", "make_compatible", "check_sections"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,7 +132,7 @@ class BSplineCurve:
     def elevated(self, degree: int) -> BSplineCurve:
         if degree == self.degree:
             return self
-        flat, h = _elevate_1d(self.flat, self.degree, self.homogeneous(), degree - self.degree)
+        flat, h = elevate_1d(self.flat, self.degree, self.homogeneous(), degree - self.degree)
         return BSplineCurve.from_homogeneous(degree, flat, h, self.rational)
 
     def refined(self, flat_target: np.ndarray) -> BSplineCurve:
@@ -156,38 +156,6 @@ class BSplineCurve:
         if self.weights is not None:
             out["weights"] = self.weights.tolist()
         return out
-
-
-def curve_from_spec(spec: Mapping[str, Any], where: Sequence[str | int] = ()) -> BSplineCurve:
-    """A curve from its API object: ``bezier_curve`` or ``bspline_curve``; errors name ``where``."""
-    try:
-        if not isinstance(spec, Mapping):
-            raise InvalidInput("a curve must be an object with a 'kind'", code="bad_type", field=())
-        kind = spec.get("kind")
-        if kind == "bezier_curve":
-            return BSplineCurve.bezier(spec.get("poles"), spec.get("weights"))
-        if kind == "bspline_curve":
-            flat = spec.get("knot_vector")
-            k: Any
-            m: Any
-            if flat is not None:
-                if spec.get("knots") is not None or spec.get("mults") is not None:
-                    raise InvalidInput(
-                        "give either knots + mults or knot_vector", code="conflicting_fields", field=("knot_vector",)
-                    )
-                k, m = compress_knots(_flat_vector(flat, "knot_vector"))
-            else:
-                k, m = spec.get("knots"), spec.get("mults")
-                if k is None or m is None:
-                    raise InvalidInput(
-                        "knots and mults (or knot_vector) are required", code="missing_field", field=("knots",)
-                    )
-            return BSplineCurve(spec.get("degree"), k, m, spec.get("poles"), spec.get("weights"))  # type: ignore[arg-type]
-        raise InvalidInput(
-            f"unknown curve kind {kind!r}; known: bezier_curve, bspline_curve", code="unknown_kind", field=("kind",)
-        )
-    except InvalidInput as exc:
-        raise prefixed(exc, *where) from None
 
 
 def make_compatible(curves: Sequence[BSplineCurve]) -> list[BSplineCurve]:

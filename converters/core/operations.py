@@ -23,6 +23,7 @@ __all__ = [
     "split",
     "extract_bezier",
     "elevate",
+    "elevate_1d",
     "clamp",
 ]
 
@@ -275,11 +276,22 @@ def _elevate_once(flat: np.ndarray, p: int, h: np.ndarray) -> tuple[np.ndarray, 
     return new_flat, out
 
 
-def _elevate_1d(flat: np.ndarray, p: int, h: np.ndarray, t: int) -> tuple[np.ndarray, np.ndarray]:
-    """Raise the degree by ``t`` along axis 0: the target space has every knot's multiplicity + t.
+def elevate_1d(flat: np.ndarray, p: int, h: np.ndarray, t: int) -> tuple[np.ndarray, np.ndarray]:
+    """Raise a clamped B-spline's degree by ``t`` along axis 0: every knot's multiplicity + t.
 
-    One degree at a time by blossoming (exact and well conditioned at any degree; the earlier
-    collocation at Greville points lost 7e-5 from degree 24 to 25).
+    The one B-spline degree elevation (``elevate`` and ``BSplineCurve.elevated`` call it; a Bézier
+    net's closed formula is ``bezier.elevate_net``). One degree at a time by blossoming (exact and
+    well conditioned at any degree; the earlier collocation at Greville points lost 7e-5 from
+    degree 24 to 25).
+
+    Args:
+        flat: clamped flat knot vector.
+        p: degree.
+        h: homogeneous poles with the control index on axis 0: (n, ..., 4).
+        t: degrees to add (>= 0).
+
+    Returns:
+        (new flat vector, new poles).
     """
     for step in range(t):
         flat, h = _elevate_once(flat, p + step, h)
@@ -307,7 +319,7 @@ def elevate(s: BSplineSurface, du: int, dv: int) -> BSplineSurface:
         if d == 0:
             continue
         _, flat, h, p = _directional(out, "uv"[axis])
-        flat, h = _elevate_1d(flat, p, h, d)
+        flat, h = elevate_1d(flat, p, h, d)
         u_flat, v_flat = out.flat_knots()
         hh = np.moveaxis(h, 0, axis)
         if axis == 0:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -18,12 +18,10 @@ __all__ = [
     "check_degree",
     "check_pole_grid",
     "check_tolerance",
-    "reject_unknown_fields",
     "number_field",
     "point_field",
     "choice_field",
     "check_nder",
-    "optional_field",
     "frozen",
     "read_only",
 ]
@@ -155,27 +153,6 @@ def check_tolerance(value: Any, field: Sequence[str | int] = ("tolerance",)) -> 
     return tol
 
 
-def reject_unknown_fields(spec: Any, kind: str, allowed: Sequence[str]) -> Mapping[str, Any]:
-    """The spec as a mapping whose keys are all in ``allowed`` (plus ``kind``, which must match).
-
-    Raises:
-        InvalidInput: not an object (``bad_type``), a foreign ``kind`` (``wrong_kind``), an unknown key
-            (``unknown_field``).
-    """
-    if not isinstance(spec, Mapping):
-        raise InvalidInput("a surface must be a JSON object", code="bad_type", field=())
-    if "kind" in spec and spec["kind"] != kind:
-        raise InvalidInput(f"expected kind {kind!r}, got {spec['kind']!r}", code="wrong_kind", field=("kind",))
-    for key in spec:
-        if key != "kind" and key not in allowed:
-            raise InvalidInput(
-                f"unknown field {key!r} for kind {kind!r}; known fields: {', '.join(allowed)}",
-                code="unknown_field",
-                field=(str(key),),
-            )
-    return spec
-
-
 def number_field(value: Any, name: str, positive: bool = False) -> float:
     """A finite real number (not a bool) with |x| <= ``limits.MAX_COORDINATE``; with ``positive`` a
     length >= ``limits.MIN_LENGTH``.
@@ -248,9 +225,3 @@ def check_nder(nder: Any) -> int:
             field=("nder",),
         )
     return int(nder)
-
-
-def optional_field(spec: Mapping[str, Any], key: str, default: Any) -> Any:
-    """``spec[key]``, or ``default`` when the key is missing or null."""
-    value = spec.get(key)
-    return default if value is None else value

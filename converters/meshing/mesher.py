@@ -45,6 +45,8 @@ from typing import Any
 import numpy as np
 
 from ..core import _kernels
+from ..core.basis import binomials, derivative_net
+from ..core.bezier import elevate_net
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput
 from ..core.operations import clamp
@@ -172,10 +174,6 @@ def bezier_pieces(s: BSplineSurface) -> Pieces:
 
 
 # ============================================================ Bernstein algebra
-def _binom(n: int) -> np.ndarray:
-    return np.array([math.comb(n, i) for i in range(n + 1)], dtype=np.float64)
-
-
 @functools.lru_cache(maxsize=64)
 def _subdivision(n: int, k: int) -> np.ndarray:
     """(k, n+1, n+1): Bézier coefficients of a degree-n polynomial on [i/k, (i+1)/k] from those on [0, 1].
@@ -219,28 +217,38 @@ def _cheb(n: int) -> np.ndarray:
     return 0.5 - 0.5 * np.cos(np.pi * (np.arange(n) + 0.5) / n)
 
 
-def _bernstein_all(n: int, t: np.ndarray, order: int) -> np.ndarray:
-    """(len(t), n+1): the order-th derivative of the degree-n Bernstein basis at t."""
-    if order == 0:
-        return _bernstein(n, t)
-    out = np.zeros((t.size, n + 1))
-    low = _bernstein_all(n - 1, t, order - 1)
-    out[:, :-1] -= low
-    out[:, 1:] += low
-    return out * n
+def _bernstein(n: int, t: np.ndarray, nder: int = 0) -> np.ndarray:
+    """(len(t), n+1): the degree-n Bernstein basis at t, or its ``nder``-th derivative (nder <= n).
+
+    ``basis.bernstein``'s recurrence, with the powers by repeated products as in the compiled loop
+    ``kernels._bernstein_into`` (no pow calls). Kept apart on purpose: the rational bound inverts a
+    degree-3p Bernstein matrix at Chebyshev nodes (``_collocation_map``), which amplifies the last
+    bit of these values (pow-based values move ``chord_constants`` by 2e-8 relative at p = 12).
+    """
+    t = np.asarray(t, dtype=np.float64).ravel()
+    if nder > 0:
+        out = np.zeros((t.size, n + 1))
+        low = _bernstein(n - 1, t, nder - 1)
+        out[:, :-1] -= low
+        out[:, 1:] += low
+        return out * n
+    a = np.empty((t.size, n + 1))
+    b = np.empty((t.size, n + 1))
+    a[:, 0] = 1.0
+    b[:, n] = 1.0
+    s = 1.0 - t
+    for i in range(1, n + 1):
+        a[:, i] = a[:, i - 1] * t
+        b[:, n - i] = b[:, n - i + 1] * s
+    return a * b * binomials(n)[None, :]
 
 
 def _elevate_to_two(h: np.ndarray) -> np.ndarray:
-    """Degree-elevate batched nets (N, m+1, n+1, c) to degree >= 2 in both directions (exact)."""
-    for axis in (1, 2):
-        while h.shape[axis] < 3:
-            m = h.shape[axis] - 1
-            x = np.moveaxis(h, axis, 0)
-            a = (np.arange(m + 2) / (m + 1)).reshape((-1,) + (1,) * (x.ndim - 1))
-            zero = np.zeros_like(x[:1])
-            x = a * np.concatenate([zero, x]) + (1.0 - a) * np.concatenate([x, zero])
-            h = np.moveaxis(x, 0, axis)
-    return h
+    """Degree-elevate batched nets (N, m+1, n+1, c) to degree >= 2 in both directions (exact, ``elevate_net``)."""
+    du, dv = max(0, 3 - h.shape[1]), max(0, 3 - h.shape[2])
+    if du == dv == 0:
+        return h
+    return np.moveaxis(elevate_net(np.moveaxis(h, 0, -1), du, dv), -1, 0)
 
 
 def chord_constants(
@@ -275,7 +283,7 @@ def chord_constants(
     if not rational:
         out = []
         for a, b in ((2, 0), (1, 1), (0, 2)):
-            d = np.diff(np.diff(g, n=a, axis=1), n=b, axis=2) * float(math.perm(p, a) * math.perm(q, b))
+            d = np.moveaxis(derivative_net(np.moveaxis(g, 0, -1), a, b), -1, 0)  # (N, p-a+1, q-b+1, 3)
             lu = _subdivision(p - a, k).reshape(-1, p - a + 1)
             sub = _subcells(d, lu, _subdivision(q - b, k).reshape(-1, q - b + 1), k)
             out.append(np.sqrt(np.einsum("...c,...c->...", sub, sub).max(axis=(3, 4))))
@@ -284,8 +292,8 @@ def chord_constants(
     nu, nv, n_p = su.size, sv.size, h.shape[0]
     # grid-first layout (index u, index v, channel, piece): every product below is a plain GEMM
     hg = np.ascontiguousarray(np.concatenate([g, w], axis=-1).transpose(1, 2, 3, 0))  # (p+1, q+1, 4, N)
-    bv = [_bernstein_all(q, sv, r) for r in range(3)]
-    rows = [(_bernstein_all(p, su, r) @ hg.reshape(p + 1, -1)).reshape(nu, q + 1, -1) for r in range(3)]
+    bv = [_bernstein(q, sv, r) for r in range(3)]
+    rows = [(_bernstein(p, su, r) @ hg.reshape(p + 1, -1)).reshape(nu, q + 1, -1) for r in range(3)]
     der = np.empty((6, nu, nv, 4 * n_p))
     for o, (a, b) in enumerate(((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))):
         np.matmul(bv[b], rows[a], out=der[o])
@@ -445,20 +453,6 @@ def _ragged(counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     starts = np.cumsum(counts) - counts
     local = np.arange(owner.size) - starts[owner]
     return owner, local
-
-
-def _bernstein(n: int, t: np.ndarray) -> np.ndarray:
-    """(len(t), n+1) Bernstein basis values (powers by repeated products: no pow calls)."""
-    t = np.asarray(t, dtype=np.float64).ravel()
-    a = np.empty((t.size, n + 1))
-    b = np.empty((t.size, n + 1))
-    a[:, 0] = 1.0
-    b[:, n] = 1.0
-    s = 1.0 - t
-    for i in range(1, n + 1):
-        a[:, i] = a[:, i - 1] * t
-        b[:, n - i] = b[:, n - i + 1] * s
-    return a * b * _binom(n)[None, :]
 
 
 @dataclass

@@ -22,13 +22,12 @@ B-spline end formula, the normal surface per knot span after Bézier extraction
 from __future__ import annotations
 
 from itertools import combinations
-from math import comb
 from typing import Any
 
 import numpy as np
 
 from ..core import limits, operations
-from ..core.basis import bernstein
+from ..core.basis import bernstein, binomials
 from ..core.bezier import BezierSurface
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput
@@ -160,15 +159,15 @@ def normal_surface_net(poles: np.ndarray) -> np.ndarray:
     m, n = poles.shape[0] - 1, poles.shape[1] - 1
     d1 = np.diff(poles, axis=0)  # (m, n+1, 3): Δ1 P_kl
     d2 = np.diff(poles, axis=1)  # (m+1, n, 3): Δ2 P_rh
-    c1 = np.array([[comb(m - 1, k) * comb(n, l) for l in range(n + 1)] for k in range(m)], dtype=np.float64)
-    c2 = np.array([[comb(m, r) * comb(n - 1, h) for h in range(n)] for r in range(m + 1)], dtype=np.float64)
+    c1 = np.outer(binomials(m - 1), binomials(n))  # C(m-1,k) C(n,l)
+    c2 = np.outer(binomials(m), binomials(n - 1))  # C(m,r) C(n-1,h)
     a = d1 * c1[..., None]
     b = d2 * c2[..., None]
     out = np.zeros((2 * m, 2 * n, 3))
     for k in range(m):
         for l in range(n + 1):
             out[k : k + m + 1, l : l + n] += np.cross(a[k, l], b)  # i = k + r, j = l + h
-    den = np.array([[comb(2 * m - 1, i) * comb(2 * n - 1, j) for j in range(2 * n)] for i in range(2 * m)], float)
+    den = np.outer(binomials(2 * m - 1), binomials(2 * n - 1))
     return out / den[..., None]  # type: ignore[no-any-return]
 
 

@@ -37,7 +37,7 @@ from OCP.Geom import (
 from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.gp import gp_Ax1, gp_Ax3, gp_Dir, gp_Pnt
 
-from ...core.curves import curve_from_spec
+from ...core.curves import BSplineCurve
 from ...core.errors import InvalidInput
 from .._errors import occt_door
 from ..geom import curve_to_geom
@@ -98,7 +98,10 @@ def torus_distances(geometry: dict[str, Any], u: np.ndarray, v: np.ndarray, poin
 @occt_door
 def revolution_distances(geometry: dict[str, Any], u: np.ndarray, v: np.ndarray, points: np.ndarray) -> np.ndarray:
     """|OCCT surface of revolution at (angle of the point, t(v)) − point| (see the module docstring)."""
-    curve = curve_to_geom(curve_from_spec(geometry.get("generatrix", {}), ("generatrix",)))
+    generatrix = geometry.get("generatrix")
+    if not isinstance(generatrix, BSplineCurve):
+        raise InvalidInput("a curve is required", code="bad_oracle", field=("generatrix",))
+    curve = curve_to_geom(generatrix)
     origin = _vec(geometry, "axis_origin", [0.0, 0.0, 0.0])
     direction = _vec(geometry, "axis_direction", [0.0, 0.0, 1.0])
     axis = direction / np.linalg.norm(direction)

@@ -45,7 +45,7 @@ from OCP.GeomFill import GeomFill_AppSurf, GeomFill_Line, GeomFill_SectionGenera
 from OCP.gp import gp_Pnt
 
 from ...core.basis import compress_knots
-from ...core.curves import BSplineCurve, curve_from_spec
+from ...core.curves import BSplineCurve
 from ...core.errors import InvalidInput, KernelError
 from .. import _compat
 from .._errors import occt_door
@@ -108,9 +108,9 @@ def _values(g: Any, u: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 def _sections(geometry: dict[str, Any]) -> list[BSplineCurve]:
     raw = geometry.get("sections")
-    if not isinstance(raw, list) or len(raw) < 2:
+    if not isinstance(raw, list) or len(raw) < 2 or not all(isinstance(c, BSplineCurve) for c in raw):
         raise InvalidInput("sections: a list of at least 2 curves is required", code="bad_oracle", field=("sections",))
-    return [curve_from_spec(c, ("sections", i)) for i, c in enumerate(raw)]
+    return list(raw)
 
 
 def _profile(curves: Sequence[BSplineCurve]) -> tuple[GeomFill_SectionGenerator, int, np.ndarray, float, float]:

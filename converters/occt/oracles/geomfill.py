@@ -28,7 +28,7 @@ from OCP.GeomFill import GeomFill_BSplineCurves, GeomFill_FillingStyle
 from OCP.gp import gp_Pnt
 
 from ...constructions.coons import CoonsBilinear, reversed_curve
-from ...core.curves import BSplineCurve, curve_from_spec
+from ...core.curves import BSplineCurve
 from ...core.errors import InvalidInput
 from .._errors import occt_door
 from ..geom import curve_to_geom, from_geom
@@ -47,9 +47,9 @@ def _boundaries(geometry: dict[str, Any]) -> dict[str, BSplineCurve]:
     names = ("at_u0", "at_u1", "at_v0", "at_v1")
     curves = {}
     for name in names:
-        if geometry.get(name) is None:
-            raise InvalidInput(f"{name} (a curve) is required", code="missing_field", field=(name,))
-        curves[name] = curve_from_spec(geometry[name], (name,))
+        if not isinstance(geometry.get(name), BSplineCurve):
+            raise InvalidInput(f"{name}: a curve is required", code="bad_oracle", field=(name,))
+        curves[name] = geometry[name]
     # the Coons kind re-parametrizes, orients and snaps the corners (OCCT's Arrange wants 1e-7)
     patch = CoonsBilinear(at_u0=curves["at_u0"], at_u1=curves["at_u1"], at_v0=curves["at_v0"], at_v1=curves["at_v1"])
     return {name: getattr(patch, name) for name in names}

@@ -1,0 +1,52 @@
+"""``/v1/evaluate``: points, derivatives and normals of a surface, answered without FastAPI's per-element encoder."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+from fastapi import APIRouter
+from fastapi.responses import Response
+
+from ..schemas import EvaluateRequest, EvaluateResponse
+from ._common import ERRORS, PoolDep, SettingsDep, job_surface
+
+__all__ = ["router"]
+
+router = APIRouter()
+
+
+def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
+    """Serialize numpy-heavy payloads without FastAPI's per-element encoder."""
+
+    def conv(o: Any) -> Any:
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, np.generic):
+            return o.item()
+        raise TypeError(type(o).__name__)
+
+    return Response(
+        json.dumps(payload, default=conv, allow_nan=False), status_code=status, media_type="application/json"
+    )
+
+
+@router.post("/v1/evaluate", tags=["geometry"], responses=ERRORS, response_model=EvaluateResponse)
+def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
+    """Points, derivatives up to order 2 and unit normals, vectorized: by the construction's own evaluator
+    or, by default where exact, by the compiled B-spline evaluator on its converted patches (``evaluator``)."""
+    out = pool.run(
+        "evaluate",
+        {
+            "surface": job_surface(req.surface),
+            "settings": s,
+            "params": req.params,
+            "grid": req.grid.model_dump() if req.grid else None,
+            "derivatives": req.derivatives,
+            "normals": req.normals,
+            "clamp": req.clamp,
+            "evaluator": req.evaluator,
+        },
+    )
+    return _fast_json(out)

@@ -1,0 +1,62 @@
+"""The service's own routes: liveness, versions and the built-in examples (the viewer is ``service.viewer``)."""
+
+from __future__ import annotations
+
+import platform
+from importlib import metadata
+from typing import Annotated, Any
+
+import numpy as np
+from fastapi import APIRouter, Path
+
+import surfbridge
+from surfbridge.converters.examples import EXAMPLES, example
+
+from ..errors import NotFound
+from ..schemas import ExampleInfo, Problem, VersionResponse
+
+__all__ = ["router", "app_version"]
+
+router = APIRouter()
+
+
+def app_version() -> str:
+    return surfbridge.__version__
+
+
+@router.get("/healthz", tags=["meta"])
+def healthz() -> dict[str, str]:
+    """Liveness."""
+    return {"status": "ok"}
+
+
+@router.get("/v1/version", tags=["meta"])
+def version() -> VersionResponse:
+    """surfbridge, OCCT, Python and numpy versions."""
+    from surfbridge.converters import occt
+
+    try:
+        b3d: str | None = metadata.version("build123d")
+    except metadata.PackageNotFoundError:  # pragma: no cover - build123d is a dependency
+        b3d = None
+    return VersionResponse(
+        surfbridge=app_version(),
+        occt=occt.occt_version(),
+        python=platform.python_version(),
+        numpy=np.__version__,
+        build123d=b3d,
+    )
+
+
+@router.get("/v1/examples", tags=["examples"])
+def examples() -> list[ExampleInfo]:
+    """The built-in textbook examples."""
+    return [ExampleInfo(name=n, description=EXAMPLES[n][0], kind=str(example(n)["kind"])) for n in sorted(EXAMPLES)]
+
+
+@router.get("/v1/examples/{name}", tags=["examples"], responses={404: {"model": Problem}})
+def example_surface(name: Annotated[str, Path(max_length=100)]) -> dict[str, Any]:
+    """One built-in example as a surface object (ready for any POST endpoint's ``surface``)."""
+    if name not in EXAMPLES:
+        raise NotFound(f"unknown example {name!r}", field=("name",))
+    return example(name)
