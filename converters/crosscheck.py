@@ -26,10 +26,18 @@ __all__ = [
     "sample_params",
     "pole_deviation",
     "DEFAULT_RELATIVE_TOLERANCE",
+    "EXACT_RELATIVE_TOLERANCE",
+    "point_tolerance",
 ]
 
-#: default point tolerance, relative to the model's size (bounding-box diagonal of the poles).
+#: default point tolerance of an approximate conversion, relative to the model's size (bounding-box
+#: diagonal of the poles): approximations are held to this (curved knots measure up to 7.6e-10 x size).
 DEFAULT_RELATIVE_TOLERANCE = 1e-9
+#: default point tolerance of an exact conversion, relative to the model's size. Exact conversions agree
+#: with OCCT to 6e-15 x size at worst over every built-in example (rounding); 1e-11 leaves three and a half
+#: orders of margin and still sees a pole moved by 1e-9 x size wherever its basis function reaches 1e-2
+#: (a tolerance of 1e-9 x size could not: no point moves by more than the pole).
+EXACT_RELATIVE_TOLERANCE = 1e-11
 #: derivative tolerance, relative to the largest derivative magnitude on the samples.
 DERIVATIVE_RELATIVE_TOLERANCE = 1e-9
 #: normal angle tolerance in degrees.
@@ -132,6 +140,12 @@ def _angle_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.degrees(np.arctan2(cross, dot))
 
 
+def point_tolerance(conversion: Conversion, size: float) -> float:
+    """The default absolute point tolerance: ``EXACT_RELATIVE_TOLERANCE`` x size for an exact conversion,
+    ``DEFAULT_RELATIVE_TOLERANCE`` x size for an approximate one."""
+    return (EXACT_RELATIVE_TOLERANCE if conversion.exact else DEFAULT_RELATIVE_TOLERANCE) * size
+
+
 def crosscheck(
     surface: Surface,
     kernel: Kernel,
@@ -147,7 +161,8 @@ def crosscheck(
         surface: any construction.
         kernel: the OCCT side (``converters.occt``).
         samples: grid values per direction (knot lines are added).
-        tolerance: absolute point tolerance; default 1e-9 x the model's size.
+        tolerance: absolute point tolerance; default ``point_tolerance`` (1e-11 x the model's size for an
+            exact conversion, 1e-9 x for an approximate one).
         step_roundtrip: also write STEP, read it back with OCCT and compare.
         operations_check: also compare numpy's degree elevation, knot insertion and segment
             with OCCT's ``IncreaseDegree``, ``InsertUKnot``/``InsertVKnot`` and ``Segment``.
@@ -158,7 +173,7 @@ def crosscheck(
     """
     conversion = surface.to_bspline()
     size = surface.size()
-    tol = DEFAULT_RELATIVE_TOLERANCE * size if tolerance is None else float(tolerance)
+    tol = point_tolerance(conversion, size) if tolerance is None else float(tolerance)
     if not np.isfinite(tol) or tol <= 0.0:
         raise InvalidInput("tolerance must be a positive finite number", code="bad_tolerance", field=("tolerance",))
     u, v = sample_params(surface, samples)

@@ -249,9 +249,9 @@ def export_check(
 
     Returns:
         (max |native - OCCT|, passed): passed when the deviation and every closed-form residual are within
-        the cross-check's default tolerance (1e-9 x the model size).
+        the cross-check's default tolerance (``crosscheck.point_tolerance``).
     """
-    from surfbridge.converters.crosscheck import DEFAULT_RELATIVE_TOLERANCE
+    from surfbridge.converters.crosscheck import point_tolerance
 
     u, v = surface.grid(samples, samples)
     native = surface.derivatives(u, v, 0)[:, 0, 0]
@@ -262,7 +262,7 @@ def export_check(
         patch = conv.patches[int(k)] if geoms is None else geoms[int(k)]
         theirs[sel] = occt.evaluate(patch, pu[sel], pv[sel], 0)[:, 0, 0]
     deviation = float(np.linalg.norm(native - theirs, axis=-1).max())
-    tol = DEFAULT_RELATIVE_TOLERANCE * surface.size()
+    tol = point_tolerance(conv, surface.size())
     residuals = [r for pts in (native, theirs) for _, r in surface.closed_form(pts, u, v)]
     passed = deviation <= tol and all(float(np.abs(r).max()) <= tol for r in residuals)
     return deviation, passed

@@ -136,7 +136,12 @@ class ConvertResponse(BaseModel):
 class CrosscheckRequest(_Model):
     surface: SurfaceModel
     samples: int = Field(21, ge=2, le=limits.MAX_CHECK_SAMPLES, description="grid values per direction (+ knot lines)")
-    tolerance: float | None = Field(None, gt=0, description="absolute point tolerance; default 1e-9 x model size")
+    tolerance: float | None = Field(
+        None,
+        gt=0,
+        description="absolute point tolerance; default 1e-11 x model size for an exact conversion, 1e-9 x for an "
+        "approximate one",
+    )
     step_roundtrip: bool = False
     operations: bool = Field(True, description="also compare elevation/insertion/segment with OCCT's algorithms")
     deviation_map: bool = Field(

@@ -126,7 +126,7 @@ class BSplineModel(_SurfaceKind):
         uk, um = knots_and_mults(self.u_knots, self.u_mults, self.u_knot_vector, self.u_periodic, "u_")
         vk, vm = knots_and_mults(self.v_knots, self.v_mults, self.v_knot_vector, self.v_periodic, "v_")
         return BSplineSurface(
-            self.u_degree, self.v_degree, uk, um, vk, vm, self.poles, self.weights, self.u_periodic, self.v_periodic
+            self.u_degree, self.v_degree, uk, um, vk, vm, self.poles, self.weights, self.u_periodic, self.v_periodic  # type: ignore[arg-type]
         )
 
 
@@ -158,7 +158,7 @@ class BSplineCurveModel(_Model):
         """The curve; errors name ``where`` (the field holding the curve)."""
         with _at(where):
             k, m = knots_and_mults(self.knots, self.mults, self.knot_vector)
-            return BSplineCurve(self.degree, k, m, self.poles, self.weights)
+            return BSplineCurve(self.degree, k, m, self.poles, self.weights)  # type: ignore[arg-type]
 
 
 CurveModel = Annotated[BezierCurveModel | BSplineCurveModel, Field(discriminator="kind")]

@@ -15,12 +15,14 @@ when that figure is within its tolerance: the check that sees the fault fails, t
 see it (the native closed forms, the OCCT oracles, which compare the *native* points, and the
 operation checks, which run numpy and OCCT on the same wrong patch) still pass.
 
-Finding (tolerances in ``converters/crosscheck.py``): the point check's tolerance is 1e-9 x the model's
-size and a rational basis function is at most 1, so a pole moved by 1e-9 x size moves no point by more
-than the tolerance: the point check and the STEP round trip cannot see it, whatever the construction.
-The relative derivative checks (1e-9 of max |dS|) see it on most examples, but not on the hemisphere,
-where the whole report passes; the normal check (1e-6 degrees) sees none of them.
-``test_smallest_pole_move_the_point_check_sees`` therefore moves the pole by just above
+Tolerances (``converters/crosscheck.py``): a rational basis function is at most 1, so a pole moved by
+d moves no point by more than d. With a point tolerance of 1e-9 x size (what every conversion had), a
+pole moved by 1e-9 x size could never fail the point check or the STEP round trip, and on the
+hemisphere (max R_ij = 0.077) the whole report passed. Exact conversions are therefore held to
+``EXACT_RELATIVE_TOLERANCE`` = 1e-11 x size (they agree with OCCT to 6e-15 x size at worst over every
+built-in example), approximate ones keep 1e-9 x size: ``test_pole_moved_by_1e9_size`` shows the point
+check failing on every construction, the hemisphere included, and
+``test_smallest_pole_move_the_point_check_sees`` moves the pole by just above and below
 tolerance / max R_ij, the smallest move the point check can see.
 """
 
@@ -39,6 +41,7 @@ from surfbridge.converters.core.surface import Conversion, Surface
 from surfbridge.converters.crosscheck import (
     DEFAULT_RELATIVE_TOLERANCE,
     DERIVATIVE_RELATIVE_TOLERANCE,
+    EXACT_RELATIVE_TOLERANCE,
     NORMAL_ANGLE_TOLERANCE_DEG,
     CrosscheckReport,
     crosscheck,
@@ -273,16 +276,20 @@ def _assert_pole_move(report: CrosscheckReport, delta: float, r: np.ndarray) -> 
 
 @pytest.mark.parametrize("name", POLE_CASES)
 def test_pole_moved_by_1e9_size(name: str, surfaces: dict[str, Surface], kernel: Any) -> None:
-    """A pole moved by 1e-9 x size: the point check cannot fail (R_ij <= 1, so no point moves by more than the
-    tolerance, 1e-9 x size); whether a derivative check sees it depends on max |dR_ij| / max |dS| and is
-    predicted, not assumed (on the hemisphere nothing sees it: see the module docstring)."""
+    """A pole moved by 1e-9 x size: the points move by exactly delta R_ij, which is above the exact conversions'
+    tolerance (1e-11 x size) wherever max R_ij > 1e-2, so ``points`` fails and the report fails, on every
+    construction; whether a derivative check also sees it depends on max |dR_ij| / max |dS| and is predicted,
+    not assumed."""
     s = surfaces[name]
     control = _control(s, kernel)
     delta = 1e-9 * s.size()
     wrong, r = _moved_pole(s, delta)
     report = _run(s, kernel, wrong)
     _assert_pole_move(report, delta, r)
-    assert _checks(report)["points"].passed and delta <= report.tolerance * (1 + 1e-12)
+    assert report.tolerance == pytest.approx(EXACT_RELATIVE_TOLERANCE * s.size(), rel=1e-15)
+    assert float(r.max()) * delta > report.tolerance  # the closed form says the points must see it
+    assert not _checks(report)["points"].passed and not report.passed
+    assert report.max_point_deviation > report.tolerance
     _assert_report(report, control, _predicted(s, wrong), name)
 
 
@@ -411,11 +418,18 @@ def test_rational_patch_made_non_rational(name: str, surfaces: dict[str, Surface
 
 
 def test_tolerances_are_the_documented_ones(surfaces: dict[str, Surface], kernel: Any) -> None:
-    """The tolerances this file reasons with are the ones the report carries (1e-9 x size, 1e-9 relative, 1e-6°)."""
+    """The tolerances this file reasons with are the ones the report carries (1e-11 x size for an exact
+    conversion, 1e-9 x for an approximate one, 1e-9 relative for derivatives, 1e-6° for normals)."""
     s = surfaces["hemisphere"]
     report = _control(s, kernel)
     checks = _checks(report)
-    assert report.tolerance == pytest.approx(DEFAULT_RELATIVE_TOLERANCE * s.size(), rel=1e-15)
+    assert s.to_bspline().exact
+    assert report.tolerance == pytest.approx(EXACT_RELATIVE_TOLERANCE * s.size(), rel=1e-15)
+    approx = surfbridge.build(surfbridge.example("curved_knot_tv_9_2"))
+    assert not approx.to_bspline().exact
+    approx_report = surfbridge.crosscheck(approx, kernel, samples=9)
+    assert approx_report.tolerance == pytest.approx(DEFAULT_RELATIVE_TOLERANCE * approx.size(), rel=1e-15)
+    assert approx_report.passed
     assert checks["points"].tolerance == report.tolerance
     assert checks["du"].tolerance == checks["dv"].tolerance == DERIVATIVE_RELATIVE_TOLERANCE
     assert checks["normals"].tolerance == NORMAL_ANGLE_TOLERANCE_DEG
