@@ -8,7 +8,7 @@ bin=${1:-$root/.venv/bin}
 farm=$(mktemp -d)
 trap 'rm -rf "$farm"' EXIT
 mkdir "$farm/surfbridge"
-for f in "$root"/surfbridge/*; do ln -s "$f" "$farm/surfbridge/"; done
+for f in "$root"/src/surfbridge/*; do ln -s "$f" "$farm/surfbridge/"; done
 ln -s "$root/converters" "$farm/surfbridge/converters"
 ln -s "$root/service" "$farm/surfbridge/service"
 cd "$farm"

@@ -112,7 +112,7 @@ def served(url: str | None, workers: int = 2, env: dict[str, str] | None = None)
     cmd = [
         sys.executable,
         "-c",
-        "from service.cli import main; raise SystemExit(main())",
+        "from surfbridge.service.cli import main; raise SystemExit(main())",
         "serve",
         "--host",
         "127.0.0.1",

@@ -3,7 +3,7 @@
     .venv/bin/python bench/pyramid.py [--points 2000] [--repeat 7] [--max-degree 20] [--out docs/benchmarks.md]
 
 For bi-n nets, n = 1 .. --max-degree (and a few m != n nets), both algorithms of
-``converters.pyramid`` evaluate the same random net at the same --points random parameters
+``surfbridge.converters.ops.pyramid`` evaluate the same random net at the same --points random parameters
 (vectorized over the points, float64, 3 coordinates); each time is the median of --repeat runs,
 the two algorithms alternating within a repeat. The exact per-point counts come from
 ``pyramid_counts`` / ``control_curve_counts`` (tests check them against counted runs). The markdown
@@ -107,7 +107,7 @@ def section(args: argparse.Namespace) -> str:
         [
             HEADING,
             "",
-            "Ch.9 §2 exercise 1: `converters.pyramid.pyramid_de_casteljau` (bilinear interpolation of every 2×2",
+            "Ch.9 §2 exercise 1: `surfbridge.converters.ops.pyramid.pyramid_de_casteljau` (bilinear interpolation of every 2×2",
             "cell, min(m, n) times, then univariate de Casteljau) against `control_curve_de_casteljau`",
             "(`bezier.de_casteljau` on every column along u, then along v, as `BezierSurface` evaluates). Counts are",
             "exact, per evaluation point, for 3 coordinates (`pyramid_counts`, `control_curve_counts`, checked against",

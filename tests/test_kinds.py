@@ -205,3 +205,84 @@ def test_every_refusal_is_the_same_through_http_and_the_library(
     field = ".".join(str(p) for p in err.value.field)
     assert problem["code"] == err.value.code, (label, problem, err.value)
     assert problem["field"] == ("surface." + field if field else "surface"), (label, problem["field"], field)
+
+
+def _description(kind: str, field: str) -> str:
+    return KINDS[kind].model.model_fields[field].description or ""
+
+
+def _refused(spec: dict[str, Any]) -> surfbridge.InvalidInput:
+    with pytest.raises(surfbridge.InvalidInput) as err:
+        build(spec).to_bspline()
+    return err.value
+
+
+def test_skinning_degree_is_lowered_to_k() -> None:
+    assert _description("skinning", "u_degree") == "lowered to K when K < degree"
+    sections = example("skinning_tv_5_1")["sections"][:2]  # K = 1
+    s = build({"kind": "skinning", "sections": sections, "u_degree": 3})
+    assert {p.u_degree for p in s.to_bspline().patches} == {1}
+    three = build({"kind": "skinning", "sections": example("skinning_tv_5_1")["sections"][:3], "u_degree": 5})
+    assert {p.u_degree for p in three.to_bspline().patches} == {2}
+
+
+def test_interpolation_degree_applies_to_bspline_only() -> None:
+    assert "bezier: nu - 1" in _description("interpolation", "u_degree")
+    spec = example("interpolation_tv_1_5")
+    nu, nv = len(spec["points"]), len(spec["points"][0])
+    bez = build({**spec, "method": "bezier", "u_degree": 1, "v_degree": 1})
+    (patch,) = bez.to_bspline().patches
+    assert (patch.u_degree, patch.v_degree) == (nu - 1, nv - 1)
+
+
+def test_torus_minor_radius_below_major() -> None:
+    assert _description("torus", "minor_radius") == "< major_radius (ring torus)"
+    assert build({"kind": "torus", "major_radius": 2.0, "minor_radius": 1.999}).to_bspline().exact
+    for minor in (2.0, 3.0):
+        err = _refused({"kind": "torus", "major_radius": 2.0, "minor_radius": minor})
+        assert (err.code, err.field) == ("not_ring_torus", ("minor_radius",))
+
+
+def test_function_ranges_must_increase() -> None:
+    assert _description("function", "x_range") == "[x0, x1], x0 < x1"
+    base = {"kind": "function", "coefficients": [[0.0, 1.0], [2.0, 3.0]]}
+    s = build({**base, "x_range": [-1.0, 3.0]})
+    pts = s.evaluate(np.array([0.0, 1.0]), np.array([0.0, 0.0]))["points"]
+    assert pts[:, 0].tolist() == [-1.0, 3.0]  # x spans the range, linear precision
+    for bad in ([1.0, 1.0], [2.0, 1.0]):
+        err = _refused({**base, "x_range": bad})
+        assert err.field[0] == "x_range", err
+
+
+def test_tspline_conversion_choices_do_what_they_say() -> None:
+    assert "one clamped NURBS" in _description("tspline", "conversion")
+    name = next(n for n in example_names() if example(n)["kind"] == "tspline")
+    spec = example(name)
+    nurbs = build({**spec, "conversion": "nurbs"}).to_bspline()
+    per_element = build({**spec, "conversion": "bezier_extraction"}).to_bspline()
+    assert len(nurbs.patches) == 1
+    assert len(per_element.patches) > 1
+    assert all(p.u_degree == p.v_degree == 3 and p.u_mults.tolist() == [4, 4] for p in per_element.patches)
+
+
+def test_triangular_weights_are_all_or_none() -> None:
+    from surfbridge.schema import TriangularPole
+
+    assert "then all must" in (TriangularPole.model_fields["weight"].description or "")
+    name = next(n for n in example_names() if example(n)["kind"] == "triangular_bezier")
+    spec = example(name)
+    some = [dict(p) for p in spec["poles"]]
+    some[0]["weight"] = 2.0
+    some = [{k: v for k, v in p.items() if k != "weight"} if i else p for i, p in enumerate(some)]
+    err = _refused({**spec, "poles": some})
+    assert err.code == "weights_all_or_none"
+
+
+def test_bspline_degree_range_is_the_kernels() -> None:
+    from surfbridge.converters.core import limits
+
+    assert _description("bspline", "u_degree") == f"1..{limits.MAX_DEGREE}"
+    err = _refused({**example("nurbs_wave"), "u_degree": limits.MAX_DEGREE + 1})
+    assert (err.code, err.field) == ("degree_out_of_range", ("u_degree",))
+    err = _refused({**example("nurbs_wave"), "v_degree": 0})
+    assert (err.code, err.field) == ("degree_out_of_range", ("v_degree",))

@@ -16,7 +16,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 #: the import package's folders (pyproject's package-dir)
 PACKAGES = {
-    "surfbridge": ROOT / "surfbridge",
+    "surfbridge": ROOT / "src" / "surfbridge",
     "surfbridge.converters": ROOT / "converters",
     "surfbridge.service": ROOT / "service",
 }
@@ -104,7 +104,7 @@ def test_converters_import_numpy_and_stdlib_only() -> None:
 def test_only_the_kernel_modules_import_numba() -> None:
     users = sorted(
         p.relative_to(ROOT).as_posix()
-        for d in ("converters", "service", "surfbridge")
+        for d in ("converters", "service", "src/surfbridge")
         for p in (ROOT / d).rglob("*.py")
         if {"numba", "llvmlite"} & _top_imports(p)
     )
@@ -115,7 +115,7 @@ def test_only_the_door_imports_the_kernel() -> None:
     kernel = {"OCP", "build123d", "cadquery"}
     offenders = [
         p.relative_to(ROOT).as_posix()
-        for d in ("converters", "service", "surfbridge")
+        for d in ("converters", "service", "src/surfbridge")
         for p in (ROOT / d).rglob("*.py")
         if "occt" not in p.relative_to(ROOT).parts and _top_imports(p) & kernel
     ]

@@ -24,7 +24,7 @@ import pytest
 
 CHECKOUT = Path(__file__).resolve().parents[1]
 #: checkout folder -> where its files land in the wheel (pyproject.toml [tool.setuptools] package-dir).
-FOLDERS = {"surfbridge": "surfbridge", "converters": "surfbridge/converters", "service": "surfbridge/service"}
+FOLDERS = {"src/surfbridge": "surfbridge", "converters": "surfbridge/converters", "service": "surfbridge/service"}
 #: what the copy leaves out: version control, environments, caches, build output, the viewer's npm tree.
 IGNORED = shutil.ignore_patterns(
     ".git",
@@ -92,7 +92,7 @@ def test_typed(wheel: zipfile.ZipFile) -> None:
 
 
 def test_every_module_of_the_checkout_is_in_the_wheel(wheel: zipfile.ZipFile) -> None:
-    """The wheel's modules are exactly the checkout's .py files of surfbridge/, converters/ and service/, at
+    """The wheel's modules are exactly the checkout's .py files of src/surfbridge/, converters/ and service/, at
     surfbridge/, surfbridge/converters/ and surfbridge/service/ (a subpackage missing from pyproject.toml's
     ``packages`` list shows here), byte for byte."""
     ours = _checkout_files("*.py")
