@@ -14,7 +14,7 @@ import json
 import os
 import sys
 import textwrap
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NoReturn, TypeVar
@@ -23,6 +23,7 @@ from pydantic import BaseModel, ValidationError
 
 from surfbridge import __version__
 from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError
+from surfbridge.schema import locate
 
 from .schemas import (
     AnalyzeRequest,
@@ -160,24 +161,6 @@ def _read_spec(path: str) -> Any:
     return raw
 
 
-def _clean_loc(loc: Sequence[Any], body: Any) -> tuple[str | int, ...]:
-    """A pydantic error location as the API names it: without the tag pydantic adds after a surface (the
-    surface's ``kind``, e.g. ``surface.bspline.u_mults`` -> ``surface.u_mults``)."""
-    out: list[str | int] = []
-    node = body
-    for part in loc:
-        if out and out[-1] in ("surface", "target") and isinstance(node, Mapping) and part == node.get("kind"):
-            continue
-        out.append(part)
-        if isinstance(node, Mapping):
-            node = node.get(part)
-        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
-            node = node[part]
-        else:
-            node = None
-    return tuple(out)
-
-
 def _validate(model: type[Model], body: Mapping[str, Any]) -> Model:
     """``body`` validated by the API's request ``model``.
 
@@ -192,7 +175,7 @@ def _validate(model: type[Model], body: Mapping[str, Any]) -> Model:
         first = errors[0]
         more = f" (and {len(errors) - 1} more error{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
         raise InvalidInput(
-            f"{first['msg']}{more}", code=f"schema_{first['type']}", field=_clean_loc(first["loc"], body) or ("body",)
+            f"{first['msg']}{more}", code=f"schema_{first['type']}", field=locate(first["loc"]) or ("body",)
         ) from None
 
 

@@ -51,3 +51,9 @@ MAX_CHECK_SAMPLES = 200
 MIN_MODEL_SIZE = 1.0e-5
 #: smallest radius / semi-axis of the analytic kinds (same reason).
 MIN_LENGTH = 1.0e-5
+#: faces of one model (import answers and export requests).
+MAX_MODEL_FACES = 5000
+#: holes of one face.
+MAX_FACE_HOLES = 1000
+#: curves of one loop.
+MAX_LOOP_CURVES = 1000

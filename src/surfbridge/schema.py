@@ -33,6 +33,7 @@ from .converters.core.bezier import BezierSurface
 from .converters.core.bspline import BSplineSurface, knots_and_mults
 from .converters.core.curves import BSplineCurve
 from .converters.core.errors import InvalidInput, prefixed
+from .converters.core.model import Body, Face, Loop, Model
 from .converters.core.surface import Surface
 
 __all__ = [
@@ -45,6 +46,11 @@ __all__ = [
     "LatticeModel",
     "build",
     "build_curve",
+    "build_model",
+    "CadModel",
+    "BodyModel",
+    "FaceModel",
+    "LoopModel",
     "build_lattice",
     "invalid_input",
     "validated",
@@ -126,7 +132,16 @@ class BSplineModel(_SurfaceKind):
         uk, um = knots_and_mults(self.u_knots, self.u_mults, self.u_knot_vector, self.u_periodic, "u_")
         vk, vm = knots_and_mults(self.v_knots, self.v_mults, self.v_knot_vector, self.v_periodic, "v_")
         return BSplineSurface(
-            self.u_degree, self.v_degree, uk, um, vk, vm, self.poles, self.weights, self.u_periodic, self.v_periodic  # type: ignore[arg-type]
+            self.u_degree,
+            self.v_degree,
+            uk,
+            um,
+            vk,
+            vm,
+            self.poles,
+            self.weights,
+            self.u_periodic,
+            self.v_periodic,  # type: ignore[arg-type]
         )
 
 
@@ -564,6 +579,110 @@ SurfaceModel = Annotated[
 FFDModel.model_rebuild()  # its target is a SurfaceModel (recursive)
 
 
+# ----------------------------------------------------------------- models (design.md, "Models")
+Color = Annotated[list[Real], Field(min_length=3, max_length=3, description="[r, g, b], each in 0..1")]
+
+
+def _curve_2d(curve: BezierCurveModel | BSplineCurveModel, where: tuple[str | int, ...]) -> BSplineCurve:
+    """A loop's 2-D curve (poles [u, v]) as a curve with poles (u, v, 0)."""
+    for i, p in enumerate(curve.poles):
+        if len(p) != 2:
+            raise InvalidInput(
+                f"a loop's curves are 2-D: poles are [u, v], got {len(p)} values",
+                code="bad_shape",
+                field=(*where, "poles", i),
+            )
+    lifted = curve.model_copy(update={"poles": [[p[0], p[1], 0.0] for p in curve.poles]})
+    return lifted.build(*where)
+
+
+class LoopModel(_Model):
+    """A closed chain of 2-D curves in the face surface's own (u, v) parameters."""
+
+    curves: list[CurveModel] = Field(
+        min_length=1,
+        max_length=limits.MAX_LOOP_CURVES,
+        description="each curve's end is the next one's start (the last's end the first's start); poles [u, v]",
+    )
+
+    def build(self) -> Loop:
+        return Loop(tuple(_curve_2d(c, ("curves", i)) for i, c in enumerate(self.curves)))
+
+
+class FaceModel(_Model):
+    """A face: a surface of any kind with a rectangular domain, bounded by loops in its parameters."""
+
+    surface: SurfaceModel
+    reversed: bool = Field(False, description="the face's normal is -(S_u x S_v)")
+    outer: LoopModel | None = Field(
+        None, description="counterclockwise (u to the right, v up); absent: the surface's whole domain"
+    )
+    holes: list[LoopModel] = Field(
+        [], max_length=limits.MAX_FACE_HOLES, description="clockwise; each inside the outer loop"
+    )
+    name: str | None = Field(None, max_length=200)
+    color: Color | None = None
+
+    def build(self) -> Face:
+        with _at(("surface",)):
+            surface = self.surface.build()
+        outer = None
+        if self.outer is not None:
+            with _at(("outer",)):
+                outer = self.outer.build()
+        holes = []
+        for i, h in enumerate(self.holes):
+            with _at(("holes", i)):
+                holes.append(h.build())
+        return Face(surface, outer, tuple(holes), self.reversed, self.name, self.color)  # type: ignore[arg-type]
+
+
+class BodyModel(_Model):
+    """A solid (its faces close), a shell (sewn, may be open) or loose faces."""
+
+    kind: Literal["solid", "shell", "faces"] = "faces"
+    faces: list[FaceModel] = Field(min_length=1)
+    name: str | None = Field(None, max_length=200)
+    color: Color | None = None
+    placement: list[Annotated[list[Real], Field(min_length=4, max_length=4)]] | None = Field(
+        None, min_length=4, max_length=4, description="4 x 4 row-major rigid motion of the body; absent: identity"
+    )
+
+    def build(self) -> Body:
+        faces = []
+        for i, f in enumerate(self.faces):
+            with _at(("faces", i)):
+                faces.append(f.build())
+        return Body(self.kind, tuple(faces), self.name, self.color, self.placement)  # type: ignore[arg-type]
+
+
+class CadModel(_Model):
+    """A whole part or assembly: bodies of faces."""
+
+    name: str | None = Field(None, max_length=200, description="the STEP product name of the root")
+    bodies: list[BodyModel] = Field(min_length=1)
+
+    def build(self) -> Model:
+        """The model; errors name ``bodies.<b>.faces.<f>...``.
+
+        Raises:
+            InvalidInput: ``too_many_faces`` over ``limits.MAX_MODEL_FACES``, a structural rule, a rule of a
+                face's surface or of its loops.
+        """
+        count = sum(len(b.faces) for b in self.bodies)
+        if count > limits.MAX_MODEL_FACES:
+            raise InvalidInput(
+                f"at most {limits.MAX_MODEL_FACES} faces per model, got {count}",
+                code="too_many_faces",
+                field=("bodies",),
+            )
+        bodies = []
+        for i, b in enumerate(self.bodies):
+            with _at(("bodies", i)):
+                bodies.append(b.build())
+        return Model(tuple(bodies), self.name)
+
+
 @dataclass(frozen=True)
 class Kind:
     """One surface kind: its name, its model (structure) and its construction's class (mathematics)."""
@@ -652,6 +771,24 @@ def build_curve(spec: Mapping[str, Any] | BezierCurveModel | BSplineCurveModel) 
     if not isinstance(spec, BezierCurveModel | BSplineCurveModel):
         try:
             spec = _CURVE.validate_python(spec, from_attributes=True)
+        except ValidationError as exc:
+            raise invalid_input(exc) from None
+    return spec.build()
+
+
+_MODEL = TypeAdapter(CadModel)
+
+
+def build_model(spec: Mapping[str, Any] | CadModel) -> Model:
+    """A model from its JSON object (design.md, "Models"), validated as the API does; errors name
+    ``bodies.<b>.faces.<f>...`` relative to the model.
+
+    Raises:
+        InvalidInput: ``schema_*`` or a rule of a face, a loop or a body.
+    """
+    if not isinstance(spec, CadModel):
+        try:
+            spec = _MODEL.validate_python(spec, from_attributes=True)
         except ValidationError as exc:
             raise invalid_input(exc) from None
     return spec.build()
