@@ -25,7 +25,7 @@ from OCP.BRep import BRep_Builder, BRep_Tool
 from OCP.BRepTools import BRepTools
 from OCP.Geom import Geom_BSplineSurface, Geom_Surface
 from OCP.GeomConvert import GeomConvert
-from OCP.gp import gp_Pnt
+from OCP.gp import gp_Pnt, gp_Pnt2d
 from OCP.Interface import Interface_Static
 from OCP.Message import Message
 from OCP.Poly import Poly_Triangulation
@@ -60,6 +60,11 @@ __all__ = [
     "read_brep_stream",
     "read_with",
     "quiet",
+    "points2d_1d",
+    "label_sequence",
+    "new_xcaf_document",
+    "curve_on_face",
+    "shape_key",
 ]
 
 if hasattr(TColgp, "TColgp_Array2OfPnt"):  # OCP <= 7.9
@@ -71,6 +76,9 @@ if hasattr(TColgp, "TColgp_Array2OfPnt"):  # OCP <= 7.9
     from OCP.TColStd import TColStd_HArray1OfReal as _HArray1OfReal
 
     #: which OCP line is installed: "7" (TColgp/TColStd arrays) or "8" (NCollection templates).
+    from OCP.TColgp import TColgp_Array1OfPnt2d as _Array1OfPnt2d
+    from OCP.TDF import TDF_LabelSequence as _LabelSequence
+
     OCP_LINE = "7"
 else:  # OCP 8.0: NCollection templates; OCP.TColgp is an empty module
     from OCP.OCP.collections import Array1_double as _Array1OfReal
@@ -78,7 +86,9 @@ else:  # OCP 8.0: NCollection templates; OCP.TColgp is an empty module
     from OCP.OCP.collections import Array1_int as _Array1OfInt
     from OCP.OCP.collections import Array2_double as _Array2OfReal
     from OCP.OCP.collections import Array2_gp_Pnt as _Array2OfPnt
+    from OCP.OCP.collections import Array1_gp_Pnt2d as _Array1OfPnt2d
     from OCP.OCP.collections import HArray1_double as _HArray1OfReal
+    from OCP.OCP.collections import Sequence_TDF_Label as _LabelSequence
 
     OCP_LINE = "8"
 
@@ -165,6 +175,14 @@ def reals_1d(values: np.ndarray) -> Any:
     arr = _Array1OfReal(1, int(len(values)))
     for i, x in enumerate(values):
         arr.SetValue(i + 1, float(x))
+    return arr
+
+
+def points2d_1d(points: np.ndarray) -> Any:
+    """(n, 2) float array -> OCCT 1-D array of gp_Pnt2d indexed [1..n]."""
+    arr = _Array1OfPnt2d(1, int(points.shape[0]))
+    for i, (x, y) in enumerate(np.asarray(points, dtype=np.float64)[:, :2].tolist()):
+        arr.SetValue(i + 1, gp_Pnt2d(x, y))
     return arr
 
 
@@ -305,3 +323,39 @@ def quiet() -> Iterator[None]:
     finally:
         for p in printers:
             messenger.AddPrinter(p)
+
+
+# ----------------------------------------------------------------- XCAF documents and labels
+def label_sequence() -> Any:
+    """An empty sequence of TDF labels (``TDF_LabelSequence`` in 7.9, ``Sequence_TDF_Label`` in 8.0)."""
+    return _LabelSequence()
+
+
+def new_xcaf_document() -> Any:
+    """A new, initialised XCAF document (``XCAFApp_Application::InitDocument`` on ``MDTV-XCAF``)."""
+    from OCP.TCollection import TCollection_ExtendedString
+    from OCP.TDocStd import TDocStd_Document
+    from OCP.XCAFApp import XCAFApp_Application
+
+    doc = TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
+    static(XCAFApp_Application, "GetApplication")().InitDocument(doc)
+    return doc
+
+
+def curve_on_face(edge: Any, face: TopoDS_Face) -> tuple[Any, float, float]:
+    """The edge's pcurve on the face and its parameter range (``BRep_Tool::CurveOnSurface`` + ``Range``).
+
+    OCP drops the ``First`` / ``Last`` outputs of ``CurveOnSurface(E, F, First, Last)`` in 8.0 (they come
+    back as a tuple in some builds): the range is read with ``BRep_Tool::Range(E, F)`` either way. The
+    pcurve is the one of the edge's orientation relative to the face (seam edges have two). None when
+    the edge has no pcurve on the face.
+    """
+    got = static(BRep_Tool, "CurveOnSurface")(edge, face, 0.0, 0.0)
+    curve = got[0] if isinstance(got, tuple) else got
+    first, last = static(BRep_Tool, "Range")(edge, face)
+    return curve, float(first), float(last)
+
+
+def shape_key(shape: TopoDS_Shape) -> int:
+    """A hash of the shape's TShape alone (location and orientation ignored), for caches keyed by geometry."""
+    return hash(shape.TShape())

@@ -138,10 +138,10 @@ class BSplineModel(_SurfaceKind):
             um,
             vk,
             vm,
-            self.poles,
-            self.weights,
+            self.poles,  # type: ignore[arg-type]
+            self.weights,  # type: ignore[arg-type]
             self.u_periodic,
-            self.v_periodic,  # type: ignore[arg-type]
+            self.v_periodic,
         )
 
 
