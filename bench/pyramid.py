@@ -107,8 +107,9 @@ def section(args: argparse.Namespace) -> str:
         [
             HEADING,
             "",
-            "Ch.9 §2 exercise 1: `surfbridge.converters.ops.pyramid.pyramid_de_casteljau` (bilinear interpolation of every 2×2",
-            "cell, min(m, n) times, then univariate de Casteljau) against `control_curve_de_casteljau`",
+            "Ch.9 §2 exercise 1: `surfbridge.converters.ops.pyramid.pyramid_de_casteljau`",
+            "(bilinear interpolation of every 2×2 cell, min(m, n) times, then univariate de Casteljau) against",
+            "`control_curve_de_casteljau`",
             "(`bezier.de_casteljau` on every column along u, then along v, as `BezierSurface` evaluates). Counts are",
             "exact, per evaluation point, for 3 coordinates (`pyramid_counts`, `control_curve_counts`, checked against",
             "counted runs in `tests/test_pyramid.py`): pyramid multiplications `4 + 3(4B + 2L)`, additions",

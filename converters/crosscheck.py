@@ -16,6 +16,7 @@ from .core import limits, operations
 from .core.bspline import BSplineSurface
 from .core.errors import InvalidInput
 from .core.evaluation import unit_normals
+from .core.model import Face, Model, loop_polyline
 from .core.surface import Conversion, Surface
 
 __all__ = [
@@ -28,6 +29,9 @@ __all__ = [
     "DEFAULT_RELATIVE_TOLERANCE",
     "EXACT_RELATIVE_TOLERANCE",
     "point_tolerance",
+    "ModelCheckReport",
+    "crosscheck_model",
+    "trimmed_samples",
 ]
 
 #: default point tolerance of an approximate conversion, relative to the model's size (bounding-box
@@ -354,3 +358,89 @@ def _operation_checks(patches: Sequence[BSplineSurface], kernel: Kernel, tol: fl
         "segment": "segment vs OCCT Segment",
     }
     return [Check(f"op_{k}", v, tol, v <= tol, names[k] + ", max pole/weight difference") for k, v in worst.items()]
+
+
+@dataclass(frozen=True)
+class ModelCheckReport:
+    """The cross-check of a model: per face, the native evaluator against OCCT on the patches, at samples
+    inside the face's loops (the trimmed region) and on the loops themselves; ``passed`` is their
+    conjunction. The model-level figures (sewing, free edges, BRepCheck, area and volume) are OCCT's and
+    come with the export (``X-Surfbridge-*`` headers)."""
+
+    passed: bool
+    max_point_deviation: float
+    faces: int
+    samples: int
+    checks: tuple[Check, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        out = asdict(self)
+        out["checks"] = [asdict(c) for c in self.checks]
+        return out
+
+
+def trimmed_samples(face: Face, samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """(u, v) samples of a face's trimmed region: the grid points inside the outer loop and outside every
+    hole, and the points of the loops' polylines (on the boundary)."""
+    (u0, u1), (v0, v1) = face.surface.domain()
+    g = np.stack(np.meshgrid(np.linspace(u0, u1, samples), np.linspace(v0, v1, samples), indexing="ij"), -1)
+    pts = g.reshape(-1, 2)
+    keep = np.ones(pts.shape[0], dtype=bool)
+    loops = ([] if face.outer is None else [face.outer]) + list(face.holes)
+    if face.outer is not None:
+        keep &= _inside_many(pts, loop_polyline(face.outer))
+    for hole in face.holes:
+        keep &= ~_inside_many(pts, loop_polyline(hole))
+    boundary = [loop_polyline(loop) for loop in loops]
+    uv = np.concatenate([pts[keep], *boundary]) if boundary else pts[keep]
+    uv = np.clip(uv, [u0, v0], [u1, v1])  # loops may touch the domain's edge within its tolerance
+    return uv[:, 0].copy(), uv[:, 1].copy()
+
+
+def _inside_many(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """Even-odd rule for many points at once."""
+    x, y = points[:, 0:1], points[:, 1:2]
+    xs, ys = poly[None, :, 0], poly[None, :, 1]
+    xn, yn = np.roll(xs, -1, axis=1), np.roll(ys, -1, axis=1)
+    cond = (ys > y) != (yn > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xcross = xs + (y - ys) * (xn - xs) / (yn - ys)
+    return np.asarray(np.count_nonzero(cond & (x < xcross), axis=1) % 2 == 1)
+
+
+def crosscheck_model(
+    model: Model, kernel: Kernel, samples: int = 21, tolerance: float | None = None
+) -> ModelCheckReport:
+    """Every face of ``model``: its native evaluator against OCCT's evaluation of its converted patches at
+    the face's trimmed samples (``trimmed_samples``).
+
+    Args:
+        model: the model.
+        kernel: the OCCT side (``converters.occt``).
+        samples: grid values per direction of each face's domain.
+        tolerance: absolute point tolerance; default ``point_tolerance`` of each face's conversion with
+            the model's size.
+
+    Raises:
+        InvalidInput: ``samples_out_of_range``, ``bad_tolerance``.
+    """
+    if not 2 <= samples <= limits.MAX_CHECK_SAMPLES:
+        raise InvalidInput(
+            f"samples must be between 2 and {limits.MAX_CHECK_SAMPLES}", code="samples_out_of_range", field=("samples",)
+        )
+    if tolerance is not None and not (np.isfinite(tolerance) and tolerance > 0):
+        raise InvalidInput("tolerance must be a positive finite number", code="bad_tolerance", field=("tolerance",))
+    size = model.size()
+    checks: list[Check] = []
+    total = 0
+    worst = 0.0
+    for b, f, face in model.faces():
+        conv = face.surface.to_bspline()
+        tol = point_tolerance(conv, size) if tolerance is None else float(tolerance)
+        u, v = trimmed_samples(face, samples)
+        native = face.surface.derivatives(u, v, 0)[:, 0, 0]
+        theirs, _, _, _ = _by_patch(conv, u, v, lambda s, a, c: kernel.evaluate(s, a, c, 0)[:, 0, 0])
+        dev = float(np.linalg.norm(native - theirs, axis=-1).max()) if u.size else 0.0
+        worst, total = max(worst, dev), total + int(u.size)
+        checks.append(Check(f"bodies.{b}.faces.{f}", dev, tol, dev <= tol, f"{u.size} samples in the trimmed region"))
+    return ModelCheckReport(all(c.passed for c in checks), worst, len(checks), total, tuple(checks))

@@ -136,11 +136,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app = FastAPI(
         lifespan=_lifespan,
         title="surfbridge",
+        # one schema per model (a model that import answers is what export takes, e.g. CadModel)
+        separate_input_output_schemas=False,
         version=app_version(),
         description=(
             "Classical CAGD surface constructions evaluated natively (numpy), converted exactly to OCCT "
             "B-spline surfaces, cross-checked against OCCT, and exported as STEP, IGES, BREP, STL, OBJ, GLB "
-            "or PLY. Errors are application/problem+json with a machine-readable `code` and the offending "
+            "or PLY; whole parts (models: bodies of trimmed faces) are imported and exported too. Errors are "
+            "application/problem+json with a machine-readable `code` and the offending "
             "`field`.\n\n" + limits_summary(settings)
         ),
     )

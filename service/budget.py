@@ -265,9 +265,19 @@ def check_mesh(surface: Surface, deflection: float, angle: float, relative: bool
     Raises:
         InvalidInput: ``triangle_budget`` naming ``mesh.linear_deflection``.
     """
-    patches = _patches(surface)
+    return check_mesh_patches(_patches(surface), surface.size(), deflection, angle, relative, settings)
+
+
+def check_mesh_patches(
+    patches: Sequence[BSplineSurface], size: float, deflection: float, angle: float, relative: bool, settings: Settings
+) -> float:
+    """``check_mesh`` for any set of patches (a model's faces: their whole surfaces bound the trimmed mesh).
+
+    Raises:
+        InvalidInput: ``triangle_budget`` naming ``mesh.linear_deflection``.
+    """
     # the estimate is within a factor of ~2 of BRepMesh's count on curved models (measured): keep a margin
-    estimate = TRIANGLE_MARGIN * estimate_triangles(patches, deflection, angle, relative, surface.size())
+    estimate = TRIANGLE_MARGIN * estimate_triangles(patches, deflection, angle, relative, size)
     if not estimate <= settings.max_triangles:
         raise _too_expensive(
             f"the mesh would have about {estimate:.3g} triangles, over the budget of {settings.max_triangles}; "

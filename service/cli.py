@@ -158,6 +158,10 @@ def _read_spec(path: str) -> Any:
     raw = _parse_object(data, "spec", where)
     if "surface" in raw and "kind" not in raw:
         return raw["surface"]
+    if "model" in raw and "kind" not in raw and "bodies" not in raw:
+        return {"model": raw["model"]}
+    if "bodies" in raw and "kind" not in raw:  # a model object (what `surfbridge import` writes)
+        return {"model": raw}
     return raw
 
 
@@ -320,10 +324,14 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 
     fmt = _output_format(args.output, args.format)
     mesh = _given(linear_deflection=args.linear_deflection, angular_deflection=args.angular_deflection)
-    body: dict[str, Any] = {"surface": _read_spec(args.spec), "solid": args.solid, "schema": args.schema}
+    spec = _read_spec(args.spec)
+    if isinstance(spec, dict) and set(spec) == {"model"}:
+        return _convert_model(args, spec["model"], fmt, mesh)
+    body: dict[str, Any] = {"surface": spec, "solid": args.solid, "schema": args.schema}
     if mesh:
         body["mesh"] = mesh
     req = _validate(ExportRequest, body)
+    assert req.surface is not None  # given above
     surface = _build(req.surface)
     # as POST /v1/export/{format} does, without its headers' short check: the full report follows
     result = engine.export(
@@ -343,6 +351,69 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     print(f"wrote {where} ({len(result.data)} bytes, {fmt}{', solid' if req.solid else ''})", file=log)
     _print_report(report, log)
     return EXIT_OK if report.passed else EXIT_CHECK_FAILED
+
+
+def _convert_model(args: argparse.Namespace, model_spec: Any, fmt: str, mesh: dict[str, Any]) -> int:
+    """``convert`` of a model (bodies of trimmed faces): as POST /v1/export/{format} with ``model``."""
+    from . import engine
+    from .settings import Settings
+
+    if args.solid:
+        raise InvalidInput(
+            'a model says per body what it is ("kind": "solid"); --solid is for one surface',
+            code="solid_for_model",
+            field=("solid",),
+        )
+    body: dict[str, Any] = {"model": model_spec, "schema": args.schema}
+    if mesh:
+        body["mesh"] = mesh
+    req = _validate(ExportRequest, body)
+    model = engine.build_model(req.model)
+    result = engine.export_model(
+        model, fmt, Settings.from_env(), mesh=req.mesh.model_dump() if req.mesh else None, schema=req.schema_
+    )
+    _write_output(args.output, result.data)
+    log = sys.stderr if args.output == STDIO else sys.stdout
+    where = "stdout" if args.output == STDIO else args.output
+    print(f"wrote {where} ({len(result.data)} bytes, {fmt})", file=log)
+    for key, value in result.headers.items():
+        print(f"  {key.removeprefix('X-Surfbridge-').lower()}: {value}", file=log)
+    valid = result.headers.get("X-Surfbridge-Valid") == "true"
+    passed = result.headers.get("X-Surfbridge-Check-Passed") == "true"
+    return EXIT_OK if valid and passed else EXIT_CHECK_FAILED
+
+
+def _cmd_import(args: argparse.Namespace) -> int:
+    """``import FILE -o model.json``: as POST /v1/import; writes the model (warnings on stderr)."""
+    from . import engine
+    from .settings import Settings
+    from .uploads import UploadLimits, check_upload
+
+    if args.file == STDIO:
+        raw = getattr(sys.stdin, "buffer", sys.stdin).read()
+        data = raw.encode() if isinstance(raw, str) else bytes(raw)
+    else:
+        try:
+            data = Path(args.file).read_bytes()
+        except OSError as exc:
+            raise InvalidInput(
+                f"cannot read {args.file}: {exc.strerror or exc}", code="unreadable_file", field=("file",)
+            ) from None
+    fmt = check_upload(data, args.format, UploadLimits.from_settings(Settings.from_env()))
+    result = engine.import_file(data, fmt)
+    out = result["model"] if not args.full else result
+    _write_output(args.output, (json.dumps(out, indent=None if args.output == STDIO else 1) + "\n").encode())
+    log = sys.stderr if args.output == STDIO else sys.stdout
+    model = result["model"]
+    faces = sum(len(b["faces"]) for b in model["bodies"])
+    holes = sum(len(f.get("holes", [])) for b in model["bodies"] for f in b["faces"])
+    solids = sum(b["kind"] == "solid" for b in model["bodies"])
+    print(f"read {fmt}: {len(model['bodies'])} bodies ({solids} solids), {faces} faces, {holes} holes", file=log)
+    for w in result["warnings"]:
+        print(f"  warning: {w}", file=sys.stderr)
+    for f in result["failed_faces"]:
+        print(f"  face {f['index']} not converted: {f['reason']}", file=sys.stderr)
+    return EXIT_OK
 
 
 def _cmd_examples(args: argparse.Namespace) -> int:
@@ -550,6 +621,16 @@ def build_parser() -> argparse.ArgumentParser:
         help="write the result there (isocurve: .step/.iges writes the curve file); - is stdout",
     )
     op.set_defaults(func=_cmd_op)
+
+    i = sub.add_parser(
+        "import",
+        help="a STEP, IGES or BREP file -> the model JSON (bodies of trimmed faces), as POST /v1/import",
+    )
+    i.add_argument("file", metavar="FILE", help="the file (- for stdin)")
+    i.add_argument("-o", "--output", required=True, metavar="OUT", help="the model JSON (- for stdout)")
+    i.add_argument("--format", choices=["step", "iges", "brep"], help="default: detected from the bytes")
+    i.add_argument("--full", action="store_true", help="write the whole /v1/import answer, not the model alone")
+    i.set_defaults(func=_cmd_import)
 
     o = sub.add_parser("openapi", help="write openapi/openapi.json")
     o.add_argument("-o", "--output", default=str(OPENAPI_PATH))

@@ -9,13 +9,16 @@ from typing import Any
 
 import numpy as np
 
+from surfbridge.converters.core import limits
 from surfbridge.converters.core import operations as ops
 from surfbridge.converters.core.bezier import BezierSurface, split_1d
 from surfbridge.converters.core.bspline import BSplineSurface
 from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError, prefixed
+from surfbridge.converters.core.model import Model
 from surfbridge.converters.core.surface import Surface
 from surfbridge.converters.crosscheck import CrosscheckReport, crosscheck, pole_deviation
 from surfbridge.schema import build, build_lattice
+from surfbridge.schema import build_model as schema_build_model
 
 from .settings import Settings
 
@@ -177,9 +180,8 @@ class Export:
     headers: dict[str, str]
 
 
-def _mesh_params(surface: Surface, mesh: Mapping[str, Any] | None, settings: Settings) -> tuple[float, float, bool]:
+def _mesh_params(size: float, mesh: Mapping[str, Any] | None, settings: Settings) -> tuple[float, float, bool]:
     mesh = mesh or {}
-    size = surface.size()
     relative = bool(mesh.get("relative", False))
     lin = mesh.get("linear_deflection")
     ang = mesh.get("angular_deflection")
@@ -294,7 +296,7 @@ def export(
     if is_mesh:  # the mesh parameters and the triangle budget are refused before any kernel work
         from .budget import check_mesh
 
-        lin, ang, relative = _mesh_params(surface, mesh, settings)
+        lin, ang, relative = _mesh_params(surface.size(), mesh, settings)
         native = _mesher(mesh, relative) == "native"
         if not native:
             check_mesh(surface, lin, ang, relative, settings)
@@ -355,11 +357,118 @@ def export(
     return Export(data, media, f"{name}.{ext}", headers)
 
 
-def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:
-    """Every face of a STEP/IGES file as B-spline JSON (the bytes were checked by ``service.uploads``).
+def build_model(spec: Any, where: str = "model") -> Model:
+    """A model from its validated schema (``surfbridge.schema.CadModel``) or JSON object; errors name
+    ``model.bodies.<b>.faces.<f>...``.
 
     Raises:
-        InvalidInput: errors name ``file`` (and the face's field, e.g. ``file.poles.0``).
+        InvalidInput: a rule of the model, naming the field.
+    """
+    try:
+        model = schema_build_model(spec)
+    except SurfbridgeError as exc:
+        raise prefixed(exc, where) from None
+    size = model.size()
+    if not size >= limits.MIN_MODEL_SIZE:
+        raise InvalidInput(
+            f"the model is {size:.3g} across (bounding-box diagonal of its control points); OCCT work needs at "
+            f"least {limits.MIN_MODEL_SIZE:g} model units — scale the model up",
+            code="model_too_small",
+            field=(where,),
+        )
+    return model
+
+
+def export_model(
+    model: Model,
+    fmt: str,
+    settings: Settings,
+    mesh: Mapping[str, Any] | None = None,
+    schema: str = "AP214",
+    name: str = "model",
+    run_check: bool = True,
+) -> Export:
+    """A model as file bytes: faces built from their loops, bodies sewn into shells and solids, checked
+    by BRepCheck; names and colors written to STEP. Meshes are BRepMesh's on the trimmed faces (the native
+    certified mesher meshes untrimmed patches only: ``X-Surfbridge-Mesh-Fallback`` says so).
+
+    Headers: ``X-Surfbridge-Bodies``, ``-Faces``, ``-Solids``, ``-Free-Edges`` (after sewing), ``-Valid``
+    (BRepCheck_Analyzer on the whole shape), ``-Area``, ``-Volume`` (BRepGProp), ``-Max-Deviation`` and
+    ``-Check-Passed`` (``crosscheck_model``: every face, native vs OCCT inside its loops), and for meshes
+    ``-Mesher``, ``-Triangles``, ``-Linear-Deflection``, ``-Mesh-Fallback``.
+
+    Raises:
+        InvalidInput: ``unknown_format``, a mesh parameter out of range, ``triangle_budget``,
+            ``solid_not_closed`` (naming ``model.bodies.<b>``) and the other rules of the kernel door.
+    """
+    if fmt not in EXPORT_FORMATS:
+        raise InvalidInput(
+            f"unknown export format {fmt!r}; known: {', '.join(EXPORT_FORMATS)}",
+            code="unknown_format",
+            field=("format",),
+        )
+    occt = _occt()
+    media, ext, is_mesh = EXPORT_FORMATS[fmt]
+    size = model.size()
+    if is_mesh:
+        from .budget import check_mesh_patches
+
+        lin, ang, relative = _mesh_params(size, mesh, settings)
+        if (mesh or {}).get("mesher") == "native":
+            raise InvalidInput(
+                'the native certified mesher meshes untrimmed patches only; a model is meshed by BRepMesh within '
+                'its faces\' loops (use "mesher": "auto" or "brepmesh")',
+                code="unsupported_option",
+                field=("mesh", "mesher"),
+            )
+        patches = [p for _, _, face in model.faces() for p in face.surface.to_bspline().patches]
+        check_mesh_patches(patches, size, lin, ang, relative, settings)
+    try:
+        built = occt.model_shape(model, model.tolerance)
+    except SurfbridgeError as exc:
+        raise prefixed(exc, "model") from None
+    headers = {
+        "X-Surfbridge-Bodies": str(len(model.bodies)),
+        "X-Surfbridge-Faces": str(sum(len(b.faces) for b in built.bodies)),
+        "X-Surfbridge-Solids": str(sum(b.kind == "solid" for b in built.bodies)),
+        "X-Surfbridge-Free-Edges": str(sum(b.free_edges for b in built.bodies)),
+        "X-Surfbridge-Valid": str(all(b.valid for b in built.bodies)).lower(),
+        "X-Surfbridge-Area": repr(built.area),
+        "X-Surfbridge-Volume": repr(built.volume),
+    }
+    if run_check:  # every face: native vs OCCT at samples inside its loops
+        from surfbridge.converters.crosscheck import crosscheck_model
+
+        report = crosscheck_model(model, occt, samples=settings.export_check_samples)
+        headers["X-Surfbridge-Max-Deviation"] = repr(report.max_point_deviation)
+        headers["X-Surfbridge-Check-Passed"] = str(report.passed).lower()
+    if not is_mesh:
+        return Export(occt.write_model(built, fmt, schema=schema), media, f"{name}.{ext}", headers)
+    m = occt.mesh(built.shape, lin, ang, relative)
+    if m.triangles.shape[0] > settings.max_triangles:
+        raise InvalidInput(
+            f"the mesh has {m.triangles.shape[0]} triangles, over the budget of {settings.max_triangles};"
+            " use a larger linear_deflection",
+            code="triangle_budget",
+            field=("mesh", "linear_deflection"),
+        )
+    headers.update(
+        {
+            "X-Surfbridge-Mesher": "brepmesh",
+            "X-Surfbridge-Mesh-Fallback": "native certified mesher: no trimmed faces yet; BRepMesh within the loops",
+            "X-Surfbridge-Triangles": str(int(m.triangles.shape[0])),
+            "X-Surfbridge-Linear-Deflection": repr(lin),
+        }
+    )
+    return Export(occt.mesh_bytes(m, fmt), media, f"{name}.{ext}", headers)
+
+
+def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:
+    """A STEP, IGES or BREP file as a model and every face's surface as B-spline JSON (the bytes were
+    checked by ``service.uploads``). A file OCCT transfers is never refused.
+
+    Raises:
+        InvalidInput: ``bad_file`` naming ``file`` when OCCT transfers nothing.
     """
     from .uploads import sniff_format
 
@@ -367,17 +476,23 @@ def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:
         if not data:
             raise InvalidInput("the upload is empty", code="bad_file")
         fmt = fmt or sniff_format(data)
-        occt = _occt()
-        faces = occt.read_step(data) if fmt == "step" else occt.read_iges(data)
+        imported = _occt().read_model(data, fmt)
     except SurfbridgeError as exc:
         if exc.field[:1] != ("file",):
             prefixed(exc, "file")
         raise
-    out = [
-        {"surface": f.surface.to_spec(), "converted": bool(f.converted), "source_type": str(f.source_type)}
-        for f in faces
+    faces = [
+        {"surface": face.surface.to_spec(), "converted": bool(info.converted), "source_type": str(info.source_type)}
+        for info, (_, _, face) in zip(imported.faces, imported.model.faces(), strict=True)
     ]
-    return {"format": fmt, "patches": [f["surface"] for f in out], "faces": out}
+    return {
+        "format": fmt,
+        "patches": [f["surface"] for f in faces],
+        "faces": faces,
+        "model": imported.model.to_spec() | ({"tolerance": imported.tolerance} if imported.tolerance > 0 else {}),
+        "warnings": list(imported.warnings),
+        "failed_faces": list(imported.failed_faces),
+    }
 
 
 MESH_FORMATS: dict[str, str] = {"stl": "model/stl", "obj": "model/obj", "ply": "application/ply"}

@@ -82,6 +82,21 @@ def _export(kw: dict[str, Any]) -> engine.Export:
     )
 
 
+def _export_model(kw: dict[str, Any]) -> engine.Export:
+    settings = _settings(kw)
+    model = engine.build_model(kw["model"])
+    for b, f, face in model.faces():
+        budget.check_poles(face.surface, settings, ("model", "bodies", b, "faces", f, "surface"))
+    return engine.export_model(
+        model,
+        kw["format"],
+        settings,
+        mesh=kw.get("mesh"),
+        schema=kw.get("schema", "AP214"),
+        run_check=kw.get("run_check", True),
+    )
+
+
 def _import(kw: dict[str, Any]) -> dict[str, Any]:
     return engine.import_file(kw["data"], kw.get("format"))
 
@@ -123,6 +138,7 @@ JOBS: dict[str, Callable[[dict[str, Any]], Any]] = {
     "convert": _convert,
     "crosscheck": _crosscheck,
     "export": _export,
+    "export_model": _export_model,
     "import": _import,
     "ffd_mesh": _ffd_mesh,
     "isocurve_file": _isocurve_file,

@@ -29,6 +29,7 @@ __all__ = [
     "ExportRequest",
     "ImportedFaceModel",
     "ImportResponse",
+    "FailedFace",
     "SplitRequest",
     "ElevateRequest",
     "InsertKnotsRequest",
@@ -51,6 +52,7 @@ from surfbridge.schema import (  # noqa: F401 - the value models, re-exported fo
     BezierModel,
     BSplineCurveModel,
     BSplineModel,
+    CadModel,
     CoonsBicubicModel,
     CoonsBilinearModel,
     CoonsBiquinticModel,
@@ -200,7 +202,12 @@ class MeshOptions(_Model):
 
 
 class ExportRequest(_Model):
-    surface: SurfaceModel
+    surface: SurfaceModel | None = Field(None, description="one surface of any kind (give surface or model)")
+    model: CadModel | None = Field(
+        None,
+        description="a whole part or assembly: bodies of trimmed faces (give surface or model); faces are built "
+        "from their loops, shells and solids sewn (BRepBuilderAPI_Sewing), names and colors written to STEP",
+    )
     mesh: MeshOptions | None = None
     solid: bool = Field(False, description="make a solid from a closed shell (422 when the faces are not closed)")
     schema_: Literal["AP214", "AP242"] = Field("AP214", alias="schema", description="STEP application protocol")
@@ -213,10 +220,22 @@ class ImportedFaceModel(BaseModel):
     source_type: str
 
 
+class FailedFace(BaseModel):
+    index: int = Field(description="the face's position in the file (OCCT's exploration order)")
+    reason: str
+
+
 class ImportResponse(BaseModel):
-    format: Literal["step", "iges"]
-    patches: list[BSplineModel]
+    format: Literal["step", "iges", "brep"]
+    patches: list[BSplineModel] = Field(description="every face's whole surface (kept for compatibility: see model)")
     faces: list[ImportedFaceModel]
+    model: CadModel | None = Field(
+        None,
+        description="the file as a model: bodies per solid and shell with names, colors and placements; each face "
+        "a bspline surface with its loops and orientation (post it back to /v1/export to get the same model)",
+    )
+    warnings: list[str] = Field([], description="what OCCT recorded while loading the file (the file is still read)")
+    failed_faces: list[FailedFace] = Field([], description="faces that could not be converted, with the reason")
 
 
 class SplitRequest(_Model):

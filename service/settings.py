@@ -170,7 +170,7 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     "cors_origins": ("allowed CORS origins, comma-separated (empty: CORS off)", "-"),
 }
 
-#: the geometry layer's fixed rules (converters/limits.py): name -> (value, what, code).
+#: the geometry layer's fixed rules (converters/core/limits.py): name -> (value, what, code).
 GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
     "MAX_DEGREE": (limits.MAX_DEGREE, "degree in each direction, 1..25 (OCCT's maximum)", "degree_out_of_range"),
     "MAX_POLES_PER_DIRECTION": (limits.MAX_POLES_PER_DIRECTION, "poles along one direction", "too_many_poles"),
@@ -186,6 +186,9 @@ GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
     "MAX_DERIVATIVE_ORDER": (limits.MAX_DERIVATIVE_ORDER, "derivative order of /v1/evaluate", "schema_less_than_equal"),
     "MIN_MODEL_SIZE": (limits.MIN_MODEL_SIZE, "model size (bounding-box diagonal) sent to OCCT", "model_too_small"),
     "MIN_LENGTH": (limits.MIN_LENGTH, "radius / semi-axis of the analytic kinds", "length_too_small"),
+    "MAX_MODEL_FACES": (limits.MAX_MODEL_FACES, "faces of one model", "too_many_faces"),
+    "MAX_FACE_HOLES": (limits.MAX_FACE_HOLES, "holes of one face", "schema_too_long"),
+    "MAX_LOOP_CURVES": (limits.MAX_LOOP_CURVES, "curves of one loop", "schema_too_long"),
 }
 
 
@@ -227,7 +230,7 @@ def limits_markdown(settings: Settings | None = None) -> str:
         out.append(f"| `{f.name}` | `SURFBRIDGE_{f.name.upper()}` | `{shown}` | {what} | {code} |")
     out += [
         "",
-        "## Geometry rules (`converters/limits.py`, fixed)",
+        "## Geometry rules (`converters/core/limits.py`, fixed)",
         "",
         "| constant | value | bounds | code |",
         "|---|---|---|---|",

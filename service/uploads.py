@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -39,13 +40,17 @@ class UploadLimits:
     max_step_depth: int = 64
     max_iges_entities: int = 200_000
 
+    @classmethod
+    def from_settings(cls, settings: Any) -> UploadLimits:
+        return cls(settings.max_step_entities, settings.max_step_depth, settings.max_iges_entities)
+
 
 def _refuse(message: str, code: str) -> InvalidInput:
     return InvalidInput(message, code=code, field=_FIELD)
 
 
 def sniff_format(data: bytes) -> str:
-    """'step' or 'iges' from the file's first bytes.
+    """'step', 'iges' or 'brep' from the file's first bytes.
 
     Raises:
         InvalidInput: ``bad_file`` when the bytes are neither.
@@ -56,8 +61,12 @@ def sniff_format(data: bytes) -> str:
     first = data.split(b"\n", 1)[0].rstrip(b"\r")
     if len(first) >= 73 and first[72:73] == b"S":
         return "iges"
+    if b"CASCADE Topology V" in head[:200]:
+        return "brep"
     raise _refuse(
-        "the upload is neither STEP (starts with ISO-10303-21) nor IGES (S in column 73 of line 1)", "bad_file"
+        "the upload is neither STEP (starts with ISO-10303-21), IGES (S in column 73 of line 1) nor OCCT BREP "
+        "(CASCADE Topology)",
+        "bad_file",
     )
 
 
@@ -150,7 +159,7 @@ def check_iges(data: bytes, limits: UploadLimits) -> None:
 
 
 def check_upload(data: bytes, fmt: str | None, limits: UploadLimits) -> str:
-    """Check an exchange upload before any reader sees it; returns its format ('step' or 'iges').
+    """Check an exchange upload before any reader sees it; returns its format ('step', 'iges' or 'brep').
 
     Raises:
         InvalidInput: an empty upload (``bad_file``), a format mismatch, or a layout/complexity rule.
@@ -162,6 +171,9 @@ def check_upload(data: bytes, fmt: str | None, limits: UploadLimits) -> str:
         check_step(data, limits)
     elif fmt == "iges":
         check_iges(data, limits)
-    else:  # pragma: no cover - the route's pattern allows step and iges only
+    elif fmt == "brep":
+        if b"CASCADE Topology V" not in data[:4096]:
+            raise _refuse("not an OCCT BREP file (no 'CASCADE Topology' header)", "bad_file")
+    else:  # pragma: no cover - the route's pattern allows step, iges and brep only
         raise _refuse(f"unknown exchange format {fmt!r}", "unknown_format")
     return fmt

@@ -44,7 +44,7 @@ def polygon(points: list[tuple[float, float]]) -> dict[str, Any]:
 
 
 def one_face(**face: Any) -> dict[str, Any]:
-    return {"bodies": [{"kind": "faces", "faces": [{"surface": SQUARE, **face}]}]}
+    return {"bodies": [{"kind": "faces", "faces": [{"surface": json.loads(json.dumps(SQUARE)), **face}]}]}
 
 
 def refused(spec: dict[str, Any]) -> InvalidInput:

@@ -117,7 +117,9 @@ def test_nonfinite_and_absurd_numbers_and_empty_models(client: TestClient, files
         step,
     )
     body = _assert_answered(_post(client, huge), "1e300")
-    assert body["code"] == "coordinate_too_large" and body["field"].startswith("file.")
+    # every face breaks the coordinate rule: no face can be represented, and the answer says which rule
+    assert body["code"] == "bad_file" and body["field"] == "file"
+    assert "no face of the STEP file could be represented" in body["detail"] and "1e+09" in body["detail"]
     empty = _head(step) + b"#1=CARTESIAN_POINT('',(0.,0.,0.));" + _tail()
     assert _assert_answered(_post(client, empty), "no faces")["code"] == "bad_file"
     zero = _head(step) + _tail()

@@ -19,6 +19,7 @@ for the crossings.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -34,9 +35,11 @@ __all__ = ["Loop", "Face", "Body", "Model", "BODY_KINDS", "LOOP_CLOSURE", "loop_
 #: a loop's curves must meet within this x the face's parameter extent (the domain's diagonal).
 LOOP_CLOSURE = 1e-7
 #: polyline samples per curve span and degree for the crossing and containment tests.
-LOOP_SAMPLES = 8
-#: segment pairs compared at once by the crossing test (bounds its memory).
-_PAIRS_PER_BLOCK = 1 << 20
+LOOP_SAMPLES = 4
+#: the crossing test compares chunks of this many segments whose bounding boxes meet ...
+_CHUNK = 32
+#: ... this many chunk pairs at a time (bounds its memory: _PAIR_BLOCK x _CHUNK^2 pairs).
+_PAIR_BLOCK = 512
 BODY_KINDS = ("solid", "shell", "faces")
 
 
@@ -114,32 +117,57 @@ def signed_area(poly: np.ndarray) -> float:
 
 
 def _segments_cross(p: np.ndarray, q: np.ndarray, same: bool) -> tuple[int, int] | None:
-    """The first pair of segments of closed polylines ``p`` and ``q`` that cross or touch (vectorized in
-    blocks of rows; within one polyline, neighbouring segments share their end and are not compared)."""
-    a0, a1 = p, np.roll(p, -1, axis=0)
-    b0, b1 = q[None, :], np.roll(q, -1, axis=0)[None, :]
+    """The first pair of segments of closed polylines ``p`` and ``q`` that cross or touch (within one
+    polyline, neighbouring segments share their end and are not compared).
+
+    The segments are taken in chunks of ``_CHUNK``; only chunks whose bounding boxes meet are compared
+    segment by segment (all at once), so the cost grows with the length of the loops, not its square.
+    """
     n, m = p.shape[0], q.shape[0]
+    a0, a1 = p, np.roll(p, -1, axis=0)
+    b0, b1 = q, np.roll(q, -1, axis=0)
 
-    def orient(o: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
-        return (s[..., 0] - o[..., 0]) * (t[..., 1] - o[..., 1]) - (s[..., 1] - o[..., 1]) * (t[..., 0] - o[..., 0])
+    def boxes(s0: np.ndarray, s1: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+        k = -(-count // _CHUNK)
+        idx = np.minimum(np.arange(k * _CHUNK), count - 1).reshape(k, _CHUNK)
+        lo = np.minimum(s0[idx], s1[idx]).min(axis=1)
+        hi = np.maximum(s0[idx], s1[idx]).max(axis=1)
+        return lo, hi
 
-    block = max(1, _PAIRS_PER_BLOCK // max(m, 1))
-    for start in range(0, n, block):
-        rows = slice(start, min(n, start + block))
-        A0, A1 = a0[rows, None], a1[rows, None]
-        d1, d2 = orient(A0, A1, b0), orient(A0, A1, b1)
-        d3, d4 = orient(b0, b1, A0), orient(b0, b1, A1)
+    plo, phi = boxes(a0, a1, n)
+    qlo, qhi = boxes(b0, b1, m)
+    meet = np.all((plo[:, None] <= qhi[None, :]) & (qlo[None, :] <= phi[:, None]), axis=-1)
+    if same:
+        meet = np.triu(meet)
+    ci, cj = np.nonzero(meet)
+    if ci.size == 0:
+        return None
+    offs = np.arange(_CHUNK)
+    for start in range(0, ci.size, _PAIR_BLOCK):
+        bi, bj = ci[start : start + _PAIR_BLOCK], cj[start : start + _PAIR_BLOCK]
+        si = bi[:, None] * _CHUNK + offs  # (P, C) segment indices of p
+        sj = bj[:, None] * _CHUNK + offs
+        valid = (si < n)[:, :, None] & (sj < m)[:, None, :]
+        si, sj = np.minimum(si, n - 1), np.minimum(sj, m - 1)
+        A0, A1 = a0[si][:, :, None], a1[si][:, :, None]
+        B0, B1 = b0[sj][:, None, :], b1[sj][:, None, :]
+
+        def orient(o: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
+            return (s[..., 0] - o[..., 0]) * (t[..., 1] - o[..., 1]) - (s[..., 1] - o[..., 1]) * (t[..., 0] - o[..., 0])
+
+        d1, d2 = orient(A0, A1, B0), orient(A0, A1, B1)
+        d3, d4 = orient(B0, B1, A0), orient(B0, B1, A1)
         # touching counts (a loop may not meet itself or another); collinear segments only where their boxes meet
-        lo = np.maximum(np.minimum(A0, A1), np.minimum(b0, b1))
-        hi = np.minimum(np.maximum(A0, A1), np.maximum(b0, b1))
-        hit = (d1 * d2 <= 0) & (d3 * d4 <= 0) & np.all(lo <= hi, axis=-1)
+        lo = np.maximum(np.minimum(A0, A1), np.minimum(B0, B1))
+        hi = np.minimum(np.maximum(A0, A1), np.maximum(B0, B1))
+        hit = valid & (d1 * d2 <= 0) & (d3 * d4 <= 0) & np.all(lo <= hi, axis=-1)
         if same:
-            i = np.arange(rows.start, rows.stop)[:, None]
-            j = np.arange(m)[None, :]
-            hit &= (np.abs(i - j) > 1) & ~((i == 0) & (j == n - 1)) & ~((j == 0) & (i == n - 1))
-        idx = np.argwhere(hit)
-        if idx.size:
-            return int(idx[0, 0]) + rows.start, int(idx[0, 1])
+            i, j = si[:, :, None], sj[:, None, :]
+            hit &= (j - i > 1) & ~((i == 0) & (j == n - 1))
+        where = np.argwhere(hit)
+        if where.size:
+            k, a, b = where[0]
+            return int(si[k, a]), int(sj[k, b])
     return None
 
 
@@ -354,14 +382,19 @@ class Model:
     Attributes:
         bodies: the bodies.
         name: the root product's name.
+        tolerance: the sewing tolerance of shells and solids in model units, or None (1e-6 x the model's
+            size); an imported file's own (its largest edge or vertex tolerance) rebuilds its solids.
     """
 
     bodies: tuple[Body, ...]
     name: str | None = None
+    tolerance: float | None = None
 
     def __post_init__(self) -> None:
         if not self.bodies:
             raise InvalidInput("a model needs at least one body", code="empty_model", field=("bodies",))
+        if self.tolerance is not None and not (math.isfinite(self.tolerance) and self.tolerance > 0):
+            raise InvalidInput("tolerance must be a positive finite number", code="bad_tolerance", field=("tolerance",))
         object.__setattr__(self, "bodies", tuple(self.bodies))
 
     def to_spec(self) -> dict[str, Any]:
@@ -369,6 +402,8 @@ class Model:
         out: dict[str, Any] = {"bodies": [b.to_spec() for b in self.bodies]}
         if self.name is not None:
             out["name"] = self.name
+        if self.tolerance is not None:
+            out["tolerance"] = self.tolerance
         return out
 
     def faces(self) -> list[tuple[int, int, Face]]:

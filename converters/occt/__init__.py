@@ -22,6 +22,9 @@ from .curves import (
 from .exchange import ImportedFace, read_brep, read_iges, read_step, write_brep, write_iges, write_step
 from .geom import evaluate, from_geom, increase_degree, insert_knots, normals, segment, to_geom
 from .meshing import Mesh, mesh, mesh_bytes
+from .models import BuiltBody, BuiltModel, ImportedFaceInfo, ImportedModel, model_shape, read_model, write_model
+from .model_read import ImportedFaceInfo, ImportedModel, read_model
+from .model_write import BuiltBody, BuiltModel, model_shape, write_model
 from .oracles import oracle
 from .shapes import make_face, make_shape, make_solid, to_build123d, to_cadquery
 
@@ -58,4 +61,11 @@ __all__ = [
     "write_curves_iges",
     "read_curves_step",
     "read_curves_iges",
+    "read_model",
+    "ImportedModel",
+    "ImportedFaceInfo",
+    "model_shape",
+    "write_model",
+    "BuiltModel",
+    "BuiltBody",
 ]

@@ -65,28 +65,30 @@ __all__ = [
     "new_xcaf_document",
     "curve_on_face",
     "shape_key",
+    "label_name",
+    "set_label_name",
 ]
 
 if hasattr(TColgp, "TColgp_Array2OfPnt"):  # OCP <= 7.9
     from OCP.TColgp import TColgp_Array1OfPnt as _Array1OfPnt
+
+    #: which OCP line is installed: "7" (TColgp/TColStd arrays) or "8" (NCollection templates).
+    from OCP.TColgp import TColgp_Array1OfPnt2d as _Array1OfPnt2d
     from OCP.TColgp import TColgp_Array2OfPnt as _Array2OfPnt
     from OCP.TColStd import TColStd_Array1OfInteger as _Array1OfInt
     from OCP.TColStd import TColStd_Array1OfReal as _Array1OfReal
     from OCP.TColStd import TColStd_Array2OfReal as _Array2OfReal
     from OCP.TColStd import TColStd_HArray1OfReal as _HArray1OfReal
-
-    #: which OCP line is installed: "7" (TColgp/TColStd arrays) or "8" (NCollection templates).
-    from OCP.TColgp import TColgp_Array1OfPnt2d as _Array1OfPnt2d
     from OCP.TDF import TDF_LabelSequence as _LabelSequence
 
     OCP_LINE = "7"
 else:  # OCP 8.0: NCollection templates; OCP.TColgp is an empty module
     from OCP.OCP.collections import Array1_double as _Array1OfReal
     from OCP.OCP.collections import Array1_gp_Pnt as _Array1OfPnt
+    from OCP.OCP.collections import Array1_gp_Pnt2d as _Array1OfPnt2d
     from OCP.OCP.collections import Array1_int as _Array1OfInt
     from OCP.OCP.collections import Array2_double as _Array2OfReal
     from OCP.OCP.collections import Array2_gp_Pnt as _Array2OfPnt
-    from OCP.OCP.collections import Array1_gp_Pnt2d as _Array1OfPnt2d
     from OCP.OCP.collections import HArray1_double as _HArray1OfReal
     from OCP.OCP.collections import Sequence_TDF_Label as _LabelSequence
 
@@ -357,5 +359,37 @@ def curve_on_face(edge: Any, face: TopoDS_Face) -> tuple[Any, float, float]:
 
 
 def shape_key(shape: TopoDS_Shape) -> int:
-    """A hash of the shape's TShape alone (location and orientation ignored), for caches keyed by geometry."""
-    return hash(shape.TShape())
+    """A hash of the shape's TShape alone (location and orientation ignored), for caches keyed by geometry.
+
+    ``hash(shape.TShape())`` is the Python wrapper's identity (it changes when the wrapper is collected);
+    ``TopoDS_Shape.__hash__`` is OCCT's (TShape and location): taken on the shape moved to the origin.
+    Equal keys are a hint, not a proof: confirm with ``IsPartner``.
+    """
+    return hash(shape.Located(TopLoc_Location()))
+
+
+def label_name(label: Any) -> str | None:
+    """The label's ``TDataStd_Name`` as text, or None when it has none.
+
+    ``TDF_Label::FindAttribute`` crashes the interpreter (SIGSEGV, OCP 8.0.1) when the label has no such
+    attribute: ``IsAttribute`` is asked first. ``TCollection_AsciiString(ExtendedString)`` converts to
+    UTF-8 (``ToExtString`` crashed on names of U_Joint_2.stp).
+    """
+    from OCP.TCollection import TCollection_AsciiString
+    from OCP.TDataStd import TDataStd_Name
+
+    guid = static(TDataStd_Name, "GetID")()
+    if not label.IsAttribute(guid):
+        return None
+    attr = TDataStd_Name()
+    if not label.FindAttribute(guid, attr):
+        return None
+    return str(TCollection_AsciiString(attr.Get()).ToCString())
+
+
+def set_label_name(label: Any, name: str) -> None:
+    """Attach a ``TDataStd_Name`` to the label (``TDataStd_Name::Set``)."""
+    from OCP.TCollection import TCollection_ExtendedString
+    from OCP.TDataStd import TDataStd_Name
+
+    static(TDataStd_Name, "Set")(label, TCollection_ExtendedString(name, True))

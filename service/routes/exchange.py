@@ -33,7 +33,7 @@ ExportFormat = Enum("ExportFormat", {k: k for k in engine.EXPORT_FORMATS}, type=
 
 
 def _upload_limits(settings: Settings) -> UploadLimits:
-    return UploadLimits(settings.max_step_entities, settings.max_step_depth, settings.max_iges_entities)
+    return UploadLimits.from_settings(settings)
 
 
 def run_upload_job(pool: Pool, name: str, kwargs: dict[str, Any]) -> Any:
@@ -67,9 +67,31 @@ def export(
     pool: PoolDep,
     format: Annotated[ExportFormat, Path(description="step, iges, brep, stl, obj, glb or ply")],
 ) -> Response:
-    """The surface as a file. Headers: X-Surfbridge-Max-Deviation (cross-check), X-Surfbridge-Exact,
-    X-Surfbridge-Triangles (meshes)."""
+    """The surface or the model as a file. Headers: X-Surfbridge-Max-Deviation (cross-check), X-Surfbridge-Exact,
+    X-Surfbridge-Triangles (meshes); for a model X-Surfbridge-Bodies, -Faces, -Solids, -Free-Edges, -Valid
+    (BRepCheck), -Area, -Volume."""
     fmt = str(format.value)
+    if (req.surface is None) == (req.model is None):
+        raise converters.InvalidInput(
+            "give exactly one of surface (one surface) or model (bodies of faces)",
+            code="surface_or_model",
+            field=("surface",),
+        )
+    if req.model is not None:
+        out = pool.run(
+            "export_model",
+            {
+                "model": req.model,
+                "format": fmt,
+                "settings": s,
+                "mesh": req.mesh.model_dump() if req.mesh else None,
+                "schema": req.schema_,
+                "run_check": req.crosscheck,
+            },
+        )
+        headers = {"Content-Disposition": f'attachment; filename="{out.filename}"', **out.headers}
+        return Response(out.data, media_type=out.media_type, headers=headers)
+    assert req.surface is not None  # exactly one of the two, checked above
     out = pool.run(
         "export",
         {
@@ -97,6 +119,7 @@ def export(
                 "application/octet-stream": {"schema": {"type": "string", "format": "binary"}},
                 "model/step": {"schema": {"type": "string", "format": "binary"}},
                 "model/iges": {"schema": {"type": "string", "format": "binary"}},
+                "model/x-brep": {"schema": {"type": "string", "format": "binary"}},
                 "multipart/form-data": {
                     "schema": {
                         "type": "object",
@@ -112,9 +135,12 @@ async def import_(
     request: Request,
     s: SettingsDep,
     pool: PoolDep,
-    format: Annotated[str | None, Query(pattern="^(step|iges)$", description="default: detected")] = None,
+    format: Annotated[str | None, Query(pattern="^(step|iges|brep)$", description="default: detected")] = None,
 ) -> ImportResponse:
-    """A STEP or IGES file (raw body or multipart field ``file``) -> every face as B-spline JSON."""
+    """A STEP, IGES or BREP file (raw body or multipart field ``file``) -> the file as a model (bodies of
+    trimmed faces with names, colors and placements) and every face's surface as B-spline JSON. A file
+    OCCT transfers is never refused: what OCCT records while loading is in ``warnings``, and a face that
+    cannot be converted is in ``failed_faces``."""
     ctype = request.headers.get("content-type", "")
     if ctype.startswith("multipart/form-data"):
         async with request.form(max_files=1, max_fields=10) as form:

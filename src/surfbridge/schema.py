@@ -661,6 +661,12 @@ class CadModel(_Model):
 
     name: str | None = Field(None, max_length=200, description="the STEP product name of the root")
     bodies: list[BodyModel] = Field(min_length=1)
+    tolerance: Real | None = Field(
+        None,
+        gt=0,
+        description="sewing tolerance of shells and solids, model units; default 1e-6 x the model size (an "
+        "imported file's answer carries the file's own, its largest edge or vertex tolerance)",
+    )
 
     def build(self) -> Model:
         """The model; errors name ``bodies.<b>.faces.<f>...``.
@@ -680,7 +686,7 @@ class CadModel(_Model):
         for i, b in enumerate(self.bodies):
             with _at(("bodies", i)):
                 bodies.append(b.build())
-        return Model(tuple(bodies), self.name)
+        return Model(tuple(bodies), self.name, self.tolerance)
 
 
 @dataclass(frozen=True)
