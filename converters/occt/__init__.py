@@ -23,8 +23,6 @@ from .exchange import ImportedFace, read_brep, read_iges, read_step, write_brep,
 from .geom import evaluate, from_geom, increase_degree, insert_knots, normals, segment, to_geom
 from .meshing import Mesh, mesh, mesh_bytes
 from .models import BuiltBody, BuiltModel, ImportedFaceInfo, ImportedModel, model_shape, read_model, write_model
-from .model_read import ImportedFaceInfo, ImportedModel, read_model
-from .model_write import BuiltBody, BuiltModel, model_shape, write_model
 from .oracles import oracle
 from .shapes import make_face, make_shape, make_solid, to_build123d, to_cadquery
 

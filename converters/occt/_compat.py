@@ -71,8 +71,6 @@ __all__ = [
 
 if hasattr(TColgp, "TColgp_Array2OfPnt"):  # OCP <= 7.9
     from OCP.TColgp import TColgp_Array1OfPnt as _Array1OfPnt
-
-    #: which OCP line is installed: "7" (TColgp/TColStd arrays) or "8" (NCollection templates).
     from OCP.TColgp import TColgp_Array1OfPnt2d as _Array1OfPnt2d
     from OCP.TColgp import TColgp_Array2OfPnt as _Array2OfPnt
     from OCP.TColStd import TColStd_Array1OfInteger as _Array1OfInt
@@ -81,6 +79,7 @@ if hasattr(TColgp, "TColgp_Array2OfPnt"):  # OCP <= 7.9
     from OCP.TColStd import TColStd_HArray1OfReal as _HArray1OfReal
     from OCP.TDF import TDF_LabelSequence as _LabelSequence
 
+    #: which OCP line is installed: "7" (TColgp/TColStd arrays) or "8" (NCollection templates).
     OCP_LINE = "7"
 else:  # OCP 8.0: NCollection templates; OCP.TColgp is an empty module
     from OCP.OCP.collections import Array1_double as _Array1OfReal

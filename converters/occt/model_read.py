@@ -22,13 +22,25 @@ the part's own coordinates; instances share their ``Face`` objects.
 
 Faces: the surface as OCCT holds it when it is a ``Geom_BSplineSurface``; otherwise the body's
 non-B-spline faces are converted together by ``BRepBuilderAPI_NurbsConvert`` (surface and pcurves
-converted as one, so that the loops stay in the converted surface's parameters). A loop is the wire's
-pcurves in ``BRepTools_WireExplorer`` order (``BRep_Tool::CurveOnSurface``, trimmed to the edge's range,
-reversed for reversed edges, ``Geom2dConvert`` to B-splines with poles (u, v, 0)); the outer loop is
-``BRepTools::OuterWire``. OCCT's pcurves meet and stay in the domain only within the edges' and vertices'
-tolerances; ``_repair_loop`` closes the gaps and brings the curves into the domain where the 3-D
-displacement stays within those tolerances, and a face that still breaks a rule of
-``converters.core.model.Face`` is reported in ``failed_faces`` (its body then reads as a ``shell``).
+converted as one, so that the loops stay in the converted surface's parameters; a full-turn cylinder
+a hair over 2 pi converts like any other). A loop is the wire's pcurves in ``BRepTools_WireExplorer``
+order (``BRep_Tool::CurveOnSurface``, trimmed to the edge's range, reversed for reversed edges,
+``Geom2dConvert`` to clamped B-splines with poles (u, v, 0)); the outer loop is ``BRepTools::OuterWire``.
+
+What OCCT's data needs before ``converters.core.model.Face`` accepts it, found on the real-world corpus:
+
+- periodic surfaces (dm1's B-spline cylinders, NurbsConvert's of io1) become non-periodic over their
+  first period with the same parameters (``_unperiodic``; loops in another period are shifted, loops
+  across the seam get the segment over their range);
+- pcurves computed by projection stop short of each other (917_fusee: up to 0.08 mm, within vertex
+  tolerances of 0.1 mm): the ends meet at their midpoint when the 3-D gap is within the tolerances of
+  the edges there, the change confined to the last 1e-3 of each curve (``_close_loop``, ``_with_ends``);
+- pcurves run a little outside their surface's domain (OCCT extrapolates there): the surface is
+  extended exactly, its end spans continued (``_fit_domain``, ``_blossom_end``);
+- OCCT's own approximations leave knots 1e-12 apart: removed where OCCT can within 1e-9
+  (``_spaced_knots``).
+
+A face that still breaks a rule is reported in ``failed_faces`` (its body then reads as a ``shell``).
 """
 
 from __future__ import annotations
@@ -58,6 +70,7 @@ from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Face, TopoDS_Shape
 from OCP.XCAFDoc import XCAFDoc_ColorTool, XCAFDoc_ColorType, XCAFDoc_DocumentTool, XCAFDoc_ShapeTool
 
+from ..core import limits
 from ..core.bspline import BSplineSurface
 from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput, SurfbridgeError
@@ -67,6 +80,7 @@ from . import _compat
 from ._errors import code_for, occt_door
 from .exchange import _check_iges_layout, _check_input
 from .geom import from_geom
+from .model_write import SEWING_TOLERANCE
 
 __all__ = ["ImportedFaceInfo", "ImportedModel", "READ_FORMATS", "read_model"]
 
@@ -80,6 +94,9 @@ MAX_ASSEMBLY_DEPTH = 64
 TOLERANCE_FACTOR = 2.0
 #: the largest repair, relative to the face's parameter extent: beyond it the gap is not a tolerance artefact.
 MAX_REPAIR = 1e-2
+#: a knot closer to its neighbour than ``limits.MIN_KNOT_SPACING`` is removed when that moves the pcurve
+#: (in (u, v)) or the surface by less than this (``_spaced_knots``).
+KNOT_REMOVAL_TOLERANCE = 1e-9
 #: interior points at which an edge's 3-D curve is compared with its pcurve on the face (``_edge_tolerance``).
 DEVIATION_SAMPLES = 3
 #: a moved loop end changes its curve over this fraction of the curve's domain only (``_with_ends``).
@@ -105,8 +122,10 @@ class ImportedFaceInfo:
         converted: True when the file's surface was not a B-spline and ``BRepBuilderAPI_NurbsConvert``
             converted it (exactly, except for offset surfaces, which OCCT approximates).
         tolerance: the largest distance the file lets this face's boundary lie from its edges (edge and
-            vertex tolerances, and the deviations measured between the edges and the face's pcurves):
-            how well the file defines the face (its area to about this x its perimeter).
+            vertex tolerances, and the deviations measured between the edges and the face's pcurves).
+        gap: the largest 3-D gap closed between consecutive pcurves of the face's loops (0.0 when they
+            met within ``LOOP_CLOSURE``). OCCT integrates a face over its pcurves as they are: with a gap
+            g its area is only defined to about g x the face's diameter.
     """
 
     body: int
@@ -114,6 +133,7 @@ class ImportedFaceInfo:
     source_type: str
     converted: bool
     tolerance: float = 0.0
+    gap: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -126,10 +146,11 @@ class ImportedModel:
         warnings: OCCT's load check messages (``entity N: ...``) and the repairs made to loops.
         failed_faces: ``{"index": k, "reason": str}`` for each face of the file that could not be
             represented; ``k`` counts every face met, in the order the model lists them.
-        tolerance: twice the largest distance OCCT lets a face's boundary lie from its edge (the edges'
-            and vertices' tolerances, and the deviations measured between edges and pcurves), model
-            units: how far apart two neighbouring faces' boundaries can be, the sewing tolerance that
-            rebuilds the file's solids (``model_shape(model, tolerance)``).
+        tolerance: the sewing tolerance that rebuilds the file's solids, model units (also
+            ``model.tolerance``): twice the largest distance the file lets a face's boundary lie from its
+            edge (the edges' and vertices' tolerances, and the deviations measured between edges and
+            pcurves: how far apart two neighbouring faces' boundaries can be), at least
+            ``SEWING_TOLERANCE`` x the model's size.
     """
 
     model: Model
@@ -430,6 +451,7 @@ def _curve2d(g: Geom2d_Curve, first: float, last: float, reverse: bool) -> BSpli
     if periodic:
         bs = bs.Copy()
         bs.SetNotPeriodic()
+    bs = _spaced_knots(bs, bs.NbKnots, bs.Knot, bs.RemoveKnot, KNOT_REMOVAL_TOLERANCE)
     n = bs.NbPoles()
     poles = np.zeros((n, 3))
     for i in range(n):
@@ -451,6 +473,36 @@ def _curve2d(g: Geom2d_Curve, first: float, last: float, reverse: bool) -> BSpli
         knots, mults, poles = (a + b) - knots[::-1], mults[::-1], poles[::-1]
         weights = None if weights is None else weights[::-1]
     return BSplineCurve(degree, knots, mults, poles, weights)
+
+
+def _spaced_knots(g: Any, count: Any, knot: Any, remove: Any, tol: float) -> Any:
+    """``g`` (or a copy) without knots closer than ``limits.MIN_KNOT_SPACING`` x the knot range to a
+    neighbour, removed by OCCT (``RemoveKnot``) where that moves the curve or surface by less than
+    ``tol`` (OCCT's approximations, e.g. sewing's pcurves, leave knots 1e-12 apart); the rest are left
+    to the rules of ``converters.core``. ``count``, ``knot`` and ``remove`` are ``g``'s methods for one
+    direction."""
+
+    def close() -> int | None:
+        n = count()
+        k = [knot(i) for i in range(1, n + 1)]
+        span = k[-1] - k[0]
+        for i in range(1, n):  # the pair k[i - 1], k[i]: 1-based indices i and i + 1
+            if k[i] - k[i - 1] < limits.MIN_KNOT_SPACING * span:
+                for j in (i + 1, i):  # an interior knot of the pair
+                    if 2 <= j <= n - 1:
+                        return j
+        return None
+
+    i = close()
+    if i is None:
+        return g
+    g = g.Copy()
+    count, knot, remove = (getattr(g, f.__name__) for f in (count, knot, remove))
+    while i is not None:
+        if not remove(i, 0, tol):
+            return g
+        i = close()
+    return g
 
 
 def _edge_tolerance(edge: Any, surface: BRepAdaptor_Surface, pcurve: Geom2d_Curve, first: float, last: float) -> float:
@@ -501,9 +553,10 @@ def _with_ends(
     a, b = c.domain()
     inner = c.knots[1:-1]
     new = []
-    if span is not None and start is not None and not np.any(inner <= a + span * (b - a)):
+    # a knot within twice the span already confines the change (and a second one next to it would be too close)
+    if span is not None and start is not None and not np.any(inner <= a + 2 * span * (b - a)):
         new.append(a + span * (b - a))
-    if span is not None and end is not None and not np.any(inner >= b - span * (b - a)):
+    if span is not None and end is not None and not np.any(inner >= b - 2 * span * (b - a)):
         new.append(b - span * (b - a))
     if new:
         flat = np.sort(np.concatenate([c.flat, new]))
@@ -542,7 +595,8 @@ def _close_loop(
 ) -> Loop:
     """The loop with its gaps closed: both ends moved to their midpoint when the 3-D gap is within the
     tolerances of the edges (and their vertices) that meet there. A gap under ``LOOP_CLOSURE`` x the
-    extent moves the end poles alone; a larger one is confined to ``span`` (``_with_ends``)."""
+    extent moves the end poles alone (under 1 % of it, nothing moves: the writer's vertices take it); a
+    larger one is confined to ``span`` (``_with_ends``)."""
     cs = [c for c, _ in curves]
     tols = [t for _, t in curves]
     n = len(cs)
@@ -554,7 +608,7 @@ def _close_loop(
         end = cs[k].poles[-1, :2]  # the curves are clamped (``_curve2d``): the end poles are the ends
         start = cs[nxt].poles[0, :2]
         gap_uv = float(np.hypot(*(end - start)))
-        if gap_uv == 0.0:
+        if gap_uv <= 0.01 * LOOP_CLOSURE * extent:  # closed as far as the model's rule can tell
             continue
         if gap_uv > LOOP_CLOSURE * extent:
             gap = float(np.linalg.norm(_point3(g, end) - _point3(g, start)))
@@ -729,6 +783,8 @@ def _read_face(
         is_outer[0] = True
     if wires and (g.IsUPeriodic() or g.IsVPeriodic()):
         g, wires = _unperiodic(g, wires, repairs)
+    g = _spaced_knots(g, g.NbUKnots, g.UKnot, g.RemoveUKnot, KNOT_REMOVAL_TOLERANCE)
+    g = _spaced_knots(g, g.NbVKnots, g.VKnot, g.RemoveVKnot, KNOT_REMOVAL_TOLERANCE)
     try:
         surface = from_geom(g)
     except InvalidInput as exc:
@@ -746,8 +802,9 @@ def _read_face(
 
 def _face(
     f: TopoDS_Face, reversed_: bool, name: str | None, color: Color | None, repairs: _Repairs
-) -> tuple[Face, float]:
-    """The model face of an OCCT face (``SNAP_SPANS`` tried in turn when the loops cross) and its tolerance."""
+) -> tuple[Face, float, float]:
+    """The model face of an OCCT face (``SNAP_SPANS`` tried in turn when the loops cross), its tolerance
+    and the largest 3-D gap closed in its loops."""
     for span in SNAP_SPANS:
         trial = _Repairs()
         surface, outer, holes, tol = _read_face(f, trial, span)
@@ -758,7 +815,7 @@ def _face(
                 continue
             raise
         repairs.add(trial)
-        return face, tol
+        return face, tol, trial.largest_gap
     raise AssertionError("unreachable")  # pragma: no cover
 
 
@@ -771,6 +828,7 @@ class _Converted:
     converted: list[bool]
     reasons: list[str]
     tolerances: list[float]
+    gaps: list[float]
     tolerance: float
 
 
@@ -789,12 +847,13 @@ def _convert(src: _Source, repairs: _Repairs) -> _Converted:
         conv = BRepBuilderAPI_NurbsConvert(comp, True)
         for i in need:
             work[i] = _compat.as_face(conv.ModifiedShape(faces[i]))
-    out = _Converted([], types, [i in need for i in range(len(faces))], [], [], 0.0)
+    out = _Converted([], types, [i in need for i in range(len(faces))], [], [], [], 0.0)
     for i, (orig, f) in enumerate(zip(faces, work, strict=True)):
         out.tolerances.append(0.0)
+        out.gaps.append(0.0)
         name, color = src.part.sub(orig)
         try:
-            face, tol = _face(f, orig.Orientation() == TopAbs_REVERSED, name, color, repairs)
+            face, tol, gap = _face(f, orig.Orientation() == TopAbs_REVERSED, name, color, repairs)
         except _FaceFailure as exc:
             out.faces.append(None)
             out.reasons.append(f"{types[i]} face: {exc}")
@@ -813,6 +872,7 @@ def _convert(src: _Source, repairs: _Repairs) -> _Converted:
         out.faces.append(face)
         out.reasons.append("")
         out.tolerances[-1] = tol
+        out.gaps[-1] = gap
         out.tolerance = max(out.tolerance, tol)
     return out
 
@@ -860,55 +920,11 @@ def read_model(data: bytes, fmt: str) -> ImportedModel:
     failed: list[dict[str, Any]] = []
     tolerance = 0.0
     index = 0
-    pending: list[tuple[Face, str, bool, float]] = []  # merged single-face parts
-    pending_loc: TopLoc_Location | None = None
+    Kept = tuple[Face, str, bool, float, float]
+    pending: list[tuple[_Source, Kept]] = []  # single-face parts in a row, at one placement
 
-    def flush() -> None:
-        nonlocal pending, pending_loc
-        if pending:
-            b = len(bodies)
-            bodies.append(Body("faces", tuple(f for f, _, _, _ in pending), placement=_placement(pending_loc)))
-            infos.extend(ImportedFaceInfo(b, i, t, c, tol) for i, (_, t, c, tol) in enumerate(pending))
-        pending, pending_loc = [], None
-
-    for src in sources:
-        key2 = (_compat.shape_key(src.shape), int(src.shape.Orientation()))
-        conv = next((c for s, c in cache.get(key2, ()) if s.IsPartner(src.shape) and s.IsSame(src.shape)), None)
-        if conv is None:
-            conv = _convert(src, repairs)
-            cache.setdefault(key2, []).append((src.shape, conv))
-        tolerance = max(tolerance, conv.tolerance)
-        for reason in conv.reasons:
-            if reason:
-                failed.append({"index": index, "reason": reason})
-            index += 1
-        kept = [
-            (f, t, c, tol)
-            for f, t, c, tol in zip(conv.faces, conv.source_types, conv.converted, conv.tolerances, strict=True)
-            if f is not None
-        ]
-        if not kept:
-            warnings.append(f"a {src.kind} body ({src.name or 'unnamed'}) lost every face and was left out")
-            continue
-        kind = src.kind
-        if kind == "solid" and len(kept) < len(conv.faces):
-            kind = "shell"
-            warnings.append(
-                f"a solid ({src.name or 'unnamed'}) lost {len(conv.faces) - len(kept)} face(s): read as a shell"
-            )
-        if src.single:
-            face = kept[0][0]
-            if src.name is not None or src.color is not None:
-                face = Face(
-                    face.surface, face.outer, face.holes, face.reversed, face.name or src.name, face.color or src.color
-                )
-            if pending and not (pending_loc is not None and pending_loc.IsEqual(src.location)):
-                flush()
-            pending.append((face, kept[0][1], kept[0][2], kept[0][3]))
-            pending_loc = src.location
-            continue
-        flush()
-        faces = [f for f, _, _, _ in kept]
+    def emit(src: _Source, kind: str, kept: list[Kept]) -> None:
+        faces = [f for f, *_ in kept]
         color = src.color
         if kind == "faces" and color is None:
             faces, color = _hoist_color(faces)
@@ -922,7 +938,66 @@ def read_model(data: bytes, fmt: str) -> ImportedModel:
             ) from exc
         b = len(bodies)
         bodies.append(body)
-        infos.extend(ImportedFaceInfo(b, i, t, c, tol) for i, (_, t, c, tol) in enumerate(kept))
+        infos.extend(ImportedFaceInfo(b, i, t, c, tol, gap) for i, (_, t, c, tol, gap) in enumerate(kept))
+
+    def flush() -> None:
+        """One body for a lone single-face part; one ``faces`` body for a row of them (IGES free
+        surfaces), each part's name and color going to its face."""
+        nonlocal pending
+        if len(pending) == 1:
+            emit(pending[0][0], "faces", [pending[0][1]])
+        elif pending:
+            merged: list[Kept] = []
+            for src, (face, t, c, tol, gap) in pending:
+                if src.name is not None or src.color is not None:
+                    face = Face(
+                        face.surface,
+                        face.outer,
+                        face.holes,
+                        face.reversed,
+                        face.name or src.name,
+                        face.color or src.color,
+                    )
+                merged.append((face, t, c, tol, gap))
+            b = len(bodies)
+            bodies.append(Body("faces", tuple(f for f, *_ in merged), placement=_placement(pending[0][0].location)))
+            infos.extend(ImportedFaceInfo(b, i, t, c, tol, gap) for i, (_, t, c, tol, gap) in enumerate(merged))
+        pending = []
+
+    for src in sources:
+        key2 = (_compat.shape_key(src.shape), int(src.shape.Orientation()))
+        conv = next((c for s, c in cache.get(key2, ()) if s.IsPartner(src.shape) and s.IsSame(src.shape)), None)
+        if conv is None:
+            conv = _convert(src, repairs)
+            cache.setdefault(key2, []).append((src.shape, conv))
+        tolerance = max(tolerance, conv.tolerance)
+        for reason in conv.reasons:
+            if reason:
+                failed.append({"index": index, "reason": reason})
+            index += 1
+        kept = [
+            (f, t, c, tol, gap)
+            for f, t, c, tol, gap in zip(
+                conv.faces, conv.source_types, conv.converted, conv.tolerances, conv.gaps, strict=True
+            )
+            if f is not None
+        ]
+        if not kept:
+            warnings.append(f"a {src.kind} body ({src.name or 'unnamed'}) lost every face and was left out")
+            continue
+        kind = src.kind
+        if kind == "solid" and len(kept) < len(conv.faces):
+            kind = "shell"
+            warnings.append(
+                f"a solid ({src.name or 'unnamed'}) lost {len(conv.faces) - len(kept)} face(s): read as a shell"
+            )
+        if src.single:
+            if pending and not pending[0][0].location.IsEqual(src.location):
+                flush()
+            pending.append((src, kept[0]))
+            continue
+        flush()
+        emit(src, kind, kept)
     flush()
     if not bodies:
         first = failed[0]["reason"] if failed else "no face"
@@ -942,14 +1017,17 @@ def read_model(data: bytes, fmt: str) -> ImportedModel:
             f"{repairs.periodic} periodic surface(s) read over another period than their first (loops shifted by "
             "whole periods, or the surface's segment across the seam)"
         )
-    return ImportedModel(Model(tuple(bodies), name), infos, warnings, failed, TOLERANCE_FACTOR * tolerance)
+    model = Model(tuple(bodies), name)
+    sewing = max(TOLERANCE_FACTOR * tolerance, SEWING_TOLERANCE * model.size())
+    return ImportedModel(Model(model.bodies, name, sewing), infos, warnings, failed, sewing)
 
 
 def _hoist_color(faces: list[Face]) -> tuple[list[Face], Color | None]:
-    """Loose faces that all carry one color: the color moves to the body (STEP keeps no color on a
-    compound of faces, so ``write_model`` writes a ``faces`` body's color on each face)."""
+    """Two or more loose faces that all carry one color: the color moves to the body (STEP keeps no color
+    on a compound of faces, so ``write_model`` writes a ``faces`` body's color on each face; a body of
+    one face reads its color back on the face)."""
     colors = {f.color for f in faces}
-    if len(colors) != 1 or None in colors:
+    if len(faces) < 2 or len(colors) != 1 or None in colors:  # one face's color stays the face's
         return faces, None
     color = faces[0].color
     return [Face(f.surface, f.outer, f.holes, f.reversed, f.name, None) for f in faces], color

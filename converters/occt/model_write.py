@@ -31,9 +31,10 @@ body's color is written on each face without one (STEP keeps no color on a compo
 
 from __future__ import annotations
 
+import functools
 import io
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -62,7 +63,15 @@ from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
 from OCP.STEPCAFControl import STEPCAFControl_Writer
 from OCP.STEPControl import STEPControl_AsIs
 from OCP.StepData import StepData_Protocol, StepData_StepWriter
-from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_FORWARD, TopAbs_REVERSED, TopAbs_SHELL, TopAbs_WIRE
+from OCP.TopAbs import (
+    TopAbs_EDGE,
+    TopAbs_FACE,
+    TopAbs_FORWARD,
+    TopAbs_REVERSED,
+    TopAbs_SHELL,
+    TopAbs_SOLID,
+    TopAbs_WIRE,
+)
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Edge, TopoDS_Face, TopoDS_Shape, TopoDS_Shell, TopoDS_Wire
@@ -77,9 +86,17 @@ from . import _compat
 from ._errors import occt_door
 from .exchange import _STEP_STRING, REAL_FORMAT, STEP_SCHEMAS, _check_finite, _may_hold_nonfinite
 from .geom import curve_to_geom, to_geom
-from .shapes import make_face
+from .shapes import as_shape, make_face
 
-__all__ = ["BuiltBody", "BuiltModel", "SEWING_TOLERANCE", "WRITE_FORMATS", "model_shape", "write_model"]
+__all__ = [
+    "BuiltBody",
+    "BuiltModel",
+    "SEWING_TOLERANCE",
+    "WRITE_FORMATS",
+    "model_shape",
+    "shape_figures",
+    "write_model",
+]
 
 WRITE_FORMATS = ("step", "iges", "brep")
 #: default sewing tolerance relative to the model's size (``Model.size()``).
@@ -96,8 +113,10 @@ CURVE_TOLERANCE_STEPS = (1.0, 10.0, 100.0, 1e3, 1e4)
 #: areas and volumes are integrated (``BRepGProp``) on copies of the faces whose surfaces have at least this
 #: many knot spans a direction (``_twin``).
 INTEGRATION_SPANS = 4
-#: relative precision asked of ``BRepGProp``'s adaptive integration of areas and volumes.
-PROPERTY_EPS = 1e-9
+#: relative precision asked of ``BRepGProp``'s adaptive integration of areas and volumes: its error
+#: estimate is optimistic (a converted cylinder: 1.4e-7 off at 1e-9, 7e-10 at 1e-12; the default, fixed
+#: Gauss order is 6e-4 off), so the request is well below the accuracy wanted.
+PROPERTY_EPS = 1e-12
 #: free edges looked at to report the largest gap of a solid that does not close.
 MAX_GAP_EDGES = 64
 
@@ -105,9 +124,29 @@ _S = _compat.static
 _RGB = Quantity_TypeOfColor.Quantity_TOC_sRGB
 
 
+class _PartFigures:
+    """OCCT's figures of one part, computed on first use and shared by its instances (rigid placements
+    change none of them)."""
+
+    def __init__(self, part: TopoDS_Shape, solid: bool) -> None:
+        self._part = part
+        self._solid = solid
+
+    @functools.cached_property
+    def valid(self) -> bool:
+        return bool(BRepCheck_Analyzer(self._part).IsValid())
+
+    @functools.cached_property
+    def figures(self) -> tuple[float, float | None]:
+        return _figures(self._part, self._solid)
+
+
 @dataclass(frozen=True, eq=False)
 class BuiltBody:
     """One body of a model as OCCT shapes, with OCCT's own figures for it.
+
+    ``valid``, ``area`` and ``volume`` are computed on first use (writing a file needs none of them) and
+    shared by the instances of one part.
 
     Attributes:
         kind: the body's kind.
@@ -117,11 +156,8 @@ class BuiltBody:
         faces: the body's ``TopoDS_Face``\\ s in ``part`` (after sewing), one or more per ``Body.faces``
             entry (several for an untrimmed face of several patches).
         face_of: for each entry of ``faces``, its index in ``Body.faces``.
-        free_edges: edges bounding one face only (0 for a closed shell; seams and degenerate edges
-            are not free).
-        valid: ``BRepCheck_Analyzer(shape).IsValid()``.
-        area: ``BRepGProp::SurfaceProperties`` mass of the body.
-        volume: ``BRepGProp::VolumeProperties`` mass of a solid (> 0), None for other kinds.
+        free_edges: edges bounding one face only after sewing (0 for a closed shell; seams and
+            degenerate edges are not free; 0 for a ``faces`` body, which is not sewn).
         sewing_tolerance: the tolerance the faces were sewn with (None for ``faces``).
     """
 
@@ -132,10 +168,23 @@ class BuiltBody:
     faces: tuple[TopoDS_Face, ...]
     face_of: tuple[int, ...]
     free_edges: int
-    valid: bool
-    area: float
-    volume: float | None
     sewing_tolerance: float | None
+    _figures: _PartFigures = field(repr=False)
+
+    @property
+    def valid(self) -> bool:
+        """``BRepCheck_Analyzer(shape).IsValid()``."""
+        return self._figures.valid
+
+    @property
+    def area(self) -> float:
+        """``BRepGProp::SurfaceProperties`` of the body's faces (see ``_figures``)."""
+        return self._figures.figures[0]
+
+    @property
+    def volume(self) -> float | None:
+        """``BRepGProp::VolumeProperties`` of a solid (> 0); None for other kinds."""
+        return self._figures.figures[1]
 
 
 @dataclass(frozen=True, eq=False)
@@ -217,6 +266,15 @@ def _point(g: Geom_BSplineSurface, uv: np.ndarray) -> np.ndarray:
     return np.array([p.X(), p.Y(), p.Z()])
 
 
+def _ends(c: BSplineCurve) -> tuple[np.ndarray, np.ndarray]:
+    """(start, end) (u, v) of a loop curve: its end poles when clamped."""
+    if c.mults[0] == c.degree + 1 and c.mults[-1] == c.degree + 1:
+        return c.poles[0, :2], c.poles[-1, :2]
+    a, b = c.domain()
+    pts = c(np.array([a, b]))
+    return pts[0, :2], pts[1, :2]
+
+
 def _images(patch: BSplineSurface, curves: Sequence[BSplineCurve]) -> list[np.ndarray]:
     """Points of each curve's 3-D image (a few per span and degree; numpy, in one evaluation)."""
     uvs = []
@@ -240,7 +298,7 @@ def _wire(
     """A wire of edges on the surface along the loop's curves (in the patch's parameters)."""
     builder = BRep_Builder()
     n = len(curves)
-    ends = [(c(c.domain()[0])[0, :2], c(c.domain()[1])[0, :2]) for c in curves]
+    ends = [_ends(c) for c in curves]
     vertices: list[Any] = []
     made: list[tuple[np.ndarray, Any]] = []  # one vertex per 3-D point: a closed edge (a full circle,
     for k in range(n):  # a degenerate edge) starts and ends at the same vertex
@@ -559,9 +617,23 @@ def _twin(face: TopoDS_Face) -> TopoDS_Face:
                 builder.UpdateEdge(new, _compat.curve_on_face(edge, fwd)[0], r, loc, tol)
             builder.Range(new, r, loc, first, last)
             builder.Degenerated(new, _S(BRep_Tool, "Degenerated")(edge))
-            builder.Add(wire, new.Oriented(edge.Orientation()))
-        builder.Add(twin, wire.Oriented(w.Orientation()))
+            builder.Add(wire, new.Oriented(edge.Orientation()))  # the explorer composed the wire's orientation
+        builder.Add(twin, wire)
     return _S(TopoDS, "Face")(twin.Oriented(face.Orientation()))
+
+
+@occt_door
+def shape_figures(shape: Any) -> tuple[float, float]:
+    """(area, volume) of any shape by the integration ``BuiltBody`` uses (``_figures``): the volume sums
+    the shape's solids (0.0 without one). For comparing a model's figures with a file's own shape.
+
+    Raises:
+        InvalidInput: not a shape.
+    """
+    sh = as_shape(shape)
+    area = _figures(sh, False)[0]
+    volume = sum(_figures(s, True)[1] or 0.0 for s in _explore(sh, TopAbs_SOLID))
+    return area, float(volume)
 
 
 def _figures(shape: TopoDS_Shape, solid: bool) -> tuple[float, float | None]:
@@ -621,11 +693,11 @@ def _solid(shells: Sequence[TopoDS_Shape]) -> TopoDS_Shape:
     for sh in shells:
         maker.Add(_S(TopoDS, "Shell")(sh))
     solid = maker.Solid()
-    _S(BRepLib, "OrientClosedSolid")(solid)
-    props = GProp_GProps()
-    _S(BRepGProp, "VolumeProperties")(solid, props)  # the sign only: the default (fast) integration
-    if props.Mass() < 0.0:
-        solid = _S(TopoDS, "Solid")(solid.Reversed())
+    if not _S(BRepLib, "OrientClosedSolid")(solid):  # OCCT could not classify: the volume's sign decides
+        props = GProp_GProps()
+        _S(BRepGProp, "VolumeProperties")(solid, props)  # the sign only: the default (fast) integration
+        if props.Mass() < 0.0:
+            solid = _S(TopoDS, "Solid")(solid.Reversed())
     return solid
 
 
@@ -671,8 +743,8 @@ def model_shape(model: Model, tolerance: float | None = None) -> BuiltModel:
     Args:
         model: the model.
         tolerance: the sewing tolerance for ``shell`` and ``solid`` bodies (model units); default
-            ``SEWING_TOLERANCE`` x ``model.size()``. For a model read from a file, its
-            ``ImportedModel.tolerance`` (the file's largest edge tolerance) sews what OCCT sewed.
+            ``model.tolerance``, else ``SEWING_TOLERANCE`` x ``model.size()``. ``read_model`` sets a
+            file's own (``ImportedModel.tolerance``): it sews what OCCT sewed.
 
     Returns:
         The shapes with, per body, OCCT's free edge count, validity, area and volume.
@@ -687,7 +759,7 @@ def model_shape(model: Model, tolerance: float | None = None) -> BuiltModel:
         raise InvalidInput(f"expected a Model, got {type(model).__name__}", code="bad_type")
     size = max(model.size(), 1e-300)
     if tolerance is None:
-        tolerance = SEWING_TOLERANCE * size
+        tolerance = model.tolerance if model.tolerance is not None else SEWING_TOLERANCE * size
     try:
         sew_tol = float(tolerance)
     except (TypeError, ValueError) as exc:
@@ -696,30 +768,17 @@ def model_shape(model: Model, tolerance: float | None = None) -> BuiltModel:
         raise InvalidInput("tolerance must be finite and > 0", code="bad_tolerance", field=("tolerance",))
     edge_tol = max(1e-7, EDGE_TOLERANCE * size)
     parts: dict[tuple[Any, ...], tuple[TopoDS_Shape, list[TopoDS_Face], list[int], int, float | None]] = {}
+    figures: dict[tuple[Any, ...], _PartFigures] = {}
     built: list[BuiltBody] = []
     for b, body in enumerate(model.bodies):
         key = (body.kind, *(id(f) for f in body.faces))
         if key not in parts:
             parts[key] = _build_part(body, b, edge_tol, sew_tol)
+            figures[key] = _PartFigures(parts[key][0], body.kind == "solid")
         part, faces, owner, free, used_tol = parts[key]
         loc = _location(body.placement)
         placed = part.Located(loc) if body.placement is not None else part
-        area, volume = _figures(placed, body.kind == "solid")
-        built.append(
-            BuiltBody(
-                body.kind,
-                placed,
-                part,
-                loc,
-                tuple(faces),
-                tuple(owner),
-                free,
-                bool(BRepCheck_Analyzer(placed).IsValid()),
-                area,
-                volume,
-                used_tol,
-            )
-        )
+        built.append(BuiltBody(body.kind, placed, part, loc, tuple(faces), tuple(owner), free, used_tol, figures[key]))
     return BuiltModel(model, _compound([bb.shape for bb in built]), tuple(built))
 
 
@@ -800,8 +859,9 @@ def _write_step(built: BuiltModel, schema: str) -> bytes:
 def _write_iges(built: BuiltModel) -> bytes:
     doc = _xcaf(built)
     with _compat.quiet():
-        writer = IGESCAFControl_Writer()  # initialises the IGES parameters set next
+        IGESCAFControl_Writer()  # initialises the IGES parameters set next (a writer reads them when made)
         _compat.set_static_int("write.iges.brep.mode", 1)  # solids and shells as B-rep entities (186, 514)
+        writer = IGESCAFControl_Writer()
         writer.SetNameMode(True)
         writer.SetColorMode(True)
         if not writer.Transfer(doc):

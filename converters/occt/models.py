@@ -23,7 +23,8 @@ The conventions both directions share, so that ``read_model(write_model(m))`` gi
 - **Colors.** sRGB in 0..1, as STEP's ``COLOUR_RGB`` holds them (OCCT keeps colors as 32-bit floats:
   they come back within ~1e-7). A body's color is its surface color (or its instance's); a face's its
   own. STEP keeps no color on a compound of faces: ``write_model`` writes a ``faces`` body's color on
-  each face that has none, and ``read_model`` moves a color every loose face shares to the body.
+  each face that has none, and ``read_model`` moves a color that two or more loose faces all share to
+  the body (a one-face ``faces`` body's color comes back on its face).
 - **Tolerances.** OCCT's pcurves meet, and stay in their surface's domain, only within the file's
   tolerances; reading closes those gaps and extends surfaces exactly where the tolerances allow (see
   ``model_read``) and reports it in ``warnings``. ``ImportedModel.tolerance`` is the sewing tolerance
@@ -33,7 +34,15 @@ The conventions both directions share, so that ``read_model(write_model(m))`` gi
 from __future__ import annotations
 
 from .model_read import READ_FORMATS, ImportedFaceInfo, ImportedModel, read_model
-from .model_write import SEWING_TOLERANCE, WRITE_FORMATS, BuiltBody, BuiltModel, model_shape, write_model
+from .model_write import (
+    SEWING_TOLERANCE,
+    WRITE_FORMATS,
+    BuiltBody,
+    BuiltModel,
+    model_shape,
+    shape_figures,
+    write_model,
+)
 
 __all__ = [
     "READ_FORMATS",
@@ -45,5 +54,6 @@ __all__ = [
     "BuiltModel",
     "read_model",
     "model_shape",
+    "shape_figures",
     "write_model",
 ]
