@@ -136,16 +136,25 @@ def write_iges(shape: Any) -> bytes:
         writer = IGESControl_Writer()
         if not writer.AddShape(sh):
             raise KernelError("IGES writer did not accept the shape", code="iges_write_failed")
-        writer.ComputeModel()
-        model = writer.Model()
-        if model.NbEntities() == 0:
-            raise KernelError("the IGES model is empty", code="iges_write_failed")
-        # What IGESControl_Writer::Write does, with reals to 17 digits (OCCT's default keeps 10).
-        iges = IGESData_IGESWriter(model)
-        iges.FloatWriter().SetFormat(REAL_FORMAT)
-        iges.SendModel(_compat.static(IGESSelect_WorkLibrary, "DefineProtocol")())
-        buf = io.BytesIO()
-        ok = iges.Print(buf)
+        return iges_bytes(writer)
+
+
+def iges_bytes(writer: Any) -> bytes:
+    """The IGES bytes of a writer that holds its shapes (``IGESControl_Writer`` or ``IGESCAFControl_Writer``):
+    what ``IGESControl_Writer::Write`` does, with reals to 17 digits (OCCT's default keeps 10).
+
+    Raises:
+        KernelError: ``iges_write_failed`` (an empty model, or nothing printed).
+    """
+    writer.ComputeModel()
+    model = writer.Model()
+    if model.NbEntities() == 0:
+        raise KernelError("the IGES model is empty", code="iges_write_failed")
+    iges = IGESData_IGESWriter(model)
+    iges.FloatWriter().SetFormat(REAL_FORMAT)
+    iges.SendModel(_compat.static(IGESSelect_WorkLibrary, "DefineProtocol")())
+    buf = io.BytesIO()
+    ok = iges.Print(buf)
     data = buf.getvalue()
     if not ok or not data:
         raise KernelError("IGES write failed", code="iges_write_failed")
@@ -318,7 +327,15 @@ def read_brep(data: bytes) -> list[ImportedFace]:
         InvalidInput: ``code="bad_file"`` for unreadable input or no face.
         KernelError: a face's surface could not be converted to a B-spline.
     """
-    raw = _check_input(data, "BREP")
+    return _faces(brep_shape(_check_input(data, "BREP")), "BREP")
+
+
+def brep_shape(raw: bytes) -> TopoDS_Shape:
+    """The shape of OCCT BREP bytes.
+
+    Raises:
+        InvalidInput: ``bad_file`` when OCCT cannot read them or reads a null shape.
+    """
     with _compat.quiet():
         try:
             shape = _compat.read_brep_stream(raw)
@@ -328,7 +345,7 @@ def read_brep(data: bytes) -> list[ImportedFace]:
             raise InvalidInput(f"OCCT could not read the BREP file: {exc}", code="bad_file") from exc
     if shape.IsNull():
         raise InvalidInput("OCCT could not read the BREP file", code="bad_file")
-    return _faces(shape, "BREP")
+    return shape  # type: ignore[no-any-return]
 
 
 def _faces(shape: TopoDS_Shape, what: str) -> list[ImportedFace]:

@@ -78,7 +78,7 @@ from ..core.model import LOOP_CLOSURE, Body, Face, Loop, Model, loop_polyline
 from ..core.operations import _segment_1d
 from . import _compat
 from ._errors import code_for, occt_door
-from .exchange import _check_iges_layout, _check_input
+from .exchange import _check_iges_layout, _check_input, brep_shape
 from .geom import from_geom
 from .model_write import SEWING_TOLERANCE
 
@@ -366,16 +366,7 @@ def _read_iges(raw: bytes) -> tuple[str | None, list[_Part], list[str]]:
 
 
 def _read_brep(raw: bytes) -> tuple[str | None, list[_Part], list[str]]:
-    with _compat.quiet():
-        try:
-            shape = _compat.read_brep_stream(raw)
-        except Exception as exc:
-            if code_for(type(exc)) is None:
-                raise
-            raise InvalidInput(f"OCCT could not read the BREP file: {exc}", code="bad_file") from exc
-    if shape.IsNull():
-        raise InvalidInput("OCCT could not read the BREP file", code="bad_file")
-    return None, [_Part(shape, TopLoc_Location())], []
+    return None, [_Part(brep_shape(raw), TopLoc_Location())], []
 
 
 _READERS = {"step": _read_step, "iges": _read_iges, "brep": _read_brep}

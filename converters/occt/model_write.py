@@ -57,8 +57,6 @@ from OCP.GeomAbs import GeomAbs_Shape
 from OCP.gp import gp_Pnt, gp_Trsf
 from OCP.GProp import GProp_GProps
 from OCP.IGESCAFControl import IGESCAFControl_Writer
-from OCP.IGESData import IGESData_IGESWriter
-from OCP.IGESSelect import IGESSelect_WorkLibrary
 from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
 from OCP.STEPCAFControl import STEPCAFControl_Writer
 from OCP.STEPControl import STEPControl_AsIs
@@ -84,9 +82,9 @@ from ..core.model import Body, Face, Model
 from ..core.surface import Conversion, identity_map
 from . import _compat
 from ._errors import occt_door
-from .exchange import _STEP_STRING, REAL_FORMAT, STEP_SCHEMAS, _check_finite, _may_hold_nonfinite
+from .exchange import _STEP_STRING, REAL_FORMAT, STEP_SCHEMAS, _check_finite, _may_hold_nonfinite, iges_bytes
 from .geom import curve_to_geom, to_geom
-from .shapes import as_shape, make_face
+from .shapes import _compound, as_shape, make_face
 
 __all__ = [
     "BuiltBody",
@@ -545,15 +543,6 @@ def _explore(shape: TopoDS_Shape, what: Any) -> list[TopoDS_Shape]:
     return out
 
 
-def _compound(shapes: Sequence[TopoDS_Shape]) -> TopoDS_Compound:
-    comp = TopoDS_Compound()
-    builder = BRep_Builder()
-    builder.MakeCompound(comp)
-    for sh in shapes:
-        builder.Add(comp, sh)
-    return comp
-
-
 def _location(m: np.ndarray | None) -> TopLoc_Location:
     if m is None:
         return TopLoc_Location()
@@ -866,18 +855,7 @@ def _write_iges(built: BuiltModel) -> bytes:
         writer.SetColorMode(True)
         if not writer.Transfer(doc):
             raise KernelError("IGES transfer of the model failed", code="iges_write_failed")
-        writer.ComputeModel()
-        model = writer.Model()
-        if model.NbEntities() == 0:
-            raise KernelError("the IGES model is empty", code="iges_write_failed")
-        iges = IGESData_IGESWriter(model)
-        iges.FloatWriter().SetFormat(REAL_FORMAT)
-        iges.SendModel(_S(IGESSelect_WorkLibrary, "DefineProtocol")())
-        buf = io.BytesIO()
-        ok = iges.Print(buf)
-    data = buf.getvalue()
-    if not ok or not data:
-        raise KernelError("IGES write failed", code="iges_write_failed")
+        data = iges_bytes(writer)
     if _may_hold_nonfinite(data):
         _check_finite(data, "IGES")
     return data
