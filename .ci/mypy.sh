@@ -4,7 +4,7 @@
 # as symlinks in a temporary folder and check `-p surfbridge` there. Usage: .ci/mypy.sh [VENV_BIN]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${1:-$root/.venv/bin}
+bin=$(cd "${1:-$root/.venv/bin}" && pwd)  # absolute: the check runs from the farm
 farm=$(mktemp -d)
 trap 'rm -rf "$farm"' EXIT
 mkdir "$farm/surfbridge"
