@@ -1,6 +1,7 @@
 """The native mesher's compiled loops (numba): Bézier extraction, the rational chord bound's sample
 values and coefficient ratios, grid counts, the boundary and cell triangles, Bézier piece evaluation
-and the per-triangle pass (``mesher`` explains the layout and calls them).
+and the per-triangle pass (``mesher`` explains the layout and calls them); for trimmed faces (``trimmed``)
+the loop curves' points, the even-odd rule and ear clipping.
 
 Compiled once per machine (``cache=True``, stored in ``__pycache__`` beside this file), GIL released,
 IEEE division (x / 0 is inf, as in numpy) instead of Python's ZeroDivisionError. Array arguments are
@@ -22,6 +23,10 @@ __all__ = [
     "mesh_triangles",
     "cell_triangles",
     "triangle_pass",
+    "curve_points",
+    "curve_crossings",
+    "even_odd",
+    "ear_clip",
 ]
 
 _MESH = njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
@@ -618,3 +623,156 @@ def triangle_pass(
         fn[t, 0], fn[t, 1], fn[t, 2] = n0, n1, n2
         ok[t] = n0 * n0 + n1 * n1 + n2 * n2 > min_area2
     return worst
+
+
+@_MESH
+def curve_points(seg: np.ndarray, k: np.ndarray, t: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
+    """Points of homogeneous 2-D Bézier segments ``seg`` (S, d+1, 3) at (segment k[m], parameter t[m]) -> out (M, 2)."""
+    d = seg.shape[1] - 1
+    cb = np.empty(d + 1)
+    cb[0] = 1.0
+    for i in range(1, d + 1):
+        cb[i] = cb[i - 1] * (d - i + 1) / i
+    lo, hi = np.empty(d + 1), np.empty(d + 1)
+    for m in range(k.shape[0]):
+        x = t[m]
+        y = 1.0 - x
+        lo[0] = 1.0
+        hi[d] = 1.0
+        for i in range(1, d + 1):
+            lo[i] = lo[i - 1] * x
+            hi[d - i] = hi[d - i + 1] * y
+        a = b = w = 0.0
+        for i in range(d + 1):
+            bi = cb[i] * lo[i] * hi[i]
+            a += bi * seg[k[m], i, 0]
+            b += bi * seg[k[m], i, 1]
+            w += bi * seg[k[m], i, 2]
+        out[m, 0] = a / w
+        out[m, 1] = b / w
+
+
+@_MESH
+def even_odd(pts: np.ndarray, a: np.ndarray, b: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
+    """Even-odd rule: out[m] is True when pts[m] is inside the closed polygons of segments a[k] -> b[k]."""
+    for m in range(pts.shape[0]):
+        x, y = pts[m, 0], pts[m, 1]
+        inside = False
+        for k in range(a.shape[0]):
+            ya, yb = a[k, 1], b[k, 1]
+            if (ya > y) != (yb > y):
+                xc = a[k, 0] + (y - ya) * (b[k, 0] - a[k, 0]) / (yb - ya)
+                if x < xc:
+                    inside = not inside
+        out[m] = inside
+
+
+@_MESH_FORCE
+def _orient(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) -> float:  # pragma: no cover
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+
+
+@_MESH
+def ear_clip(pts: np.ndarray, tris: np.ndarray) -> int:  # pragma: no cover - compiled
+    """Ear clipping of a simple counterclockwise polygon (collinear vertices allowed; no holes).
+
+    An ear is a strictly convex vertex whose triangle holds no other remaining vertex (boundary
+    included, apart from points equal to the triangle's corners). Writes the triangles as indices into
+    ``pts`` and returns their number, or -1 when no ear is left (a polygon that is not simple).
+    """
+    n = pts.shape[0]
+    nxt = np.empty(n, dtype=np.int64)
+    prv = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        nxt[i] = (i + 1) % n
+        prv[i] = (i - 1 + n) % n
+    left = n
+    t = 0
+    i = 0
+    misses = 0
+    while left > 3:
+        a, c = prv[i], nxt[i]
+        ax, ay, bx, by, cx, cy = pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]
+        ear = _orient(ax, ay, bx, by, cx, cy) > 0.0
+        if ear:
+            k = nxt[c]
+            while k != a:
+                px, py = pts[k, 0], pts[k, 1]
+                same = (px == ax and py == ay) or (px == bx and py == by) or (px == cx and py == cy)
+                if not same:
+                    if (
+                        _orient(ax, ay, bx, by, px, py) >= 0.0
+                        and _orient(bx, by, cx, cy, px, py) >= 0.0
+                        and _orient(cx, cy, ax, ay, px, py) >= 0.0
+                    ):
+                        ear = False
+                        break
+                k = nxt[k]
+        if ear:
+            tris[t, 0], tris[t, 1], tris[t, 2] = a, i, c
+            t += 1
+            nxt[a] = c
+            prv[c] = a
+            left -= 1
+            i = a
+            misses = 0
+        else:
+            i = nxt[i]
+            misses += 1
+            if misses > left:
+                return -1
+    a, c = prv[i], nxt[i]
+    if _orient(pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]) > 0.0:
+        tris[t, 0], tris[t, 1], tris[t, 2] = a, i, c
+        t += 1
+    elif _orient(pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]) < 0.0:
+        return -1
+    return t
+
+
+@_MESH_FORCE
+def _curve_coord(seg: np.ndarray, breaks: np.ndarray, f: float, axis: int, cb: np.ndarray) -> float:  # pragma: no cover
+    """Coordinate ``axis`` of a curve of homogeneous Bézier segments at fraction f of its domain [0, 1]."""
+    ns = seg.shape[0]
+    k = np.searchsorted(breaks, f, side="right") - 1
+    k = min(max(k, 0), ns - 1)
+    t = (f - breaks[k]) / (breaks[k + 1] - breaks[k])
+    t = min(max(t, 0.0), 1.0)
+    d = seg.shape[1] - 1
+    y = 1.0 - t
+    a = w = 0.0
+    for i in range(d + 1):
+        bi = cb[i] * t**i * y ** (d - i)
+        a += bi * seg[k, i, axis]
+        w += bi * seg[k, i, 2]
+    return a / w
+
+
+@_MESH
+def curve_crossings(
+    seg: np.ndarray,
+    breaks: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    line: np.ndarray,
+    axis: np.ndarray,
+    steps: int,
+    out: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Bisection for the fraction where the curve's coordinate ``axis[m]`` crosses ``line[m]`` in
+    [lo[m], hi[m]] (the signs at the ends differ); ``out[m]`` the midpoint of the last bracket."""
+    d = seg.shape[1] - 1
+    cb = np.empty(d + 1)
+    cb[0] = 1.0
+    for i in range(1, d + 1):
+        cb[i] = cb[i - 1] * (d - i + 1) / i
+    for m in range(lo.shape[0]):
+        a, b = lo[m], hi[m]
+        sa = _curve_coord(seg, breaks, a, axis[m], cb) - line[m] > 0.0
+        for _ in range(steps):
+            mid = 0.5 * (a + b)
+            if (_curve_coord(seg, breaks, mid, axis[m], cb) - line[m] > 0.0) == sa:
+                a = mid
+            else:
+                b = mid
+        out[m] = 0.5 * (a + b)
