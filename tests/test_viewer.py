@@ -14,6 +14,7 @@ import os
 import re
 import shutil
 import socket
+import struct
 import tempfile
 import threading
 import time
@@ -51,6 +52,15 @@ NET = (0xFF, 0x8A, 0x3D)
 BOUNDARY = (0xE8, 0x41, 0x4F)
 #: XML namespaces are identifiers, not addresses the page fetches.
 NAMESPACES = ("http://www.w3.org/",)
+#: the developer corpus of real files (as tests/test_realworld.py finds it), and the small one the viewer shows:
+#: one solid of 17 faces, 5 of them with holes, one face coloured red.
+REALWORLD = Path(os.environ.get("SURFBRIDGE_REALWORLD") or Path(__file__).resolve().parents[2] / "shared" / "realworld")
+REAL_FILE = "io1-ug-214.stp"
+#: a model face's GLB node name and API field path.
+FACE_FIELD = re.compile(r"^model\.bodies\.(\d+)\.faces\.(\d+)$")
+#: the colour of a body without one of its own, and of faces within their tolerance (web/src/model.js).
+SURFACE_HEX = "#b8c4d6"
+MODEL_SAMPLES = 9
 
 
 # ---------------------------------------------------------------- a live server on a loopback port
@@ -265,10 +275,10 @@ def _near(px: np.ndarray, colour: tuple[int, int, int], tol: int) -> np.ndarray:
     return np.all(np.abs(px.astype(np.int32) - np.array(colour)) <= tol, axis=-1)
 
 
-def _value_at(obj: Any, field: str) -> Any:
-    """The value of a surface object at the API's dotted field path ("surface.u_knots.2")."""
+def _value_at(obj: Any, field: str, root: str = "surface") -> Any:
+    """The value of a surface (or model) object at the API's dotted field path ("surface.u_knots.2")."""
     parts = field.split(".")
-    assert parts[0] == "surface", field
+    assert parts[0] == root, field
     for part in parts[1:]:
         obj = obj[int(part)] if isinstance(obj, list) else obj[part]
     return obj
@@ -360,9 +370,16 @@ def test_step_download_reads_back_in_occt_as_the_same_surface(browser: Session, 
     ref = native.evaluate_grid(g, g)["points"]
     got = faces[0].surface.evaluate_grid(g, g)["points"]
     assert np.abs(got - ref).max() <= 1e-12 * native.size()
-    # the file goes back in through the page's STEP upload: the same surface, checked again
+    # the file goes back in through the page's STEP upload: a model of one face, and that face alone is the
+    # same surface, checked again
     before = _generation(page)
     page.set_input_files("#upload-cad", str(path))
+    _after(page, before)
+    assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+    assert "bodies" in json.loads(page.input_value("#editor"))
+    assert page.inner_text("#model-figures [data-figure='faces']") == "1"
+    before = _generation(page)
+    page.select_option("#face", "model.bodies.0.faces.0")
     _after(page, before)
     assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
     assert json.loads(page.input_value("#editor"))["kind"] == "bspline"
@@ -546,6 +563,417 @@ def test_a_bad_pasted_surface_shows_the_api_error_at_its_field(
     assert page.inner_text("#legend-max") == "–" and page.locator("#report-figures dd").count() == 0
     if name == "nurbs_wave":
         page.screenshot(path=str(shots / "viewer-error.png"))
+
+
+# ---------------------------------------------------------------- models: bodies, faces, colours, picking
+
+
+def _real_file() -> Path:
+    path = REALWORLD / REAL_FILE
+    if not path.is_file():
+        message = f"the real-world corpus is missing: {path} (set SURFBRIDGE_REALWORLD)"
+        if os.environ.get("CI") == "true":
+            pytest.fail(message)
+        pytest.skip(message)
+    return path
+
+
+def _import(server: str, data: bytes) -> dict[str, Any]:
+    req = urllib.request.Request(
+        server + "/v1/import", data=data, headers={"Content-Type": "application/octet-stream"}, method="POST"
+    )
+    with urllib.request.urlopen(req, timeout=120) as resp:
+        out: dict[str, Any] = json.loads(resp.read())
+    return out
+
+
+def _glb_names(glb: bytes) -> list[str]:
+    """The node and mesh names in a GLB's JSON chunk."""
+    (length,) = struct.unpack("<I", glb[12:16])
+    doc = json.loads(glb[20 : 20 + length])
+    return [str(x.get("name", "")) for x in doc.get("nodes", []) + doc.get("meshes", [])]
+
+
+def _hex(rgb: list[float]) -> str:
+    """As the page writes it (JavaScript's Math.round: halves up)."""
+    return "#" + "".join(f"{int(min(1.0, max(0.0, x)) * 255 + 0.5):02x}" for x in rgb)
+
+
+def _faces(model: dict[str, Any]) -> list[tuple[int, int, dict[str, Any]]]:
+    return [(b, f, face) for b, body in enumerate(model["bodies"]) for f, face in enumerate(body["faces"])]
+
+
+def _show_file(page: Any, path: Path) -> None:
+    before = _generation(page)
+    page.set_input_files("#upload-cad", str(path))
+    _after(page, before)
+    assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+
+
+def _show_text(page: Any, text: str) -> None:
+    """Paste ``text`` into the editor (set at once: typing a long model key by key is slow) and press Show."""
+    before = _generation(page)
+    page.locator("#editor").evaluate("(el, t) => { el.value = t; el.dispatchEvent(new Event('input')); }", text)
+    page.click("#apply")
+    _after(page, before)
+
+
+def _load_json(page: Any, name: str, value: Any) -> None:
+    """Load a JSON file through the page's upload."""
+    before = _generation(page)
+    page.set_input_files(
+        "#upload-json", files=[{"name": name, "mimeType": "application/json", "buffer": json.dumps(value).encode()}]
+    )
+    _after(page, before)
+
+
+def _view_point(page: Any) -> tuple[float, float]:
+    """A point of the page inside the shaded model (its 7x7 neighbourhood off the background), nearest the centre."""
+    canvas = page.locator("#view canvas")
+    px = _pixels(canvas.screenshot())
+    solid = ~_near(px, BACKGROUND, 8)
+    inner = solid.copy()
+    for dy in range(-3, 4):
+        for dx in range(-3, 4):
+            inner &= np.roll(np.roll(solid, dy, axis=0), dx, axis=1)
+    ys, xs = np.nonzero(inner)
+    assert ys.size, "nothing shaded in the view"
+    h, w = solid.shape
+    k = int(np.argmin((ys - h / 2) ** 2 + (xs - w / 2) ** 2))
+    box = canvas.bounding_box()
+    assert box is not None
+    return box["x"] + xs[k] * box["width"] / w, box["y"] + ys[k] * box["height"] / h
+
+
+def _patch(page: Any, x: float, y: float, r: int = 3) -> np.ndarray:
+    """The mean RGB of the view's pixels around page point (x, y)."""
+    canvas = page.locator("#view canvas")
+    box = canvas.bounding_box()
+    assert box is not None
+    px = _pixels(canvas.screenshot()).astype(np.float64)
+    i = int(round((y - box["y"]) * px.shape[0] / box["height"]))
+    j = int(round((x - box["x"]) * px.shape[1] / box["width"]))
+    return np.asarray(px[i - r : i + r + 1, j - r : j + r + 1].reshape(-1, 3).mean(axis=0))
+
+
+def _script_errors(session: Session) -> list[str]:
+    """What the page threw or logged as an error, apart from the browser's note of an API answer 4xx (the page
+    shows those: a refused model, a cross-check that does not take models yet)."""
+    refused = "Failed to load resource: the server responded with a status of 4"
+    return [e for e in session.errors if not e.startswith(refused)]
+
+
+def _pick(page: Any, x: float, y: float) -> dict[str, str]:
+    """Click the view at (x, y); the picked panel's figures by name."""
+    page.mouse.click(x, y)
+    page.wait_for_function("document.querySelector('#pick-figures dd') !== null", timeout=10_000)
+    names = page.locator("#pick-figures dd")
+    return {str(names.nth(k).get_attribute("data-figure")): names.nth(k).inner_text() for k in range(names.count())}
+
+
+def test_an_uploaded_step_file_shows_every_body_and_face_of_its_model(
+    browser: Session, server: str, shots: Path
+) -> None:
+    """A real file, through the service as it is: the faces the GLB separates, picking, and what is not there yet."""
+    page = browser.page
+    path = _real_file()
+    out = _import(server, path.read_bytes())
+    model = out["model"]
+    faces = _faces(model)
+    assert len(faces) == len(out["faces"]) == 17
+    status, headers, glb = _post(server + "/v1/export/glb", {"model": model, "crosscheck": False})
+    assert status == 200
+    per_face = {n for n in _glb_names(glb) if FACE_FIELD.match(n)}
+    cc_status, _, cc_body = _post(server + "/v1/crosscheck", {"model": model, "samples": MODEL_SAMPLES})
+    cc = json.loads(cc_body)
+    _show_file(page, path)
+    assert "bodies" in json.loads(page.input_value("#editor"))  # the editor holds the model
+    assert page.inner_text("#model-figures [data-figure='faces']") == str(len(faces))
+    assert page.inner_text("#model-figures [data-figure='bodies']") == str(len(model["bodies"]))
+    assert page.locator("#bodies li").count() == len(model["bodies"])
+    assert page.get_attribute("#bodies li[data-body='0']", "data-colour") == _hex(
+        model["bodies"][0].get("color") or [0xB8 / 255, 0xC4 / 255, 0xD6 / 255]
+    )
+    assert int(page.inner_text("#triangles")) == int(headers["x-surfbridge-triangles"])
+    area = float(page.inner_text("#model-figures [data-figure='area (OCCT)']"))
+    assert area == pytest.approx(float(headers["x-surfbridge-area"]), rel=6e-3)
+    assert page.locator("#face option").count() == len(faces) + 1  # the whole model, then each face alone
+    face_meshes = int(page.get_attribute("#view", "data-face-meshes") or -1)
+    if per_face:  # the GLB holds one mesh node per face
+        assert len(per_face) == len(faces) and face_meshes == len(faces)
+    else:  # one mesh for the model: at least one per body, and the page says faces are not separable
+        assert face_meshes == 0 and int(page.get_attribute("#view", "data-meshes") or 0) >= len(model["bodies"])
+        assert "faces are not separable" in page.inner_text("#model-note")
+    if cc_status == 200:
+        assert page.inner_text("#report-figures [data-figure='faces checked']") == str(len(cc["faces"]))
+        shown = float(page.inner_text("#report-figures [data-figure='max point deviation']"))
+        assert shown == pytest.approx(cc["max_point_deviation"], rel=6e-3, abs=1e-300)
+    else:  # the per-face cross-check is not there: the panel says why, with the API's code
+        assert "v1/crosscheck answered HTTP" in page.inner_text("#model-note")
+        assert cc["code"] in page.inner_text("#model-note")
+    x, y = _view_point(page)
+    plain = _patch(page, x, y)
+    picked = _pick(page, x, y)
+    # the pick glows: the pixels under the cursor brighten
+    assert (_patch(page, x, y) - plain).sum() > 20
+    if per_face:
+        match = FACE_FIELD.match(picked["field"])
+        assert match, picked
+        b, f = int(match[1]), int(match[2])
+        face = model["bodies"][b]["faces"][f]
+        flat = [(fb, ff) for fb, ff, _ in faces].index((b, f))
+        entry = next((e for e in cc.get("faces", []) if e["field"] == picked["field"]), None)
+        assert picked["kind"] == (entry["kind"] if entry and entry.get("kind") else face["surface"]["kind"])
+        assert picked["imported from"].startswith(out["faces"][flat]["source_type"])
+        assert picked["holes"] == str(len(face.get("holes", [])))
+        if entry:
+            assert float(picked["area"]) == pytest.approx(entry["area"], rel=6e-3)
+            assert float(picked["deviation"]) == pytest.approx(entry["max_point_deviation"], rel=6e-3, abs=1e-300)
+        else:
+            assert "area and deviation unavailable" in page.inner_text("#pick-note")
+    else:
+        assert picked["field"] == "model.bodies.0" and picked["body"] == (model["bodies"][0].get("name") or "body.0")
+        assert "faces are not separable" in page.inner_text("#pick-note")
+        assert picked["faces"] == str(len(model["bodies"][0]["faces"]))
+    page.screenshot(path=str(shots / "viewer-model.png"))
+    # a click on the background picks nothing and the glow goes
+    box = page.locator("#view canvas").bounding_box()
+    assert box is not None
+    page.mouse.click(box["x"] + 6, box["y"] + box["height"] - 6)
+    assert page.locator("#pick-empty").is_visible() and page.locator("#pick-figures dd").count() == 0
+    assert np.abs(_patch(page, x, y) - plain).max() < 4
+    assert _script_errors(browser) == []
+
+
+def test_a_pasted_model_shows_each_body_in_its_colour_and_its_errors_by_field(
+    browser: Session, server: str, shots: Path, tmp_path: Path
+) -> None:
+    """Two solids made with build123d (a plate with a hole, a post), their colours set in the pasted JSON."""
+    from build123d import Box, Compound, Cylinder, Pos, export_step
+
+    page = browser.page
+    plate = Box(40, 30, 8) - Cylinder(7, 8)
+    post = Pos(45, 0, 0) * Cylinder(6, 24)
+    step = tmp_path / "plate_post.step"
+    export_step(Compound([plate, post]), str(step))
+    model = _import(server, step.read_bytes())["model"]
+    assert len(model["bodies"]) == 2
+    holed = [(b, f) for b, f, face in _faces(model) if face.get("holes")]
+    assert holed, "the plate's top and bottom faces carry the hole"
+    red, blue = [0.85, 0.15, 0.1], [0.1, 0.3, 0.9]
+    plate_b = next(b for b, body in enumerate(model["bodies"]) if any(hb == b for hb, _ in holed))
+    post_b = 1 - plate_b
+    model["bodies"][plate_b]["color"], model["bodies"][post_b]["color"] = red, blue
+    for face in model["bodies"][plate_b]["faces"] + model["bodies"][post_b]["faces"]:
+        face.pop("color", None)
+    _load_json(page, "plate_post.json", model)  # a bare model, as a file
+    assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+    assert page.inner_text("#model-figures [data-figure='faces']") == str(len(_faces(model)))
+    assert page.get_attribute(f"#bodies li[data-body='{plate_b}']", "data-colour") == _hex(red)
+    assert page.get_attribute(f"#bodies li[data-body='{post_b}']", "data-colour") == _hex(blue)
+    px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    reddish = int(((r > g + 60) & (r > b + 60)).sum())
+    bluish = int(((b > r + 60) & (b > g + 30)).sum())
+    assert reddish > 2000 and bluish > 1000, (reddish, bluish)
+    page.screenshot(path=str(shots / "viewer-model-bodies.png"))
+    # a body's checkbox hides its meshes: its colour leaves the picture, the other body's stays
+    page.uncheck(f"#bodies input[data-body='{plate_b}']")
+    px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    assert ((r > g + 60) & (r > b + 60)).sum() < reddish / 50
+    assert ((b > r + 60) & (b > g + 30)).sum() >= bluish
+    page.check(f"#bodies input[data-body='{plate_b}']")
+    # a hole whose loop no longer closes: the API's error at its field in the model JSON
+    hb, hf = holed[0]
+    broken = json.loads(json.dumps(model))
+    curve = broken["bodies"][hb]["faces"][hf]["holes"][0]["curves"][0]
+    curve["poles"][-1] = [curve["poles"][-1][0] + 0.37 * abs(curve["poles"][-1][0] or 1.0), curve["poles"][-1][1]]
+    status, _, body = _post(server + "/v1/export/glb", {"model": broken, "crosscheck": False})
+    problem = json.loads(body)
+    assert status == 422 and problem["field"].startswith(f"model.bodies.{hb}.faces.{hf}"), problem
+    _show_text(page, json.dumps({"model": broken}, indent=1))
+    assert page.get_attribute("body", "data-state") == "error"
+    bubble = page.locator("#field-error")
+    assert bubble.is_visible() and bubble.get_attribute("data-field") == problem["field"]
+    assert bubble.get_attribute("data-code") == problem["code"]
+    assert json.loads(page.inner_text("#editor-backdrop mark")) == _value_at(broken, problem["field"], "model")
+    assert _near(_pixels(page.locator("#view canvas").screenshot()), BACKGROUND, 8).mean() > 0.99
+    assert _script_errors(browser) == []
+
+
+def _per_face_glb(spec: dict[str, Any]) -> tuple[bytes, dict[str, float], int]:
+    """The model's GLB in the layout announced for the service (a node per body named ``body.<b>``, a child mesh
+    node per face named ``model.bodies.<b>.faces.<f>``, the face's colour as its material), each face's mesh area
+    and the triangle count. Made here from OCCT's mesh of each face until the service writes it."""
+    import trimesh
+
+    from surfbridge.service import engine
+
+    model = engine.build_model(spec)
+    built = occt.model_shape(model, model.tolerance)
+    scene = trimesh.Scene()
+    areas: dict[str, float] = {}
+    triangles = 0
+    for b, body in enumerate(built.bodies):
+        scene.graph.update(frame_from=scene.graph.base_frame, frame_to=f"body.{b}")
+        for shape, f in zip(body.faces, body.face_of, strict=True):
+            m = occt.mesh(shape, 1e-3 * model.size(), 0.5)
+            tm = trimesh.Trimesh(np.asarray(m.vertices), np.asarray(m.triangles), process=False)
+            colour = spec["bodies"][b]["faces"][f].get("color") or spec["bodies"][b].get("color")
+            if colour:
+                material = trimesh.visual.material.PBRMaterial(baseColorFactor=[*colour, 1.0])
+                tm.visual = trimesh.visual.TextureVisuals(material=material)
+            field = f"model.bodies.{b}.faces.{f}"
+            areas[field] = areas.get(field, 0.0) + float(tm.area)
+            triangles += len(tm.faces)
+            scene.add_geometry(tm, node_name=f"{field}", geom_name=field, parent_node_name=f"body.{b}")
+    return scene.export(file_type="glb"), areas, triangles
+
+
+def _contract_report(spec: dict[str, Any], areas: dict[str, float], failing: str | None = None) -> dict[str, Any]:
+    """A /v1/crosscheck answer for a model in the announced contract: each face's deviation and tolerance from
+    the library's per-face check (``crosscheck_model``), its area from its mesh; ``failing`` is made to exceed its
+    tolerance a hundredfold."""
+    from surfbridge.converters.crosscheck import crosscheck_model
+    from surfbridge.service import engine
+
+    model = engine.build_model(spec)
+    report = crosscheck_model(model, occt, samples=MODEL_SAMPLES)
+    faces = []
+    for check in report.checks:
+        field = f"model.{check.name}"
+        m = FACE_FIELD.match(field)
+        assert m, field
+        b, f = int(m[1]), int(m[2])
+        dev = check.max_deviation if field != failing else 100 * check.tolerance
+        faces.append(
+            {
+                "field": field,
+                "body": b,
+                "face": f,
+                "name": spec["bodies"][b]["faces"][f].get("name"),
+                "kind": spec["bodies"][b]["faces"][f]["surface"]["kind"],
+                "area": areas[field],
+                "area_occt": areas[field],
+                "max_point_deviation": dev,
+                "tolerance": check.tolerance,
+                "passed": dev <= check.tolerance,
+                "samples": int(check.detail.split()[0]),
+            }
+        )
+    total = sum(areas.values())
+    return {
+        "passed": all(f["passed"] for f in faces),
+        "max_point_deviation": max(f["max_point_deviation"] for f in faces),
+        "faces": faces,
+        "bodies": [
+            {
+                "body": b,
+                "name": body.get("name"),
+                "kind": body["kind"],
+                "free_edges": 0,
+                "valid": True,
+                "area": sum(f["area"] for f in faces if f["body"] == b),
+                "area_occt": None,
+                "volume": None,
+                "volume_occt": None,
+            }
+            for b, body in enumerate(spec["bodies"])
+        ],
+        "area": {"native": total, "occt": total},
+        "volume": {"native": None, "occt": None},
+    }
+
+
+def test_picking_a_face_shows_its_field_kind_area_and_deviation_against_its_tolerance(
+    browser: Session, server: str, shots: Path
+) -> None:
+    """The per-face GLB layout and the model cross-check as announced (answered here by the page's network
+    routes, from the real file's faces), so the per-face path is tested before the service writes them."""
+    page = browser.page
+    path = _real_file()
+    spec = _import(server, path.read_bytes())["model"]
+    glb, areas, triangles = _per_face_glb(spec)
+    answer = {"report": _contract_report(spec, areas)}
+
+    def glb_route(route: Any) -> None:
+        if '"model"' in (route.request.post_data or ""):
+            route.fulfill(
+                status=200,
+                body=glb,
+                headers={"Content-Type": "model/gltf-binary", "X-Surfbridge-Triangles": str(triangles)},
+            )
+        else:
+            route.continue_()
+
+    def crosscheck_route(route: Any) -> None:
+        if '"model"' in (route.request.post_data or ""):
+            route.fulfill(status=200, body=json.dumps(answer["report"]), headers={"Content-Type": "application/json"})
+        else:
+            route.continue_()
+
+    page.route("**/v1/export/glb", glb_route)
+    page.route("**/v1/crosscheck", crosscheck_route)
+    try:
+        page.check("#colour-body")
+        _show_file(page, path)
+        faces = _faces(spec)
+        assert int(page.get_attribute("#view", "data-face-meshes") or 0) == len(faces) == 17
+        assert int(page.inner_text("#triangles")) == triangles
+        assert "not separable" not in page.inner_text("#model-note")
+        report = answer["report"]
+        assert page.inner_text("#report-figures [data-figure='faces checked']") == str(len(faces))
+        assert page.inner_text("#report-figures [data-figure='faces over tolerance']") == "0"
+        assert float(page.inner_text("#report-figures [data-figure='area']")) == pytest.approx(
+            report["area"]["native"], rel=6e-3
+        )
+        assert page.get_attribute("#legend", "data-over") == "0"
+        assert page.inner_text("#legend-note").startswith(f"all {len(faces)} faces within their tolerance")
+        x, y = _view_point(page)
+        picked = _pick(page, x, y)
+        field = picked["field"]
+        entry = next(e for e in report["faces"] if e["field"] == field)
+        m = FACE_FIELD.match(field)
+        assert m
+        face = spec["bodies"][int(m[1])]["faces"][int(m[2])]
+        assert picked["kind"] == entry["kind"] == face["surface"]["kind"]
+        assert picked["holes"] == str(len(face.get("holes", [])))
+        assert float(picked["area"]) == pytest.approx(entry["area"], rel=6e-3)
+        assert float(picked["deviation"]) == pytest.approx(entry["max_point_deviation"], rel=6e-3, abs=1e-300)
+        assert float(picked["tolerance"]) == pytest.approx(entry["tolerance"], rel=6e-3)
+        assert picked["within tolerance"] == "yes" and int(picked["samples"]) == entry["samples"]
+        assert page.get_attribute("#pick-figures [data-figure='deviation']", "class") == "ok"
+        # the face under the cursor is the one picked: the same field whatever point of it is clicked again
+        assert _pick(page, x + 1, y)["field"] == field
+        page.screenshot(path=str(shots / "viewer-model-picking.png"))
+        box = page.locator("#view canvas").bounding_box()
+        assert box is not None
+        page.mouse.click(box["x"] + 6, box["y"] + box["height"] - 6)  # nothing picked: no glow
+        page.check("#colour-deviation")
+        calm = _patch(page, x, y)
+        assert calm[1] > calm[0]  # the calm colour (sea green) of a face within its tolerance
+        # the same face a hundred times over its tolerance: amber to red, and said so
+        answer["report"] = _contract_report(spec, areas, failing=field)
+        before = _generation(page)
+        page.select_option("#face", "")
+        _after(page, before)
+        over = _patch(page, x, y)
+        assert over[0] > over[1] + 30 and over[0] > calm[0] + 30, (calm, over)
+        assert page.get_attribute("#legend", "data-over") == "1"
+        assert page.inner_text("#legend-note").startswith(f"1 of {len(faces)} faces over their tolerance")
+        assert page.inner_text("#report-figures [data-figure='passed']") == "NO"
+        assert page.locator("#checks tbody tr").first.get_attribute("data-field") == field  # worst first
+        picked = _pick(page, x, y)
+        assert picked["field"] == field and picked["within tolerance"] == "NO"
+        assert float(picked["deviation"]) == pytest.approx(100 * entry["tolerance"], rel=6e-3)
+        assert page.get_attribute("#pick-figures [data-figure='deviation']", "class") == "bad"
+        page.screenshot(path=str(shots / "viewer-model-deviation.png"))
+        page.check("#colour-body")
+    finally:
+        page.unroute("**/v1/export/glb", glb_route)
+        page.unroute("**/v1/crosscheck", crosscheck_route)
+    assert _script_errors(browser) == []
 
 
 def test_the_page_talks_only_to_the_public_api(browser: Session, server: str) -> None:

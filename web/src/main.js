@@ -1,8 +1,21 @@
-// The viewer page: pick / paste / upload a surface, show it from the public /v1 API, report errors by field.
+// The viewer page: pick / paste / upload a surface or a model, show it from the public /v1 API, report
+// errors by field, pick a model's faces.
 
 import { ApiError, getJSON, postBytes, postFile, postJSON } from './api.js';
 import { cssGradient, scaleOf } from './colormap.js';
 import { formatJSON, parseWithSpans, spanOf } from './jsonpos.js';
+import {
+  SURFACE_RGB,
+  bodyName,
+  bodyRGB,
+  deviationGradient,
+  deviationRGB,
+  faceRGB,
+  facesOf,
+  hexOf,
+  indexReport,
+  modelIn,
+} from './model.js';
 import { View } from './scene.js';
 
 const $ = (id) => document.getElementById(id);
@@ -10,10 +23,18 @@ const ISO_GRID = 65; // evaluation grid of the isoparametric lines ...
 const ISO_STEP = 8; // ... of which every 8th row and column is drawn (9 lines each way)
 const BOUNDARY_GRID = 17;
 const MAX_BOUNDARY_PATCHES = 256;
+const MODEL_SAMPLES = 9; // cross-check samples per direction of each model face
+const MAX_FACE_ROWS = 60; // faces listed in the model's check table (worst first)
 
 const state = {
   surface: null, // the surface object last shown
-  prefix: '', // '' when the editor holds the surface, 'surface' when it holds {"surface": ...}
+  kind: 'surface', // what is shown: 'surface' or 'model' (the root of the API's field paths)
+  model: null, // the model last loaded (kept while one of its faces is shown alone)
+  sources: null, // the imported faces' source types, in the model's face order
+  report: null, // the model's cross-check indexed (indexReport), or null
+  reportError: null, // why the model's cross-check is missing
+  meshInfo: null, // {triangles, meshes, faceMeshes} of the model's GLB
+  prefix: '', // '' when the editor holds the surface (or model), 'surface' / 'model' when wrapped
   size: null, // bounding-box diagonal (cross-check report)
   generation: 0,
   deflection: null, // the linear deflection of the mesh shown (what STL / GLB downloads use)
@@ -85,8 +106,9 @@ function placeBubble() {
 function editorPathOf(field) {
   if (!field) return null;
   if (state.prefix) return field;
-  if (field === 'surface') return '';
-  if (field.startsWith('surface.')) return field.slice('surface.'.length);
+  const root = state.kind;
+  if (field === root) return '';
+  if (field.startsWith(`${root}.`)) return field.slice(root.length + 1);
   return null;
 }
 
@@ -223,6 +245,11 @@ async function fetchMesh(surface, deflection) {
   if (deflection !== null) body.mesh = { linear_deflection: deflection, relative: false };
   const { blob, headers } = await postFile('v1/export/glb', body);
   const triangles = await view.setMesh(await blob.arrayBuffer());
+  return meshFigures(headers, triangles, deflection);
+}
+
+/** The mesh's figures (triangles, bound or requested deflection) from the export's headers. */
+function meshFigures(headers, triangles, deflection) {
   const stated = Number(headers.get('X-Surfbridge-Triangles'));
   $('triangles').textContent = String(Number.isFinite(stated) && stated > 0 ? stated : triangles);
   const used = Number(headers.get('X-Surfbridge-Linear-Deflection') || deflection);
@@ -243,12 +270,16 @@ async function fetchMesh(surface, deflection) {
 }
 
 async function remesh(deflection) {
-  if (!state.surface) return;
+  if (state.kind === 'model' ? !state.model : !state.surface) return;
   clearErrors();
   setState('loading');
   setStatus('meshing…');
   try {
-    await fetchMesh(state.surface, deflection);
+    if (state.kind === 'model') {
+      await fetchModelMesh(state.model, deflection);
+      colourModel();
+      showPick(null);
+    } else await fetchMesh(state.surface, deflection);
     setStatus('ready', 'ok');
   } catch (err) {
     showErrors(errorItems(err));
@@ -293,6 +324,9 @@ async function show(surface, { fit = true } = {}) {
   setState('loading');
   setStatus('computing…');
   state.surface = surface;
+  state.kind = 'surface';
+  $('model').hidden = true;
+  $('pick').hidden = true;
   const [conv, check, iso] = await Promise.allSettled([
     postJSON('v1/convert', { surface }),
     postJSON('v1/crosscheck', { surface, deviation_map: true, operations: false }),
@@ -358,6 +392,349 @@ async function show(surface, { fit = true } = {}) {
   setState(failures.length ? 'error' : 'ready');
 }
 
+// ---------------------------------------------------------------- load a model
+
+function forgetModel() {
+  state.model = null;
+  state.sources = null;
+  state.importNotes = [];
+  $('face-row').hidden = true;
+  $('model').hidden = true;
+  $('pick').hidden = true;
+}
+
+/** The model's GLB (one mesh per face when the service gives them); when the file does not tell several
+ * bodies apart, one GLB per body (each exported alone at the whole model's deflection). */
+async function fetchModelMesh(model, deflection) {
+  const names = model.bodies.map((_, b) => bodyName(model, b));
+  const request = (m, d) => {
+    const body = { model: m, crosscheck: false };
+    if (d !== null) body.mesh = { linear_deflection: d, relative: false };
+    return postFile('v1/export/glb', body);
+  };
+  const { blob, headers } = await request(model, deflection);
+  const whole = await blob.arrayBuffer();
+  let info = await view.setModelMesh([{ data: whole, body: null }], names);
+  state.bodiesApart = true;
+  if (model.bodies.length > 1 && info.bodyMeshes < info.meshes) {
+    const used = Number(headers.get('X-Surfbridge-Linear-Deflection')) || deflection;
+    try {
+      const files = [];
+      for (let b = 0; b < model.bodies.length; b += 4) {
+        const batch = model.bodies.slice(b, b + 4).map((body, k) =>
+          request({ ...model, bodies: [body] }, used).then(async (r) => ({ data: await r.blob.arrayBuffer(), body: b + k })),
+        );
+        files.push(...(await Promise.all(batch)));
+      }
+      info = await view.setModelMesh(files, names);
+    } catch {
+      info = await view.setModelMesh([{ data: whole, body: null }], names);
+      state.bodiesApart = false;
+    }
+  }
+  state.meshInfo = info;
+  state.size = view.meshDiagonal();
+  state.modelHeaders = headers;
+  $('view').dataset.meshes = String(info.meshes);
+  $('view').dataset.faceMeshes = String(info.faceMeshes);
+  $('view').dataset.bodyMeshes = String(info.bodyMeshes);
+  const figures = meshFigures(headers, info.triangles, deflection);
+  $('triangles').textContent = String(info.triangles);
+  return figures;
+}
+
+function colourBy() {
+  return $('colour-deviation').checked ? 'deviation' : 'body';
+}
+
+/** The worst face of body b against its tolerance, as {deviation, tolerance}, from the cross-check. */
+function worstOfBody(b) {
+  let worst = null;
+  for (const [, entry] of state.report ? state.report.faces : []) {
+    if (entry.body !== b) continue;
+    const r = entry.max_point_deviation / entry.tolerance;
+    if (!worst || r > worst.r) worst = { r, deviation: entry.max_point_deviation, tolerance: entry.tolerance };
+  }
+  return worst;
+}
+
+/** Colour the model's meshes: by body / face colours, or by each face's deviation against its tolerance. */
+function colourModel() {
+  const model = state.model;
+  if (!model || state.kind !== 'model') return;
+  const byDeviation = colourBy() === 'deviation';
+  view.colourModel((ud) => {
+    if (byDeviation) {
+      if (!state.report) return SURFACE_RGB;
+      const entry = ud.face !== null ? state.report.faces.get(ud.field) : null;
+      const worst = entry ? { deviation: entry.max_point_deviation, tolerance: entry.tolerance } : worstOfBody(ud.body);
+      return worst ? deviationRGB(worst.deviation, worst.tolerance) : SURFACE_RGB;
+    }
+    if (ud.face !== null) return faceRGB(model, ud.body, ud.face, ud.gltfRGB);
+    if (ud.body !== null) return bodyRGB(model, ud.body, ud.gltfRGB);
+    return SURFACE_RGB;
+  });
+}
+
+function figureRows(dl, rows) {
+  dl.replaceChildren();
+  for (const [k, v, cls] of rows) {
+    const dt = document.createElement('dt');
+    dt.textContent = k;
+    const dd = document.createElement('dd');
+    dd.textContent = v;
+    dd.dataset.figure = k;
+    if (cls) dd.className = cls;
+    dl.append(dt, dd);
+  }
+}
+
+/** The model section: its figures (export headers, cross-check), its bodies with their colours. */
+function showModelPanel() {
+  const model = state.model;
+  const faces = facesOf(model);
+  const h = state.modelHeaders;
+  $('model-name').textContent = model.name ? `"${model.name}"` : '';
+  const rows = [
+    ['bodies', String(model.bodies.length)],
+    ['faces', String(faces.length)],
+    ['face meshes', state.meshInfo ? String(state.meshInfo.faceMeshes) : '–'],
+  ];
+  if (h) {
+    const valid = h.get('X-Surfbridge-Valid');
+    if (h.get('X-Surfbridge-Solids') !== null) rows.push(['solids', h.get('X-Surfbridge-Solids')]);
+    if (h.get('X-Surfbridge-Free-Edges') !== null) rows.push(['free edges', h.get('X-Surfbridge-Free-Edges')]);
+    if (valid !== null) rows.push(['valid (BRepCheck)', valid === 'true' ? 'yes' : 'NO', valid === 'true' ? 'ok' : 'bad']);
+    if (h.get('X-Surfbridge-Area') !== null) rows.push(['area (OCCT)', fmt(Number(h.get('X-Surfbridge-Area')))]);
+    if (h.get('X-Surfbridge-Volume') !== null) rows.push(['volume (OCCT)', fmt(Number(h.get('X-Surfbridge-Volume')))]);
+  }
+  figureRows($('model-figures'), rows);
+  const list = $('bodies');
+  list.replaceChildren();
+  model.bodies.forEach((body, b) => {
+    const gltf = view.groups.mesh.children.find((m) => m.userData.body === b && m.userData.face === null);
+    const rgb = bodyRGB(model, b, gltf ? gltf.userData.gltfRGB : null);
+    const li = document.createElement('li');
+    li.dataset.body = String(b);
+    li.dataset.colour = hexOf(rgb);
+    const entry = state.report ? state.report.bodies.get(b) : null;
+    const extra = entry && entry.volume !== undefined && entry.volume !== null ? `, volume ${fmt(entry.volume)}` : '';
+    li.innerHTML =
+      `<label><input type="checkbox" checked data-body="${b}"><span class="swatch" style="background:${hexOf(rgb)}"></span>` +
+      `<span class="name">${escapeHTML(bodyName(model, b))}</span></label>` +
+      `<span class="what">${escapeHTML(body.kind || '')}, ${(body.faces || []).length} face${(body.faces || []).length === 1 ? '' : 's'}${escapeHTML(extra)}</span>`;
+    li.querySelector('input').addEventListener('change', (e) => view.setBodyVisible(b, e.target.checked));
+    list.appendChild(li);
+  });
+  const notes = [...(state.importNotes || [])];
+  if (state.meshInfo && state.meshInfo.faceMeshes === 0) {
+    notes.unshift(
+      state.bodiesApart
+        ? "the service's GLB holds no mesh per face: faces are not separable (picking shows the body)"
+        : "the service's GLB holds one mesh for the model: bodies and faces are not separable",
+    );
+  }
+  if (state.reportError) notes.push(`no per-face area or deviation: ${state.reportError}`);
+  $('model-note').textContent = notes.join(' · ');
+  $('model').hidden = false;
+}
+
+/** The model's cross-check in the report and the legend: each face's deviation against its tolerance. */
+function showModelReport(report) {
+  const faces = report.faces || [];
+  const over = faces.filter((f) => !(f.max_point_deviation <= f.tolerance));
+  const rows = [
+    ['passed', report.passed ? 'yes' : 'NO', report.passed ? 'ok' : 'bad'],
+    ['max point deviation', fmt(report.max_point_deviation)],
+    ['faces checked', String(faces.length)],
+    ['faces over tolerance', String(over.length), over.length ? 'bad' : 'ok'],
+    ['samples', String(faces.reduce((n, f) => n + (f.samples || 0), 0))],
+  ];
+  if (report.area) rows.push(['area', fmt(report.area.native)], ['area (OCCT)', fmt(report.area.occt)]);
+  if (report.volume) rows.push(['volume', fmt(report.volume.native)], ['volume (OCCT)', fmt(report.volume.occt)]);
+  figureRows($('report-figures'), rows);
+  $('method').textContent = `each face: native evaluator vs OCCT at ${MODEL_SAMPLES}×${MODEL_SAMPLES} samples inside its loops`;
+  const body = $('checks').querySelector('tbody');
+  body.replaceChildren();
+  const ranked = [...faces].sort((a, b) => b.max_point_deviation / b.tolerance - a.max_point_deviation / a.tolerance);
+  for (const c of ranked.slice(0, MAX_FACE_ROWS)) {
+    const tr = document.createElement('tr');
+    tr.dataset.field = c.field;
+    tr.innerHTML = `<td>${escapeHTML(c.field.replace(/^model\./, ''))}</td><td>${fmt(c.max_point_deviation)}</td>` +
+      `<td>${fmt(c.tolerance)}</td><td class="${c.passed ? 'ok' : 'bad'}">${c.passed ? '✓' : '✗'}</td>`;
+    tr.title = [c.name, c.kind].filter(Boolean).join(', ');
+    body.appendChild(tr);
+  }
+  $('legend-bar').style.background = deviationGradient();
+  const devs = faces.map((f) => f.max_point_deviation);
+  $('legend-min').textContent = devs.length ? fmt(Math.min(...devs)) : '–';
+  $('legend-max').textContent = devs.length ? fmt(Math.max(...devs)) : '–';
+  const tols = faces.map((f) => f.tolerance);
+  const tolText = tols.length ? `tolerance ${fmt(Math.min(...tols))}${Math.max(...tols) > Math.min(...tols) ? `..${fmt(Math.max(...tols))}` : ''}` : '';
+  $('legend-note').textContent = over.length
+    ? `${over.length} of ${faces.length} faces over their tolerance (${tolText}): amber to red, 1 to 3+ decades over; the others in the calm colour`
+    : `all ${faces.length} faces within their tolerance (${tolText}): one calm colour; max ${fmt(report.max_point_deviation)}`;
+  $('legend').dataset.over = String(over.length);
+}
+
+/** The picked face (or body, when the mesh does not separate faces), with its cross-check figures. */
+function showPick(ud) {
+  const panel = $('pick');
+  panel.hidden = false;
+  panel.dataset.field = ud && ud.face !== null ? ud.field : '';
+  $('pick-open').hidden = !(ud && ud.face !== null);
+  $('pick-empty').hidden = Boolean(ud);
+  const notes = [];
+  if (!ud) {
+    figureRows($('pick-figures'), []);
+    $('pick-note').textContent = '';
+    return;
+  }
+  const model = state.model;
+  const rows = [['field', ud.field]];
+  if (ud.body !== null) rows.push(['body', bodyName(model, ud.body)]);
+  if (ud.face !== null) {
+    const face = model.bodies[ud.body].faces[ud.face];
+    const entry = state.report ? state.report.faces.get(ud.field) : null;
+    const flat = facesOf(model).find((x) => x.field === ud.field);
+    const source = state.sources && flat ? state.sources[flat.flat] : null;
+    rows.push(['name', face.name || (entry && entry.name) || '—']);
+    rows.push(['kind', (entry && entry.kind) || face.surface.kind]);
+    if (source) rows.push(['imported from', `${source.source_type}${source.converted ? ' (converted)' : ''}`]);
+    rows.push(['holes', String((face.holes || []).length)]);
+    if (entry) {
+      const within = entry.max_point_deviation <= entry.tolerance;
+      rows.push(['area', fmt(entry.area)]);
+      if (entry.area_occt !== undefined) rows.push(['area (OCCT)', fmt(entry.area_occt)]);
+      rows.push(['deviation', fmt(entry.max_point_deviation), within ? 'ok' : 'bad']);
+      rows.push(['tolerance', fmt(entry.tolerance)]);
+      rows.push(['within tolerance', within ? 'yes' : 'NO', within ? 'ok' : 'bad']);
+      if (entry.samples !== undefined) rows.push(['samples', String(entry.samples)]);
+    } else if (state.reportError) notes.push(`area and deviation unavailable: ${state.reportError}`);
+    else notes.push('area and deviation unavailable: the cross-check has no entry for this face');
+  } else {
+    notes.push(
+      'faces are not separable in this mesh (the GLB holds no mesh per face): the body is shown, not the face',
+    );
+    const entry = ud.body !== null && state.report ? state.report.bodies.get(ud.body) : null;
+    if (ud.body !== null) rows.push(['faces', String(model.bodies[ud.body].faces.length)]);
+    if (entry) {
+      if (entry.area !== undefined) rows.push(['area', fmt(entry.area)]);
+      if (entry.volume !== undefined && entry.volume !== null) rows.push(['volume', fmt(entry.volume)]);
+      const worst = worstOfBody(ud.body);
+      if (worst) rows.push(['worst face deviation', fmt(worst.deviation), worst.r <= 1 ? 'ok' : 'bad']);
+    } else if (state.reportError) notes.push(`area and deviation unavailable: ${state.reportError}`);
+  }
+  figureRows($('pick-figures'), rows);
+  $('pick-note').textContent = notes.join(' · ');
+}
+
+/** Why an API call failed, in one line. */
+function failureText(path, err) {
+  const items = errorItems(err);
+  const first = items[0];
+  const status = err instanceof ApiError ? `HTTP ${err.status}` : 'no answer';
+  return `${path} answered ${status}, ${first.code}${first.field ? ` at ${first.field}` : ''}: ${first.message}`;
+}
+
+function fillFaceSelector(model) {
+  const select = $('face');
+  select.replaceChildren();
+  const faces = facesOf(model);
+  const whole = document.createElement('option');
+  whole.value = '';
+  whole.textContent = `whole model (${faces.length} face${faces.length === 1 ? '' : 's'})`;
+  select.appendChild(whole);
+  for (const x of faces) {
+    const opt = document.createElement('option');
+    opt.value = x.field;
+    const source = state.sources ? state.sources[x.flat] : null;
+    const what = [x.face.surface && x.face.surface.kind, source && source.source_type].filter(Boolean).join(', ');
+    opt.textContent = `${x.field.replace(/^model\./, '')}${x.face.name ? ` "${x.face.name}"` : ''} (${what})`;
+    select.appendChild(opt);
+  }
+  select.value = '';
+  $('face-row').hidden = false;
+}
+
+/** One face of the model alone, as a surface (its whole untrimmed surface); '' goes back to the model. */
+async function showModelFace(field) {
+  if (!field) {
+    if (state.modelPrefix === 'model') setEditor({ model: state.model }, 'model');
+    else setEditor(state.model);
+    await showModel(state.model);
+    return;
+  }
+  const x = facesOf(state.model).find((f) => f.field === field);
+  if (!x) return;
+  setEditor(x.face.surface);
+  await show(x.face.surface);
+}
+
+async function showModel(model, { fit = true } = {}) {
+  clearErrors();
+  setState('loading');
+  setStatus('meshing the model…');
+  state.kind = 'model';
+  state.model = model;
+  state.modelPrefix = state.prefix;
+  state.surface = null;
+  state.report = null;
+  state.reportError = null;
+  state.meshInfo = null;
+  state.modelHeaders = null;
+  for (const g of ['net', 'iso', 'boundaries']) View.clear(view.groups[g]);
+  clearReport();
+  let failures = [];
+  if (!model || !Array.isArray(model.bodies)) {
+    failures = [{ field: 'model.bodies', code: 'not_a_model', message: 'a model needs a list of bodies' }];
+  } else {
+    fillFaceSelector(model);
+    const [mesh, check] = await Promise.allSettled([
+      fetchModelMesh(model, null),
+      postJSON('v1/crosscheck', { model, samples: MODEL_SAMPLES }),
+    ]);
+    if (check.status === 'fulfilled' && Array.isArray(check.value.faces)) {
+      state.report = indexReport(check.value);
+      showModelReport(check.value);
+    } else {
+      state.reportError = check.status === 'rejected'
+        ? failureText('v1/crosscheck', check.reason)
+        : 'v1/crosscheck answered without faces';
+      $('legend-note').textContent = `no per-face cross-check: ${state.reportError}`;
+    }
+    if (mesh.status === 'rejected') failures = errorItems(mesh.reason);
+  }
+  if (failures.length) {
+    View.clear(view.groups.mesh);
+    $('triangles').textContent = '–';
+    $('bound').textContent = '–';
+    $('model').hidden = true;
+    $('pick').hidden = true;
+    clearReport();
+    showErrors(failures);
+    setStatus(`${failures[0].code}: ${failures[0].message}`, 'bad');
+  } else {
+    colourModel();
+    showModelPanel();
+    showPick(null);
+    const n = facesOf(model).length;
+    const dev = state.report ? `, max deviation ${fmt(maxFaceDeviation())}` : '';
+    setStatus(`ready — ${model.bodies.length} bod${model.bodies.length === 1 ? 'y' : 'ies'}, ${n} face${n === 1 ? '' : 's'}${dev}`, 'ok');
+    if (fit) view.fit();
+  }
+  view.render();
+  state.generation += 1;
+  document.body.dataset.generation = String(state.generation);
+  setState(failures.length ? 'error' : 'ready');
+}
+
+function maxFaceDeviation() {
+  let m = 0;
+  for (const [, e] of state.report.faces) m = Math.max(m, e.max_point_deviation);
+  return m;
+}
+
 function setEditor(value, prefix = '') {
   state.prefix = prefix;
   $('editor').value = formatJSON(value);
@@ -376,13 +753,22 @@ async function showEditor() {
     setState('error');
     return;
   }
+  const found = modelIn(parsed);
+  if (found) {
+    state.prefix = found.prefix;
+    state.sources = null;
+    state.importNotes = [];
+    await showModel(found.model);
+    return;
+  }
+  forgetModel();
   const wrapped = parsed && typeof parsed === 'object' && !Array.isArray(parsed) && 'surface' in parsed;
   state.prefix = wrapped && !('kind' in parsed) ? 'surface' : '';
   await show(state.prefix ? parsed.surface : parsed);
 }
 
 async function showExample(name) {
-  $('face-row').hidden = true;
+  forgetModel();
   const info = state.examples.find((e) => e.name === name);
   $('example-description').textContent = info ? `${info.kind}: ${info.description}` : '';
   try {
@@ -400,6 +786,23 @@ async function importCad(file) {
   setStatus(`importing ${file.name}…`);
   try {
     const out = await postBytes('v1/import', await file.arrayBuffer());
+    $('example').value = '';
+    if (out.model && out.model.bodies && out.model.bodies.length) {
+      const nFaces = facesOf(out.model).length;
+      const failed = (out.failed_faces || []).length;
+      $('example-description').textContent =
+        `${file.name}: ${out.format.toUpperCase()}, ${out.model.bodies.length} bod${out.model.bodies.length > 1 ? 'ies' : 'y'}, ` +
+        `${nFaces} face${nFaces > 1 ? 's' : ''}${failed ? `, ${failed} face(s) not converted` : ''}`;
+      state.sources = out.faces.length === nFaces ? out.faces : null;
+      state.importNotes = [
+        ...(out.failed_faces || []).map((f) => `face ${f.index} of the file not converted: ${f.reason}`),
+        ...(out.warnings || []).slice(0, 5),
+      ];
+      setEditor(out.model);
+      await showModel(out.model);
+      return;
+    }
+    forgetModel();
     state.importedPatches = out.patches;
     const face = $('face');
     face.replaceChildren();
@@ -422,8 +825,9 @@ async function importCad(file) {
 }
 
 async function download(format) {
-  if (!state.surface) return;
-  const body = { surface: state.surface };
+  const model = state.kind === 'model';
+  if (model ? !state.model : !state.surface) return;
+  const body = model ? { model: state.model, crosscheck: false } : { surface: state.surface };
   if (['stl', 'glb'].includes(format) && state.deflection) {
     body.mesh = { linear_deflection: state.deflection, relative: false };
   }
@@ -464,14 +868,31 @@ async function main() {
   });
   $('example').addEventListener('change', (e) => e.target.value && showExample(e.target.value));
   $('face').addEventListener('change', (e) => {
+    if (state.model) {
+      showModelFace(e.target.value);
+      return;
+    }
     const patch = state.importedPatches[Number(e.target.value)];
     setEditor(patch);
     show(patch);
+  });
+  view.onPick = (hit) => {
+    if (state.kind !== 'model') return;
+    view.highlight(hit ? hit.mesh : null);
+    showPick(hit ? hit.mesh.userData : null);
+  };
+  for (const id of ['colour-body', 'colour-deviation']) $(id).addEventListener('change', () => colourModel());
+  $('pick-open').addEventListener('click', () => {
+    const field = $('pick').dataset.field;
+    if (!field) return;
+    $('face').value = field;
+    showModelFace(field);
   });
   $('upload-json').addEventListener('change', async (e) => {
     const file = e.target.files[0];
     if (!file) return;
     $('example').value = '';
+    $('example-description').textContent = '';
     $('face-row').hidden = true;
     $('editor').value = await file.text();
     e.target.value = '';
