@@ -25,6 +25,7 @@ __all__ = [
     "triangle_pass",
     "curve_points",
     "curve_crossings",
+    "loop_counts",
     "even_odd",
     "ear_clip",
 ]
@@ -677,8 +678,10 @@ def ear_clip(pts: np.ndarray, tris: np.ndarray) -> int:  # pragma: no cover - co
     """Ear clipping of a simple counterclockwise polygon (collinear vertices allowed; no holes).
 
     An ear is a strictly convex vertex whose triangle holds no other remaining vertex (boundary
-    included, apart from points equal to the triangle's corners). Writes the triangles as indices into
-    ``pts`` and returns their number, or -1 when no ear is left (a polygon that is not simple).
+    included, apart from points equal to the triangle's corners). When rounding leaves no such ear
+    (nearly collinear chains), a full turn without one relaxes the test to no vertex strictly inside,
+    then to flat vertices (a zero-area triangle). Writes the triangles as indices into ``pts`` and
+    returns their number, or -1 when even that finds none (a polygon that is not simple).
     """
     n = pts.shape[0]
     nxt = np.empty(n, dtype=np.int64)
@@ -690,20 +693,23 @@ def ear_clip(pts: np.ndarray, tris: np.ndarray) -> int:  # pragma: no cover - co
     t = 0
     i = 0
     misses = 0
+    level = 0
     while left > 3:
         a, c = prv[i], nxt[i]
         ax, ay, bx, by, cx, cy = pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]
-        ear = _orient(ax, ay, bx, by, cx, cy) > 0.0
+        turn = _orient(ax, ay, bx, by, cx, cy)
+        ear = turn > 0.0 or (level == 2 and turn == 0.0)
         if ear:
             k = nxt[c]
             while k != a:
                 px, py = pts[k, 0], pts[k, 1]
                 same = (px == ax and py == ay) or (px == bx and py == by) or (px == cx and py == cy)
                 if not same:
-                    if (
-                        _orient(ax, ay, bx, by, px, py) >= 0.0
-                        and _orient(bx, by, cx, cy, px, py) >= 0.0
-                        and _orient(cx, cy, ax, ay, px, py) >= 0.0
+                    o1 = _orient(ax, ay, bx, by, px, py)
+                    o2 = _orient(bx, by, cx, cy, px, py)
+                    o3 = _orient(cx, cy, ax, ay, px, py)
+                    if (level == 0 and o1 >= 0.0 and o2 >= 0.0 and o3 >= 0.0) or (
+                        level > 0 and o1 > 0.0 and o2 > 0.0 and o3 > 0.0
                     ):
                         ear = False
                         break
@@ -716,18 +722,21 @@ def ear_clip(pts: np.ndarray, tris: np.ndarray) -> int:  # pragma: no cover - co
             left -= 1
             i = a
             misses = 0
+            level = 0
         else:
             i = nxt[i]
             misses += 1
             if misses > left:
-                return -1
+                if level == 2:
+                    return -1
+                level += 1
+                misses = 0
     a, c = prv[i], nxt[i]
-    if _orient(pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]) > 0.0:
-        tris[t, 0], tris[t, 1], tris[t, 2] = a, i, c
-        t += 1
-    elif _orient(pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1]) < 0.0:
+    turn = _orient(pts[a, 0], pts[a, 1], pts[i, 0], pts[i, 1], pts[c, 0], pts[c, 1])
+    if turn < 0.0:
         return -1
-    return t
+    tris[t, 0], tris[t, 1], tris[t, 2] = a, i, c
+    return t + 1
 
 
 @_MESH_FORCE
@@ -776,3 +785,54 @@ def curve_crossings(
             else:
                 b = mid
         out[m] = 0.5 * (a + b)
+
+
+@_MESH
+def loop_counts(
+    lo: np.ndarray,
+    hi: np.ndarray,
+    b1: np.ndarray,
+    b2: np.ndarray,
+    ub: np.ndarray,
+    vb: np.ndarray,
+    cst: np.ndarray,
+    gst: np.ndarray,
+    target: float,
+    n_out: np.ndarray,
+    chord_out: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Per loop-curve part: the uniform sample count whose 3-D chord bound is <= ``target``, and that bound.
+
+    Args:
+        lo, hi: (Q, 2) the part's (u, v) hull box; b1, b2: (Q, 2) bounds on |c'| and |c''| per component
+            in the part's [0, 1] parameter.
+        ub, vb: the patch's piece breaks; cst (P, 3), gst (P, 2): each piece's second- and first-derivative
+            bounds in its [0, 1]² parameters (piece = a * B + b).
+        n_out: out (Q,) counts (0 when a million would not do); chord_out: out (Q,) bounds
+            ``K / (8 n²)`` with ``K >= |γ''|`` over the pieces the box meets.
+    """
+    na, nb = ub.shape[0] - 1, vb.shape[0] - 1
+    for q in range(lo.shape[0]):
+        a0 = min(max(np.searchsorted(ub, lo[q, 0], side="right") - 1, 0), na - 1)
+        a1 = min(max(np.searchsorted(ub, hi[q, 0], side="right") - 1, 0), na - 1)
+        c0 = min(max(np.searchsorted(vb, lo[q, 1], side="right") - 1, 0), nb - 1)
+        c1 = min(max(np.searchsorted(vb, hi[q, 1], side="right") - 1, 0), nb - 1)
+        k = 0.0
+        for a in range(a0, a1 + 1):
+            wu = ub[a + 1] - ub[a]
+            su, suu = b1[q, 0] / wu, b2[q, 0] / wu
+            for b in range(c0, c1 + 1):
+                wv = vb[b + 1] - vb[b]
+                sv, svv = b1[q, 1] / wv, b2[q, 1] / wv
+                pc = a * nb + b
+                x = cst[pc, 0] * su * su + 2.0 * cst[pc, 1] * su * sv + cst[pc, 2] * sv * sv
+                x += gst[pc, 0] * suu + gst[pc, 1] * svv
+                k = max(k, x)
+        k *= 1.0 + 1e-9
+        n = max(1.0, np.ceil(np.sqrt(k / (8.0 * target)))) if k > 0.0 else 1.0
+        if n > 1e6:
+            n_out[q] = 0
+            chord_out[q] = np.inf
+        else:
+            n_out[q] = int(n)
+            chord_out[q] = k / (8.0 * n * n)

@@ -344,6 +344,8 @@ def _domain_curves(s: BSplineSurface) -> list[BSplineCurve]:
 
 
 def _mapped(c: BSplineCurve, a: np.ndarray, b: np.ndarray) -> BSplineCurve:
+    if not b.any() and np.array_equal(a, np.eye(2)):
+        return c
     poles = np.zeros_like(c.poles)
     poles[:, :2] = c.poles[:, :2] @ a.T + b
     return BSplineCurve(c.degree, c.knots, c.mults, poles, c.weights)
@@ -509,12 +511,10 @@ def _mesh_body(
                 for patch, flip, loops in _regions_of(face, b, f):
                     r = _Region(b, f, patch, flip, [])
                     _plan_region(r, target)
-                    for li, loop in enumerate(loops):
-                        ids = []
-                        for c in loop:
-                            curves.append(_make_curve(r, len(regions), li, c, target))
-                            ids.append(len(curves) - 1)
-                        r.loops.append(ids)
+                    made = _make_curves(r, len(regions), loops, target)
+                    for li in range(len(loops)):
+                        r.loops.append([len(curves) + k for k, c in enumerate(made) if c.loop == li])
+                    curves.extend(made)
                     _split_lonely_loops(r, curves)
                     regions.append(r)
             except _Fallback:
@@ -674,53 +674,63 @@ def _lines(breaks: np.ndarray, counts: np.ndarray) -> np.ndarray:
     return np.append(np.concatenate(parts), breaks[-1])
 
 
-def _make_curve(r: _Region, ri: int, li: int, c: BSplineCurve, target: float) -> _Curve:
-    """A loop curve's Bézier segments on [0, 1] and the fractions its chord bound needs."""
-    cc = c.reparametrized(0.0, 1.0)
-    h = np.stack([cc.poles[:, 0], cc.poles[:, 1], np.ones(cc.poles.shape[0])], axis=1)
-    w = np.ones(cc.poles.shape[0]) if cc.weights is None else cc.weights
-    h = h * w[:, None]
-    p = cc.degree
-    nseg = cc.knots.size - 1
-    seg = np.empty((nseg, p + 1, 3))
-    kernels.bezier_segments(_kernels.c64(cc.flat), p, _kernels.c64(h), seg)
-    breaks = np.asarray(cc.knots, float)
-    # parts: every segment cut into m parts (more where its hull meets more pieces), each with its own bounds
-    hull = seg[:, :, :2] / seg[:, :, 2:3]
-    ia = np.searchsorted(r.ub, np.stack([hull[..., 0].min(1), hull[..., 0].max(1)], 1), side="right")
-    ib = np.searchsorted(r.vb, np.stack([hull[..., 1].min(1), hull[..., 1].max(1)], 1), side="right")
-    m = int(min(8, max(1, int(((ia[:, 1] - ia[:, 0]) + (ib[:, 1] - ib[:, 0])).max()) + 1)))
-    sub = np.einsum("mij,sjc->smic", _subdivision(p, m), seg).reshape(nseg * m, p + 1, 3)
-    b1, b2 = _curve_bounds(sub)
-    fr: list[np.ndarray] = []
-    chord = 0.0
-    nb = r.vb.size - 1
-    for k in range(nseg):
-        for j in range(m):
-            q = k * m + j
-            pts = sub[q, :, :2] / sub[q, :, 2:3]
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-            a0, a1 = np.clip(np.searchsorted(r.ub, [lo[0], hi[0]], side="right") - 1, 0, r.ub.size - 2)
-            c0, c1 = np.clip(np.searchsorted(r.vb, [lo[1], hi[1]], side="right") - 1, 0, r.vb.size - 2)
-            sel = (np.arange(a0, a1 + 1)[:, None] * nb + np.arange(c0, c1 + 1)[None, :]).ravel()
-            wu = (r.ub[1:] - r.ub[:-1])[sel // nb]
-            wv = (r.vb[1:] - r.vb[:-1])[sel % nb]
-            su, sv = b1[q, 0] / wu, b1[q, 1] / wv
-            suu, svv = b2[q, 0] / wu, b2[q, 1] / wv
-            mc, gc = r.consts[sel], r.gconst[sel]
-            kk = float(
-                (
-                    mc[:, 0] * su * su + 2 * mc[:, 1] * su * sv + mc[:, 2] * sv * sv + gc[:, 0] * suu + gc[:, 1] * svv
-                ).max()
-            ) * (1.0 + _REL)
-            n = max(1, math.ceil(math.sqrt(kk / (8.0 * target)))) if kk > 0 else 1
-            if n > 1_000_000:
-                raise _Fallback("a loop curve would need more than a million samples")
-            chord = max(chord, kk / (8.0 * n * n))
-            a, bnd = breaks[k] + (breaks[k + 1] - breaks[k]) * np.array([j, j + 1]) / m
-            fr.append(a + (bnd - a) * np.arange(n) / n)
-    need = np.unique(np.append(np.concatenate(fr), 1.0))
-    return _Curve(ri, li, _kernels.c64(seg), _kernels.c64(breaks), need, chord)
+def _segments(c: BSplineCurve) -> tuple[np.ndarray, np.ndarray]:
+    """A loop curve's homogeneous 2-D Bézier segments (S, p+1, 3) and their breaks as fractions of its domain."""
+    p = c.degree
+    if not (c.mults[0] == p + 1 and c.mults[-1] == p + 1):
+        c = c.reparametrized(0.0, 1.0)
+    w = np.ones(c.poles.shape[0]) if c.weights is None else c.weights
+    h = np.stack([c.poles[:, 0] * w, c.poles[:, 1] * w, w], axis=1)
+    seg = np.empty((c.knots.size - 1, p + 1, 3))
+    kernels.bezier_segments(_kernels.c64(c.flat), p, _kernels.c64(h), seg)
+    a, b = float(c.knots[0]), float(c.knots[-1])
+    breaks = (np.asarray(c.knots, float) - a) / (b - a)
+    breaks[0], breaks[-1] = 0.0, 1.0
+    return seg, breaks
+
+
+def _make_curves(r: _Region, ri: int, loops: list[list[BSplineCurve]], target: float) -> list[_Curve]:
+    """The region's loop curves with the fractions their chord bounds need (one batch per degree)."""
+    made = [(li, *_segments(c)) for li, loop in enumerate(loops) for c in loop]
+    need: list[np.ndarray] = [np.zeros(0)] * len(made)
+    chords = [0.0] * len(made)
+    for p in sorted({seg.shape[1] - 1 for _, seg, _ in made}):
+        ids = [k for k, (_, seg, _) in enumerate(made) if seg.shape[1] - 1 == p]
+        seg = np.concatenate([made[k][1] for k in ids])
+        owner = np.concatenate([np.full(made[k][1].shape[0], k) for k in ids])
+        lo_b = np.concatenate([made[k][2][:-1] for k in ids])
+        hi_b = np.concatenate([made[k][2][1:] for k in ids])
+        hull = seg[:, :, :2] / seg[:, :, 2:3]
+        ia = np.searchsorted(r.ub, np.stack([hull[..., 0].min(1), hull[..., 0].max(1)], 1), side="right")
+        ib = np.searchsorted(r.vb, np.stack([hull[..., 1].min(1), hull[..., 1].max(1)], 1), side="right")
+        # every segment cut into m parts (more where its hull meets more pieces), each with its own bounds
+        m = int(min(8, int(((ia[:, 1] - ia[:, 0]) + (ib[:, 1] - ib[:, 0])).max()) + 1))
+        sub = np.einsum("mij,sjc->smic", _subdivision(p, m), seg).reshape(-1, p + 1, 3)
+        b1, b2 = _curve_bounds(sub)
+        pts = sub[:, :, :2] / sub[:, :, 2:3]
+        n = np.empty(sub.shape[0], dtype=np.int64)
+        chord = np.empty(sub.shape[0])
+        kernels.loop_counts(
+            _kernels.c64(pts.min(axis=1)), _kernels.c64(pts.max(axis=1)), _kernels.c64(b1), _kernels.c64(b2),
+            r.ub, r.vb, r.consts, r.gconst, float(target), n, chord,
+        )  # fmt: skip
+        if np.any(n == 0):
+            raise _Fallback("a loop curve would need more than a million samples")
+        part_owner = np.repeat(owner, m)
+        j = np.tile(np.arange(m), seg.shape[0])
+        a = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * j / m
+        b = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * (j + 1) / m
+        q = np.repeat(np.arange(n.size), n)
+        local = np.arange(q.size) - (np.cumsum(n) - n)[q]
+        fr = a[q] + (b[q] - a[q]) * local / n[q]
+        for k in ids:
+            sel = part_owner[q] == k
+            need[k] = np.unique(np.append(fr[sel], 1.0))
+            chords[k] = float(chord[part_owner == k].max())
+    return [
+        _Curve(ri, li, _kernels.c64(seg), _kernels.c64(breaks), need[k], chords[k])
+        for k, (li, seg, breaks) in enumerate(made)
+    ]
 
 
 # ============================================================ shared edges
@@ -767,7 +777,7 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float) -> l
 
 def _clip_domain(r: _Region, uv: np.ndarray) -> np.ndarray:
     (u0, u1), (v0, v1) = r.patch.domain()
-    out = np.clip(uv, [u0, v0], [u1, v1])
+    out = np.minimum(np.maximum(uv, (u0, v0)), (u1, v1))
     eu, ev = _SNAP * (u1 - u0), _SNAP * (v1 - v0)
     for k, (lo, hi, e) in enumerate(((u0, u1, eu), (v0, v1, ev))):
         out[np.abs(out[:, k] - lo) <= e, k] = lo
