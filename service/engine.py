@@ -389,13 +389,16 @@ def export_model(
     run_check: bool = True,
 ) -> Export:
     """A model as file bytes: faces built from their loops, bodies sewn into shells and solids, checked
-    by BRepCheck; names and colors written to STEP. Meshes are BRepMesh's on the trimmed faces (the native
-    certified mesher meshes untrimmed patches only: ``X-Surfbridge-Mesh-Fallback`` says so).
+    by BRepCheck; names and colors written to STEP. Meshes are the native certified mesher's within each
+    face's loops (``meshing.trimmed``; ``"mesher": "brepmesh"`` or BRepMesh-only options give BRepMesh's),
+    with each face the native mesher cannot certify meshed by BRepMesh alone (``-Mesh-Fallback`` lists them).
 
     Headers: ``X-Surfbridge-Bodies``, ``-Faces``, ``-Solids``, ``-Free-Edges`` (after sewing), ``-Valid``
     (BRepCheck_Analyzer on the whole shape), ``-Area``, ``-Volume`` (BRepGProp), ``-Max-Deviation`` and
     ``-Check-Passed`` (``crosscheck_model``: every face, native vs OCCT inside its loops), and for meshes
-    ``-Mesher``, ``-Triangles``, ``-Linear-Deflection``, ``-Mesh-Fallback``.
+    ``-Mesher``, ``-Triangles``, ``-Linear-Deflection``, and for the native mesher ``-Mesh-Bound`` (the
+    certified deviation of the native faces) and ``-Mesh-Fallback`` (``bodies.<b>.faces.<f>: reason``,
+    ``;``-separated, only when some face fell back). GLB holds a node per body and a mesh node per face.
 
     Raises:
         InvalidInput: ``unknown_format``, a mesh parameter out of range, ``triangle_budget``,
@@ -414,15 +417,10 @@ def export_model(
         from .budget import check_mesh_patches
 
         lin, ang, relative = _mesh_params(size, mesh, settings)
-        if (mesh or {}).get("mesher") == "native":
-            raise InvalidInput(
-                'the native certified mesher meshes untrimmed patches only; a model is meshed by BRepMesh within '
-                'its faces\' loops (use "mesher": "auto" or "brepmesh")',
-                code="unsupported_option",
-                field=("mesh", "mesher"),
-            )
-        patches = [p for _, _, face in model.faces() for p in face.surface.to_bspline().patches]
-        check_mesh_patches(patches, size, lin, ang, relative, settings)
+        native = _mesher(mesh, relative) == "native"
+        if not native:
+            patches = [p for _, _, face in model.faces() for p in face.surface.to_bspline().patches]
+            check_mesh_patches(patches, size, lin, ang, relative, settings)
     try:
         built = occt.model_shape(model, model.tolerance)
     except SurfbridgeError as exc:
@@ -444,23 +442,64 @@ def export_model(
         headers["X-Surfbridge-Check-Passed"] = str(report.passed).lower()
     if not is_mesh:
         return Export(occt.write_model(built, fmt, schema=schema), media, f"{name}.{ext}", headers)
-    m = occt.mesh(built.shape, lin, ang, relative)
-    if m.triangles.shape[0] > settings.max_triangles:
+    data, mesh_headers = _model_mesh(model, built, fmt, lin, ang, relative, native, settings)
+    headers.update(mesh_headers)
+    return Export(data, media, f"{name}.{ext}", headers)
+
+
+def _header_text(text: str) -> str:
+    """A header-safe (latin-1, one line) form of a message."""
+    return " ".join(text.split()).encode("latin-1", "replace").decode("latin-1")
+
+
+def _model_mesh(
+    model: Model, built: Any, fmt: str, lin: float, ang: float, relative: bool, native: bool, settings: Settings
+) -> tuple[bytes, dict[str, str]]:
+    """A built model's mesh file and its headers: the native certified mesher's faces (with BRepMesh for
+    each face it cannot certify, alone) or BRepMesh's throughout.
+
+    Raises:
+        InvalidInput: ``triangle_budget`` naming ``mesh.linear_deflection``.
+    """
+    from surfbridge.converters.occt import meshing as occt
+
+    headers = {"X-Surfbridge-Linear-Deflection": repr(lin)}
+    if not native:
+        parts = occt.model_face_meshes(built, lin, ang, relative)
+        merged = None
+        headers["X-Surfbridge-Mesher"] = "brepmesh"
+    else:
+        from surfbridge.converters.meshing.trimmed import mesh_model
+
+        nm = mesh_model(model, lin, max_triangles=settings.max_triangles)
+        parts = [occt.FacePart(f.body, f.face, f.vertices, f.triangles, f.normals) for f in nm.faces]
+        merged = None
+        if nm.fallback:
+            parts = sorted(
+                parts + occt.model_face_meshes(built, lin, ang, False, only={(b, f) for b, f, _ in nm.fallback}),
+                key=lambda p: (p.body, p.face),
+            )
+            headers["X-Surfbridge-Mesh-Fallback"] = _header_text(
+                "; ".join(f"bodies.{b}.faces.{f}: {why}" for b, f, why in nm.fallback)
+            )
+        else:
+            v, t, n, _ = nm.merged()
+            merged = (v, t, n)
+        # against the patches; approximate conversions add their own measured error
+        approx = max((float(face.surface.to_bspline().max_error) for _, _, face in model.faces()), default=0.0)
+        headers["X-Surfbridge-Mesher"] = "native"
+        if nm.faces:
+            headers["X-Surfbridge-Mesh-Bound"] = repr(float(nm.bound) + approx)
+    count = int(sum(p.triangles.shape[0] for p in parts))
+    if count > settings.max_triangles:
         raise InvalidInput(
-            f"the mesh has {m.triangles.shape[0]} triangles, over the budget of {settings.max_triangles};"
+            f"the mesh has {count} triangles, over the budget of {settings.max_triangles};"
             " use a larger linear_deflection",
             code="triangle_budget",
             field=("mesh", "linear_deflection"),
         )
-    headers.update(
-        {
-            "X-Surfbridge-Mesher": "brepmesh",
-            "X-Surfbridge-Mesh-Fallback": "native certified mesher: no trimmed faces yet; BRepMesh within the loops",
-            "X-Surfbridge-Triangles": str(int(m.triangles.shape[0])),
-            "X-Surfbridge-Linear-Deflection": repr(lin),
-        }
-    )
-    return Export(occt.mesh_bytes(m, fmt), media, f"{name}.{ext}", headers)
+    headers["X-Surfbridge-Triangles"] = str(count)
+    return occt.model_mesh_bytes(model, parts, fmt, merged), headers
 
 
 def import_file(data: bytes, fmt: str | None = None) -> dict[str, Any]:

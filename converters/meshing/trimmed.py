@@ -534,7 +534,7 @@ def _mesh_body(
         fallback.extend((b, f, str(exc)) for f in sorted({r.face for r in regions} - failed))
         return [], 0.0, 0
     # ---------------------------------------------------------------- each region
-    out_regions: list[tuple[_Region, dict[str, np.ndarray], float]] = []
+    out_regions: list[tuple[_Region, dict[str, Any], float]] = []
     for ri, r in enumerate(regions):
         if r.face in failed:
             continue
@@ -552,7 +552,7 @@ def _mesh_body(
         n += m["xyz"].shape[0]
     parent = np.arange(n)
     xyz_all = np.concatenate([m["xyz"] for _, m, _ in out_regions]) if out_regions else np.zeros((0, 3))
-    where: dict[tuple[int, int], np.ndarray] = {}  # (curve) -> global vertex ids of its samples
+    where: dict[int, np.ndarray] = {}  # curve -> global vertex ids of its samples
     for r, m, _ in out_regions:
         for ci, ids in m["curve_vids"].items():
             where[ci] = ids + offsets[id(r)]
@@ -574,7 +574,7 @@ def _mesh_body(
         moved = float(np.linalg.norm(xyz_all - xyz_all[parent], axis=1).max()) if n else 0.0
     _, vid = np.unique(parent, return_inverse=True)
     vid = vid.ravel()
-    faces: dict[int, list[tuple[_Region, dict[str, np.ndarray]]]] = {}
+    faces: dict[int, list[tuple[_Region, dict[str, Any]]]] = {}
     worst = 0.0
     for r, m, bnd in out_regions:
         faces.setdefault(r.face, []).append((r, m))
@@ -598,7 +598,7 @@ def _mesh_body(
             uvs.append(m["uv"])
             ids.append(g)
             base += m["xyz"].shape[0]
-            fb = max(fb, m["bound"])
+            fb = max(fb, float(m["bound"]))
         fm = FaceMesh(
             b,
             f,
@@ -749,10 +749,10 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float) -> l
         return out
     cell = np.floor(pts[live, 2] / (64.0 * tol + 1e-300)).astype(np.int64)
     keyed: dict[tuple[int, ...], list[int]] = {}
-    for k, i in enumerate(live):
+    for k, i in enumerate(live.tolist()):
         keyed.setdefault(tuple(cell[k]), []).append(int(i))
     used: set[int] = set()
-    for k, i in enumerate(live):
+    for k, i in enumerate(live.tolist()):
         if int(i) in used:
             continue
         base = cell[k]
@@ -861,8 +861,8 @@ def _crossings(c: _Curve, r: _Region, f: np.ndarray) -> np.ndarray:
     if not out:
         return np.zeros(0)
     x = np.concatenate(out)
-    k = np.clip(np.searchsorted(f, x), 1, f.size - 1)
-    near = np.minimum(np.abs(x - f[k - 1]), np.abs(f[k] - x)) <= _FRACTION_GAP
+    at = np.clip(np.searchsorted(f, x), 1, f.size - 1)
+    near = np.minimum(np.abs(x - f[at - 1]), np.abs(f[at] - x)) <= _FRACTION_GAP
     return x[~near]
 
 
