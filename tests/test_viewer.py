@@ -784,6 +784,12 @@ def test_a_pasted_model_shows_each_body_in_its_colour_and_its_errors_by_field(
     assert ((r > g + 60) & (r > b + 60)).sum() < reddish / 50
     assert ((b > r + 60) & (b > g + 30)).sum() >= bluish
     page.check(f"#bodies input[data-body='{plate_b}']")
+    # the STEP download is the model shown: OCCT reads back every face
+    with page.expect_download(timeout=60_000) as info:
+        page.click("#dl-step")
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(str(path))
+    assert len(occt.read_step(path.read_bytes())) == len(_faces(model))
     # a hole whose loop no longer closes: the API's error at its field in the model JSON
     hb, hf = holed[0]
     broken = json.loads(json.dumps(model))
@@ -953,6 +959,7 @@ def test_picking_a_face_shows_its_field_kind_area_and_deviation_against_its_tole
         page.check("#colour-deviation")
         calm = _patch(page, x, y)
         assert calm[1] > calm[0]  # the calm colour (sea green) of a face within its tolerance
+        page.screenshot(path=str(shots / "viewer-model-deviation.png"))
         # the same face a hundred times over its tolerance: amber to red, and said so
         answer["report"] = _contract_report(spec, areas, failing=field)
         before = _generation(page)
@@ -968,7 +975,6 @@ def test_picking_a_face_shows_its_field_kind_area_and_deviation_against_its_tole
         assert picked["field"] == field and picked["within tolerance"] == "NO"
         assert float(picked["deviation"]) == pytest.approx(100 * entry["tolerance"], rel=6e-3)
         assert page.get_attribute("#pick-figures [data-figure='deviation']", "class") == "bad"
-        page.screenshot(path=str(shots / "viewer-model-deviation.png"))
         page.check("#colour-body")
     finally:
         page.unroute("**/v1/export/glb", glb_route)

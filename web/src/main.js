@@ -518,7 +518,7 @@ function showModelPanel() {
     li.dataset.body = String(b);
     li.dataset.colour = hexOf(rgb);
     const entry = state.report ? state.report.bodies.get(b) : null;
-    const extra = entry && entry.volume !== undefined && entry.volume !== null ? `, volume ${fmt(entry.volume)}` : '';
+    const extra = entry && typeof entry.volume === 'number' ? `, volume ${fmt(entry.volume)}` : '';
     li.innerHTML =
       `<label><input type="checkbox" checked data-body="${b}"><span class="swatch" style="background:${hexOf(rgb)}"></span>` +
       `<span class="name">${escapeHTML(bodyName(model, b))}</span></label>` +
@@ -550,8 +550,11 @@ function showModelReport(report) {
     ['faces over tolerance', String(over.length), over.length ? 'bad' : 'ok'],
     ['samples', String(faces.reduce((n, f) => n + (f.samples || 0), 0))],
   ];
-  if (report.area) rows.push(['area', fmt(report.area.native)], ['area (OCCT)', fmt(report.area.occt)]);
-  if (report.volume) rows.push(['volume', fmt(report.volume.native)], ['volume (OCCT)', fmt(report.volume.occt)]);
+  for (const [key, label] of [['area', 'area'], ['volume', 'volume']]) {
+    const pair = report[key] || {};
+    if (typeof pair.native === 'number') rows.push([label, fmt(pair.native)]);
+    if (typeof pair.occt === 'number') rows.push([`${label} (OCCT)`, fmt(pair.occt)]);
+  }
   figureRows($('report-figures'), rows);
   $('method').textContent = `each face: native evaluator vs OCCT at ${MODEL_SAMPLES}×${MODEL_SAMPLES} samples inside its loops`;
   const body = $('checks').querySelector('tbody');
@@ -605,7 +608,7 @@ function showPick(ud) {
     if (entry) {
       const within = entry.max_point_deviation <= entry.tolerance;
       rows.push(['area', fmt(entry.area)]);
-      if (entry.area_occt !== undefined) rows.push(['area (OCCT)', fmt(entry.area_occt)]);
+      if (typeof entry.area_occt === 'number') rows.push(['area (OCCT)', fmt(entry.area_occt)]);
       rows.push(['deviation', fmt(entry.max_point_deviation), within ? 'ok' : 'bad']);
       rows.push(['tolerance', fmt(entry.tolerance)]);
       rows.push(['within tolerance', within ? 'yes' : 'NO', within ? 'ok' : 'bad']);
@@ -619,8 +622,8 @@ function showPick(ud) {
     const entry = ud.body !== null && state.report ? state.report.bodies.get(ud.body) : null;
     if (ud.body !== null) rows.push(['faces', String(model.bodies[ud.body].faces.length)]);
     if (entry) {
-      if (entry.area !== undefined) rows.push(['area', fmt(entry.area)]);
-      if (entry.volume !== undefined && entry.volume !== null) rows.push(['volume', fmt(entry.volume)]);
+      if (typeof entry.area === 'number') rows.push(['area', fmt(entry.area)]);
+      if (typeof entry.volume === 'number') rows.push(['volume', fmt(entry.volume)]);
       const worst = worstOfBody(ud.body);
       if (worst) rows.push(['worst face deviation', fmt(worst.deviation), worst.r <= 1 ? 'ok' : 'bad']);
     } else if (state.reportError) notes.push(`area and deviation unavailable: ${state.reportError}`);
@@ -701,6 +704,7 @@ async function showModel(model, { fit = true } = {}) {
       state.reportError = check.status === 'rejected'
         ? failureText('v1/crosscheck', check.reason)
         : 'v1/crosscheck answered without faces';
+      $('legend-bar').style.background = deviationGradient();
       $('legend-note').textContent = `no per-face cross-check: ${state.reportError}`;
     }
     if (mesh.status === 'rejected') failures = errorItems(mesh.reason);
