@@ -1,0 +1,245 @@
+"""The native certified mesher on trimmed faces: closed-form areas of holed faces, every mesh point (vertices,
+centroids, edge midpoints) within the stated bound of the surface at its parameters, no triangle in a hole,
+watertight solids, fallbacks reported, and the HTTP export through it."""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import trimesh
+from fastapi.testclient import TestClient
+
+from surfbridge.converters.meshing.mesher import free_edges
+from surfbridge.converters.meshing.trimmed import ModelMesh, mesh_model
+from surfbridge.schema import build_model
+
+from .test_model import SQUARE, circle
+
+REALWORLD = Path(__file__).resolve().parents[2] / "shared" / "realworld"
+R = 0.25
+#: a curved Bézier patch over [0, 1]² (a saddle with a bump), degree 3 x 2.
+BUMP = {
+    "kind": "bezier",
+    "poles": [
+        [[0.0, y, 0.3 * (x - 0.5) * (y - 0.5) + (0.4 if 0 < x < 3 and y == 1 else 0.0)] for y in range(3)]
+        for x in range(4)
+    ],
+}
+for _x in range(4):
+    for _y in range(3):
+        BUMP["poles"][_x][_y][0] = _x / 3.0
+        BUMP["poles"][_x][_y][1] = _y / 2.0
+
+
+def holed(surface: dict[str, Any], holes: list[tuple[float, float, float]]) -> dict[str, Any]:
+    face = {
+        "surface": json.loads(json.dumps(surface)),
+        "holes": [{"curves": [circle(cx, cy, r)]} for cx, cy, r in holes],
+    }
+    return {"bodies": [{"kind": "faces", "faces": [face]}]}
+
+
+def box() -> dict[str, Any]:
+    """The unit cube as six bilinear Coons patches, one solid."""
+
+    def line(a: tuple[float, ...], b: tuple[float, ...]) -> dict[str, Any]:
+        return {"kind": "bezier_curve", "poles": [list(a), list(b)]}
+
+    def quad(p00: tuple, p10: tuple, p01: tuple, p11: tuple) -> dict[str, Any]:
+        return {
+            "surface": {
+                "kind": "coons_bilinear",
+                "at_u0": line(p00, p01),
+                "at_u1": line(p10, p11),
+                "at_v0": line(p00, p10),
+                "at_v1": line(p01, p11),
+            }
+        }
+
+    i = {4 * x + 2 * y + z: (float(x), float(y), float(z)) for x in (0, 1) for y in (0, 1) for z in (0, 1)}
+    faces = [
+        quad(i[0], i[2], i[4], i[6]),
+        quad(i[1], i[5], i[3], i[7]),
+        quad(i[0], i[4], i[1], i[5]),
+        quad(i[2], i[3], i[6], i[7]),
+        quad(i[0], i[1], i[2], i[3]),
+        quad(i[4], i[6], i[5], i[7]),
+    ]
+    return {"name": "cube", "bodies": [{"kind": "solid", "name": "cube", "color": [0.8, 0.1, 0.1], "faces": faces}]}
+
+
+def area(v: np.ndarray, t: np.ndarray) -> float:
+    return 0.5 * float(np.linalg.norm(np.cross(v[t[:, 1]] - v[t[:, 0]], v[t[:, 2]] - v[t[:, 0]]), axis=1).sum())
+
+
+def deviations(model: Any, mm: ModelMesh) -> float:
+    """The largest |mesh point - S(its parameters)| / bound over vertices, triangle centroids and edge midpoints."""
+    worst = 0.0
+    for fm in mm.faces:
+        s = model.bodies[fm.body].faces[fm.face].surface
+        uv, v, t = fm.uv, fm.vertices, fm.triangles
+        pts = [(uv, v)]
+        pts.append((uv[t].mean(axis=1), v[t].mean(axis=1)))
+        for a, b in ((0, 1), (1, 2), (2, 0)):
+            pts.append((0.5 * (uv[t[:, a]] + uv[t[:, b]]), 0.5 * (v[t[:, a]] + v[t[:, b]])))
+        for p, x in pts:
+            ref = s.derivatives(p[:, 0].copy(), p[:, 1].copy(), 0)[:, 0, 0]
+            worst = max(worst, float(np.linalg.norm(ref - x, axis=1).max()) / mm.bound)
+    return worst
+
+
+@pytest.mark.parametrize("d", [1e-2, 1e-3, 1e-4])
+def test_a_plate_with_a_circular_hole_has_the_closed_form_area(d: float) -> None:
+    model = build_model(holed(SQUARE, [(0.5, 0.5, R)]))
+    mm = mesh_model(model, d)
+    assert mm.fallback == () and mm.bound <= d
+    (fm,) = mm.faces
+    exact = 1.0 - math.pi * R**2
+    # the loop polygon is inscribed in the circle: the area is larger, by at most the perimeter x the sagitta
+    err = area(fm.vertices, fm.triangles) - exact
+    assert 0.0 < err <= 2 * math.pi * R * d, (d, err)
+    # no triangle in the hole: every centroid outside the circle less its sagitta, and the hole's polygon
+    c = fm.vertices[fm.triangles].mean(axis=1)
+    assert np.linalg.norm(c[:, :2] - 0.5, axis=1).min() >= R - d
+    assert deviations(model, mm) <= 1.0
+
+
+def test_two_holes_and_an_offset_hole_tile_the_rest() -> None:
+    holes = [(0.3, 0.3, 0.1), (0.7, 0.6, 0.2), (0.25, 0.8, 0.05)]
+    model = build_model(holed(SQUARE, holes))
+    mm = mesh_model(model, 1e-3)
+    (fm,) = mm.faces
+    exact = 1.0 - math.pi * sum(r * r for _, _, r in holes)
+    err = area(fm.vertices, fm.triangles) - exact
+    assert 0.0 < err <= 2 * math.pi * sum(r for _, _, r in holes) * 1e-3
+    c = fm.vertices[fm.triangles].mean(axis=1)[:, :2]
+    for cx, cy, r in holes:
+        assert np.linalg.norm(c - [cx, cy], axis=1).min() >= r - 1e-3
+
+
+def test_a_curved_patch_with_a_hole_is_within_its_bound_everywhere() -> None:
+    model = build_model(holed(BUMP, [(0.45, 0.55, 0.2)]))
+    for d in (3e-3, 3e-4):
+        mm = mesh_model(model, d)
+        assert mm.fallback == () and mm.bound <= d
+        assert deviations(model, mm) <= 1.0
+        (fm,) = mm.faces
+        # no centroid inside the hole, tested in the face's parameters
+        uvc = fm.uv[fm.triangles].mean(axis=1)
+        assert np.linalg.norm(uvc - [0.45, 0.55], axis=1).min() >= 0.2 - 0.05
+        # the mesh is oriented along du x dv (the face is not reversed): every triangle with parameter area
+        # (the ear clipping may leave a flat one where a chain meets a cell side between collinear nodes)
+        q = fm.uv[fm.triangles]
+        flat = (q[:, 1, 0] - q[:, 0, 0]) * (q[:, 2, 1] - q[:, 0, 1]) == (q[:, 1, 1] - q[:, 0, 1]) * (
+            q[:, 2, 0] - q[:, 0, 0]
+        )
+        assert flat.sum() <= 2
+        n = np.cross(*(fm.vertices[fm.triangles[:, k]] - fm.vertices[fm.triangles[:, 0]] for k in (1, 2)))
+        assert np.all(np.einsum("ij,ij->i", n, fm.normals[fm.triangles[:, 0]])[~flat] > 0)
+
+
+def test_the_box_is_watertight_and_its_area_is_six() -> None:
+    model = build_model(box())
+    mm = mesh_model(model, 1e-3)
+    assert mm.fallback == () and mm.free_edges == (0,)
+    v, t, n, owner = mm.merged()
+    assert free_edges(t) == (0, 0)
+    assert area(v, t) == pytest.approx(6.0, rel=1e-12)
+    assert sorted({tuple(x) for x in owner.tolist()}) == [(0, f) for f in range(6)]
+    # outward: the signed volume of the closed mesh is +1
+    vol = float(np.einsum("ij,ij->i", v[t[:, 0]], np.cross(v[t[:, 1]], v[t[:, 2]])).sum()) / 6.0
+    assert vol == pytest.approx(1.0, rel=1e-12)
+
+
+def test_a_face_that_cannot_be_certified_falls_back_with_its_reason() -> None:
+    model = build_model(holed(SQUARE, [(0.5, 0.5, R)]))
+    mm = mesh_model(model, 1e-3, tolerance=1e-2)  # the welds' allowance alone is over the deflection
+    assert mm.faces == () and len(mm.fallback) == 1
+    b, f, why = mm.fallback[0]
+    assert (b, f) == (0, 0) and "tolerance" in why
+
+
+def test_the_triangle_budget_is_refused() -> None:
+    from surfbridge import InvalidInput
+
+    with pytest.raises(InvalidInput) as err:
+        mesh_model(build_model(holed(SQUARE, [(0.5, 0.5, R)])), 1e-5, max_triangles=100)
+    assert err.value.code == "triangle_budget"
+
+
+def _read(name: str) -> Any:
+    from surfbridge import occt
+
+    path = REALWORLD / name
+    if not path.exists():
+        pytest.skip(f"{path} is not here")
+    return occt.read_model(path.read_bytes(), "step" if path.suffix.lower() in (".stp", ".step") else "iges")
+
+
+def test_a_real_solid_meshes_natively_without_free_edges() -> None:
+    imported = _read("io1-ug-214.stp")
+    model = imported.model
+    d = 1e-3 * model.size()
+    mm = mesh_model(model, d, tolerance=imported.tolerance)
+    assert mm.fallback == () and mm.bound <= d
+    assert sum(mm.free_edges) == 0  # a closed solid: the file has no open shell
+    assert deviations(model, mm) <= 1.0
+
+
+@pytest.mark.slow
+def test_a_249_face_rhino_solid_meshes_natively() -> None:
+    imported = _read("917_fusee.stp")
+    d = 1e-3 * imported.model.size()
+    mm = mesh_model(imported.model, d, tolerance=imported.tolerance)
+    assert mm.fallback == () and mm.bound <= d and len(mm.faces) == 249
+    v, t, _, _ = mm.merged()
+    # a closed solid; the few free edges left are where two faces' samples do not weld (reported, counted)
+    assert sum(mm.free_edges) <= 0.002 * t.shape[0]
+
+
+# ------------------------------------------------------------------ over HTTP
+@pytest.fixture(scope="module")
+def client() -> Iterator[TestClient]:
+    from surfbridge.service.app import create_app
+    from surfbridge.service.settings import Settings
+
+    with TestClient(create_app(Settings(workers=0))) as c:
+        yield c
+
+
+def test_export_glb_has_a_node_per_body_and_a_mesh_per_face(client: TestClient) -> None:
+    r = client.post("/v1/export/glb", json={"model": box(), "mesh": {"linear_deflection": 1e-3}})
+    assert r.status_code == 200, r.text
+    assert r.headers["X-Surfbridge-Mesher"] == "native" and "X-Surfbridge-Mesh-Fallback" not in r.headers
+    assert float(r.headers["X-Surfbridge-Mesh-Bound"]) <= 1e-3
+    scene = trimesh.load(io.BytesIO(r.content), file_type="glb")
+    names = {f"model.bodies.0.faces.{f}" for f in range(6)}
+    assert names <= set(scene.graph.nodes) and "cube" in scene.graph.nodes
+    for name in names:
+        parent, child = next(e for e in scene.graph.to_edgelist() if e[1] == name)[:2]
+        assert parent == "cube"
+        meta = scene.graph.transforms.edge_data[(parent, child)]["metadata"]
+        assert meta["body"] == 0 and meta["face"] == int(name.rsplit(".", 1)[1])
+    total = sum(g.faces.shape[0] for g in scene.geometry.values())
+    assert total == int(r.headers["X-Surfbridge-Triangles"])
+
+
+def test_export_stl_of_a_holed_plate_natively(client: TestClient) -> None:
+    model = holed(SQUARE, [(0.5, 0.5, R)])
+    r = client.post("/v1/export/stl", json={"model": model, "mesh": {"linear_deflection": 1e-3, "mesher": "native"}})
+    assert r.status_code == 200, r.text
+    assert r.headers["X-Surfbridge-Mesher"] == "native"
+    mesh = trimesh.load(io.BytesIO(r.content), file_type="stl")
+    assert mesh.area == pytest.approx(1 - math.pi * R**2, abs=2 * math.pi * R * 1e-3)
+    assert np.linalg.norm(mesh.triangles_center[:, :2] - 0.5, axis=1).min() >= R - 1e-3
+    b = client.post("/v1/export/glb", json={"model": model, "mesh": {"linear_deflection": 1e-3, "mesher": "brepmesh"}})
+    assert b.status_code == 200 and b.headers["X-Surfbridge-Mesher"] == "brepmesh"
+    scene = trimesh.load(io.BytesIO(b.content), file_type="glb")
+    assert "model.bodies.0.faces.0" in scene.graph.nodes
