@@ -8,6 +8,15 @@ loops, bodies with names and colors) against OCCT's plain ``STEPControl_Reader``
 read and transfer (the floor: OCCT alone, no conversion), then ``model_shape`` + ``write_model`` to STEP
 (faces rebuilt from their loops, sewn, checked) against OCCT's ``STEPControl_Writer`` on the shape it read.
 Medians with min–max over ``--repeat`` runs, the same process; the ratio is surfbridge over OCCT.
+
+    .venv/bin/python bench/models.py --mesh [--deflection 1e-3] [--repeat 3] [--files DIR]
+
+Meshes instead: the native certified trimmed mesher (``meshing.trimmed.mesh_model``) against BRepMesh on
+the built shape (``model_shape``, angular deflection 0.5), at the same linear deflection (x the model's
+size), each with its measured deviation: the largest |mesh point - S(its parameters)| over the triangles'
+centroids and edge midpoints (the native surface at the mesh's parameters; BRepMesh's (u, v) nodes).
+Then the native mesher again at the deflection whose measured deviation matches BRepMesh's, and the
+time ratio BRepMesh / native there.
 """
 
 from __future__ import annotations
@@ -101,13 +110,103 @@ def run(quick: bool = False, repeat: int = 7, files: Path = REALWORLD) -> list[d
     return rows
 
 
+def _deviation(model: Any, parts: list[tuple[int, int, Any, Any, Any]]) -> float:
+    """max |T(x) - S(x)| over the centroids and edge midpoints of (body, face, uv, vertices, triangles)."""
+    import numpy as np
+
+    worst = 0.0
+    for b, f, uv, v, t in parts:
+        body = model.bodies[b]
+        s = body.faces[f].surface
+        m = body.placement
+        for ks in ((0, 1, 2), (0, 1), (1, 2), (2, 0)):
+            p = uv[t[:, list(ks)]].mean(axis=1)
+            x = v[t[:, list(ks)]].mean(axis=1)
+            (u0, u1), (v0, v1) = s.domain()
+            ref = s.derivatives(np.clip(p[:, 0], u0, u1), np.clip(p[:, 1], v0, v1), 0)[:, 0, 0]
+            if m is not None:
+                ref = ref @ m[:3, :3].T + m[:3, 3]
+            worst = max(worst, float(np.linalg.norm(ref - x, axis=1).max()))
+    return worst
+
+
+def _brepmesh(built: Any, d: float) -> tuple[Any, list[tuple[int, int, Any, Any, Any]]]:
+    """BRepMesh on the whole built shape, its triangles per model face with their (u, v) nodes."""
+    import numpy as np
+
+    from surfbridge import occt
+    from surfbridge.converters.occt.meshing import _explore_faces
+
+    m = occt.mesh(built.shape, d, 0.5)
+    owner = []
+    for b, bb in enumerate(built.bodies):
+        for e in _explore_faces(bb.shape):
+            k = next((i for i, topo in enumerate(bb.faces) if e.IsPartner(topo)), None)
+            owner.append((b, bb.face_of[k] if k is not None else -1))
+    parts = []
+    for k, (b, f) in enumerate(owner):
+        sel = np.flatnonzero(m.face_index == k)
+        if f >= 0 and sel.size and m.uv is not None:
+            parts.append((b, f, m.uv, m.vertices, m.triangles[sel]))
+    return m, parts
+
+
+def run_mesh(deflection: float = 1e-3, repeat: int = 3, files: Path = REALWORLD) -> list[dict[str, Any]]:
+    from surfbridge import occt
+    from surfbridge.converters.meshing.trimmed import mesh_model
+
+    paths = sorted(p for p in files.glob("*") if p.suffix.lower() in (".stp", ".step", ".igs", ".iges"))
+    rows = []
+    for path in paths:
+        fmt = "step" if path.suffix.lower() in (".stp", ".step") else "iges"
+        imported = occt.read_model(path.read_bytes(), fmt)
+        model, tol = imported.model, imported.tolerance or None
+        d = deflection * model.size()
+        mesh_model(model, d, tolerance=tol)  # warm: the compiled kernels load
+        t_nat, nm = _timed(lambda m=model, dd=d, tt=tol: mesh_model(m, dd, tolerance=tt), repeat)
+        dev_n = _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm.faces])
+        built = occt.model_shape(model, tol)
+        t_brep, (bm, bparts) = _timed(lambda bb=built, dd=d: _brepmesh(bb, dd), repeat)
+        dev_b = _deviation(model, bparts)
+        # the native mesher at the deflection whose measured deviation is BRepMesh's
+        d2 = d * max(1.0, dev_b / dev_n) if dev_n > 0 else d
+        t_nat2, nm2 = _timed(lambda m=model, dd=d2, tt=tol: mesh_model(m, dd, tolerance=tt), repeat)
+        dev_n2 = _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm2.faces])
+        rows.append(
+            {
+                "file": path.name,
+                "faces": len(model.faces()),
+                "native": _fmt(t_nat),
+                "native triangles": nm.triangles,
+                "native bound / d": f"{nm.bound / d:.3f}",
+                "native measured / d": f"{dev_n / d:.3f}",
+                "fallback faces": len(nm.fallback),
+                "free edges": sum(nm.free_edges),
+                "BRepMesh": _fmt(t_brep),
+                "BRepMesh triangles": int(bm.triangles.shape[0]),
+                "BRepMesh measured / d": f"{dev_b / d:.3f}",
+                "native at BRepMesh's deviation": _fmt(t_nat2),
+                "its measured / d": f"{dev_n2 / d:.3f}",
+                "its triangles": nm2.triangles,
+                "BRepMesh / native (same deviation)": f"{statistics.median(t_brep) / statistics.median(t_nat2):.2f}",
+            }
+        )
+        print(rows[-1], file=sys.stderr, flush=True)
+    return rows
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true")
     p.add_argument("--repeat", type=int, default=7)
     p.add_argument("--files", type=Path, default=REALWORLD)
+    p.add_argument("--mesh", action="store_true", help="native trimmed mesher vs BRepMesh")
+    p.add_argument("--deflection", type=float, default=1e-3, help="x the model's size (--mesh)")
     args = p.parse_args(argv)
-    rows = run(args.quick, args.repeat, args.files)
+    if args.mesh:
+        rows = run_mesh(args.deflection, min(args.repeat, 3), args.files)
+    else:
+        rows = run(args.quick, args.repeat, args.files)
     if not rows:
         print(f"no STEP or IGES files in {args.files}", file=sys.stderr)
         return 1
