@@ -742,6 +742,18 @@ def test_an_uploaded_step_file_shows_every_body_and_face_of_its_model(
     page.mouse.click(box["x"] + 6, box["y"] + box["height"] - 6)
     assert page.locator("#pick-empty").is_visible() and page.locator("#pick-figures dd").count() == 0
     assert np.abs(_patch(page, x, y) - plain).max() < 4
+    # a coarser deflection remeshes the model: the triangle count the API states for it
+    coarse = 5 * float(page.input_value("#deflection"))
+    before = _generation(page)
+    page.fill("#deflection", repr(coarse))
+    page.press("#deflection", "Tab")
+    _after(page, before)
+    status, headers, _ = _post(
+        server + "/v1/export/glb",
+        {"model": model, "crosscheck": False, "mesh": {"linear_deflection": coarse, "relative": False}},
+    )
+    assert status == 200 and int(page.inner_text("#triangles")) == int(headers["x-surfbridge-triangles"])
+    assert int(page.get_attribute("#view", "data-face-meshes") or -1) == face_meshes
     assert _script_errors(browser) == []
 
 
