@@ -134,7 +134,8 @@ def test_the_box_round_trips_as_a_solid(client: TestClient) -> None:
 
 def test_the_mesh_has_no_triangle_in_the_hole(client: TestClient) -> None:
     r = export(client, holed_plate(), "stl", mesh={"linear_deflection": 1e-3})
-    assert r.headers["X-Surfbridge-Mesher"] == "brepmesh" and "X-Surfbridge-Mesh-Fallback" in r.headers
+    assert r.status_code == 200, r.text
+    assert r.headers["X-Surfbridge-Mesher"] == "native" and "X-Surfbridge-Mesh-Fallback" not in r.headers
     mesh = trimesh.load(io.BytesIO(r.content), file_type="stl")
     centroids = mesh.triangles_center
     assert len(centroids) == int(r.headers["X-Surfbridge-Triangles"]) > 0
