@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import asyncio
 import json
+import logging
+import os
 import time
 import uuid
 from collections.abc import AsyncIterator
@@ -16,7 +19,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 import surfbridge.converters as converters
 
 from . import jobs
-from .errors import PayloadTooLarge, install_handlers, problem
+from .errors import BodyTimeout, PayloadTooLarge, install_handlers, problem
 from .logs import log_request
 from .pool import JOB_INFO, InlinePool, Pool, PoolConfig, WorkerPool
 from .routes import ROUTERS
@@ -24,9 +27,32 @@ from .routes._common import app_settings
 from .routes.exchange import run_upload_job
 from .routes.meta import app_version
 from .settings import Settings, get_settings, limits_summary
+from .uploads import CrashMemory
 from .viewer import mount_viewer
 
-__all__ = ["create_app", "app_version", "make_pool", "run_upload_job"]
+__all__ = ["create_app", "app_version", "make_pool", "run_upload_job", "serve", "worker_memory_limit_mb"]
+
+log = logging.getLogger("surfbridge")
+
+#: the share of the machine's memory all workers' address-space limits may add up to.
+MEMORY_SHARE = 0.75
+
+
+def _machine_memory_mb() -> float | None:
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")) / 2**20
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not POSIX
+        return None
+
+
+def worker_memory_limit_mb(settings: Settings, machine_mb: float | None = None) -> float:
+    """The workers' address-space limit: ``worker_memory_limit_mb``, lowered so that every worker's limit
+    together (general and cheap lanes) stays within ``MEMORY_SHARE`` of the machine's memory."""
+    machine = _machine_memory_mb() if machine_mb is None else machine_mb
+    count = max(1, settings.workers) + max(0, settings.cheap_workers)
+    if machine is None:
+        return settings.worker_memory_limit_mb
+    return min(settings.worker_memory_limit_mb, MEMORY_SHARE * machine / count)
 
 
 def make_pool(settings: Settings) -> Pool:
@@ -44,18 +70,28 @@ def make_pool(settings: Settings) -> Pool:
         job_timeout=settings.job_timeout,
         max_jobs=settings.max_jobs_per_worker,
         max_rss_mb=settings.max_worker_rss_mb,
-        memory_limit_mb=settings.worker_memory_limit_mb,
+        memory_limit_mb=worker_memory_limit_mb(settings),
+        cheap_workers=settings.cheap_workers,
+        max_queue=settings.max_queue,
+        queue_timeout=settings.queue_timeout,
     )
     return WorkerPool(jobs.run, config, jobs.warm_up)
 
 
 class BodyLimit:
-    """ASGI middleware: 413 problem+json for bodies over ``max_bytes`` (declared or streamed); a request id
-    on every request and one structured log line per request (``service.logs``)."""
+    """ASGI middleware: 413 problem+json for bodies over ``max_bytes`` (declared or streamed), 408 for a body
+    that does not arrive within ``body_timeout`` seconds; a request id on every request and one structured
+    log line per request (``service.logs``).
 
-    def __init__(self, app: ASGIApp, max_bytes: int) -> None:
+    It is also the last net: an exception no handler took is answered 500 problem+json here (or, when the
+    answer had started, the answer is ended), so that it never reaches the server, which would reset the
+    client's keep-alive connection.
+    """
+
+    def __init__(self, app: ASGIApp, max_bytes: int, body_timeout: float = 30.0) -> None:
         self.app = app
         self.max_bytes = max_bytes
+        self.body_timeout = body_timeout
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -69,10 +105,15 @@ class BodyLimit:
         seen_status = 500
         problem_code: str | None = None
         problem_next = False
+        started_answer = False
+        finished_answer = False
 
         async def tagged(msg: Message) -> None:
-            nonlocal seen_status, problem_code, problem_next
+            nonlocal seen_status, problem_code, problem_next, started_answer, finished_answer
+            if msg["type"] == "http.response.body" and not msg.get("more_body", False):
+                finished_answer = True
             if msg["type"] == "http.response.start":
+                started_answer = True
                 seen_status = int(msg["status"])
                 headers = list(msg.get("headers") or [])
                 problem_next = any(k.lower() == b"content-type" and b"problem+json" in v for k, v in headers)
@@ -94,17 +135,32 @@ class BodyLimit:
                 return
             seen = 0
             limit = self.max_bytes
+            body_deadline = time.monotonic() + self.body_timeout
 
             async def counted() -> Message:
                 nonlocal seen
-                msg = await receive()
+                left = body_deadline - time.monotonic()
+                try:
+                    msg = await asyncio.wait_for(receive(), max(left, 0.001))
+                except TimeoutError:
+                    raise BodyTimeout(f"the request body did not arrive within {self.body_timeout:g} s") from None
                 if msg["type"] == "http.request":
                     seen += len(msg.get("body", b""))
                     if seen > limit:
                         raise PayloadTooLarge(f"request body exceeds {limit} bytes")
                 return msg
 
-            await self.app(scope, counted, tagged)
+            try:
+                await self.app(scope, counted, tagged)
+            except Exception as exc:  # noqa: BLE001 - the last net: never let the server reset the connection
+                log.error("request %s: unhandled %s", rid, type(exc).__name__, exc_info=exc)
+                if not started_answer:
+                    resp = problem(
+                        500, "Internal error", f"unexpected {type(exc).__name__}", "internal_error", None, rid
+                    )
+                    await resp(scope, receive, tagged)
+                elif not finished_answer:
+                    await tagged({"type": "http.response.body", "body": b"", "more_body": False})
         finally:
             JOB_INFO.reset(token)
             log_request(
@@ -148,12 +204,32 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ),
     )
     app.state.settings = settings
+    app.state.crashed_files = CrashMemory()  # fingerprints of uploads that crashed the reader
     app.dependency_overrides[get_settings] = app_settings
     install_handlers(app)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins), allow_methods=["*"])
-    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, body_timeout=settings.body_timeout)
     for router in ROUTERS:
         app.include_router(router)
     mount_viewer(app)
     return app
+
+
+def serve(app: FastAPI, host: str, port: int, log_level: str = "info") -> None:
+    """Run ``app`` under uvicorn with the settings' header deadline (``header_timeout``: a connection whose
+    request headers do not arrive in time is closed) and keep-alive timeout."""
+    import uvicorn
+
+    from .server import protocol_with_header_timeout
+
+    settings: Settings = app.state.settings
+    uvicorn.run(
+        app,
+        host=host,
+        port=port,
+        log_level=log_level,
+        access_log=False,
+        http=protocol_with_header_timeout(settings.header_timeout),
+        timeout_keep_alive=5,
+    )

@@ -15,9 +15,22 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from surfbridge.converters.core.errors import InvalidInput, KernelError, OutOfDomain, SurfbridgeError, Unsupported
 from surfbridge.schema import locate
 
-from .pool import JobTimeout, PoolClosed, WorkerCrashed
+from .pool import JobTimeout, PoolBusy, PoolClosed, WorkerCrashed
 
-__all__ = ["STATUS", "PayloadTooLarge", "NotFound", "problem", "install_handlers", "field_path"]
+__all__ = [
+    "STATUS",
+    "PayloadTooLarge",
+    "NotFound",
+    "RequestInvalid",
+    "BodyTimeout",
+    "MAX_ERRORS",
+    "problem",
+    "install_handlers",
+    "field_path",
+]
+
+#: validation errors listed in one answer; ``error_count`` gives the total.
+MAX_ERRORS = 20
 
 log = logging.getLogger("surfbridge")
 
@@ -32,12 +45,44 @@ class NotFound(SurfbridgeError):
     code = "not_found"
 
 
+class BodyTimeout(SurfbridgeError):
+    """The request body did not arrive within ``body_timeout`` seconds."""
+
+    code = "body_timeout"
+
+
+class RequestInvalid(InvalidInput):
+    """A request body that fails its schema: the first error names the field; ``errors`` lists at most
+    ``MAX_ERRORS`` of them and ``error_count`` counts them all."""
+
+    code = "schema_invalid"
+
+    def __init__(self, message: str, *, code: str | None = None, field: Sequence[str | int] = ()) -> None:
+        super().__init__(message, code=code, field=field)
+        self.errors: list[dict[str, Any]] = []
+        self.error_count = 0
+
+    def __reduce__(self) -> tuple[object, ...]:
+        return (_rebuild_invalid, (self.message, self.code, self.field, self.errors, self.error_count))
+
+
+def _rebuild_invalid(
+    message: str, code: str, field: Sequence[str | int], errors: list[dict[str, Any]], count: int
+) -> RequestInvalid:
+    out = RequestInvalid(message, code=code, field=field)
+    out.errors, out.error_count = errors, count
+    return out
+
+
 #: domain error class -> (HTTP status, title). Most specific class first.
 STATUS: dict[type[SurfbridgeError], tuple[int, str]] = {
     JobTimeout: (504, "Job deadline exceeded"),
+    BodyTimeout: (408, "Request body timeout"),
+    PoolBusy: (503, "Service busy"),
     WorkerCrashed: (500, "Geometry worker crashed"),
     PoolClosed: (503, "Service unavailable"),
     OutOfDomain: (422, "Parameter outside the domain"),
+    RequestInvalid: (422, "Invalid request"),
     InvalidInput: (422, "Invalid input"),
     PayloadTooLarge: (413, "Payload too large"),
     NotFound: (404, "Not found"),
@@ -67,16 +112,22 @@ def problem(
     field: str | None = None,
     request_id: str | None = None,
     errors: list[dict[str, Any]] | None = None,
+    error_count: int | None = None,
+    retry_after: int | None = None,
 ) -> JSONResponse:
+    """The problem+json answer; ``errors`` is cut to ``MAX_ERRORS`` (``error_count`` gives the total)."""
     body: dict[str, Any] = {"type": "about:blank", "title": title, "status": status, "detail": detail, "code": code}
     if field is not None:
         body["field"] = field
     if errors:
-        body["errors"] = errors
+        body["errors"] = errors[:MAX_ERRORS]
+        body["error_count"] = max(len(errors), error_count or 0)
     if request_id:
         body["request_id"] = request_id
-    headers = {"X-Request-ID": request_id} if request_id else None
-    return JSONResponse(body, status_code=status, media_type=PROBLEM_TYPE, headers=headers)
+    headers = {"X-Request-ID": request_id} if request_id else {}
+    if retry_after is not None:
+        headers["Retry-After"] = str(retry_after)
+    return JSONResponse(body, status_code=status, media_type=PROBLEM_TYPE, headers=headers or None)
 
 
 def status_of(exc: SurfbridgeError) -> tuple[int, str]:
@@ -104,13 +155,28 @@ def install_handlers(app: FastAPI) -> None:
         if status >= 500:
             log.error("request %s failed: %s", _request_id(request), exc, exc_info=exc)
         where = field_path(exc.field) or ("surface" if isinstance(exc, KernelError) else None)
-        return problem(status, title, exc.message, exc.code, where, _request_id(request))
+        if isinstance(exc, RequestInvalid):
+            errors = exc.errors or None
+            return problem(status, title, exc.message, exc.code, where, _request_id(request), errors, exc.error_count)
+        retry = exc.retry_after if isinstance(exc, PoolClosed) else None
+        return problem(status, title, exc.message, exc.code, where, _request_id(request), retry_after=retry)
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
         errors = []
-        for e in exc.errors():
+        everything = exc.errors()
+        for e in everything[:MAX_ERRORS]:
             loc = _clean_loc(e.get("loc", ()))
+            if e.get("type") == "json_invalid":  # a byte offset, not a field: the body could not be parsed
+                return problem(
+                    422,
+                    "Invalid request",
+                    f"the request body could not be parsed at byte offset {loc[0] if loc else '?'} "
+                    f"({e.get('msg', '')})",
+                    "invalid_body",
+                    "body",
+                    _request_id(request),
+                )
             errors.append(
                 {"field": field_path(loc), "code": str(e.get("type", "invalid")), "message": e.get("msg", "")}
             )
@@ -124,6 +190,7 @@ def install_handlers(app: FastAPI) -> None:
             first["field"] or "body",
             _request_id(request),
             errors,
+            len(everything),
         )
 
     @app.exception_handler(StarletteHTTPException)

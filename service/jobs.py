@@ -97,8 +97,36 @@ def _export_model(kw: dict[str, Any]) -> engine.Export:
     )
 
 
+def _crosscheck_model(kw: dict[str, Any]) -> dict[str, Any]:
+    settings = _settings(kw)
+    model = engine.build_model(kw["model"])
+    for b, f, face in model.faces():
+        budget.check_poles(face.surface, settings, ("model", "bodies", b, "faces", f, "surface"))
+    return engine.check_model(model, kw.get("samples", 21), kw.get("tolerance"))
+
+
 def _import(kw: dict[str, Any]) -> dict[str, Any]:
-    return engine.import_file(kw["data"], kw.get("format"))
+    """Read an uploaded file; with ``limits`` its layout is checked first (here, not in the server process)."""
+    fmt = kw.get("format")
+    if kw.get("limits") is not None:
+        from .uploads import check_upload
+
+        fmt = check_upload(kw["data"], fmt, kw["limits"])
+    return engine.import_file(kw["data"], fmt)
+
+
+def _route(kw: dict[str, Any]) -> Any:
+    """A whole JSON geometry route: its body validated, its endpoint run, its answer encoded (``service.offload``)."""
+    from .offload import serve
+
+    return serve(kw["route"], kw["body"], kw.get("path_params", {}), _settings(kw))
+
+
+def _version(kw: dict[str, Any]) -> str:
+    """OCCT's version, read where OCP is already loaded."""
+    from surfbridge.converters import occt
+
+    return str(occt.occt_version())
 
 
 def _ffd_mesh(kw: dict[str, Any]) -> engine.Export:
@@ -126,6 +154,8 @@ def _selftest(kw: dict[str, Any]) -> dict[str, Any]:
         os.abort()
     if mode == "hang":
         time.sleep(3600)
+    if mode == "sleep":
+        time.sleep(float(kw.get("seconds", 1.0)))
     if mode == "pid":
         return {"pid": os.getpid()}
     if mode == "invalid":
@@ -139,10 +169,13 @@ JOBS: dict[str, Callable[[dict[str, Any]], Any]] = {
     "crosscheck": _crosscheck,
     "export": _export,
     "export_model": _export_model,
+    "crosscheck_model": _crosscheck_model,
     "import": _import,
     "ffd_mesh": _ffd_mesh,
     "isocurve_file": _isocurve_file,
     "operation": _operation,
+    "route": _route,
+    "version": _version,
     "_selftest": _selftest,
 }
 

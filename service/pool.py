@@ -1,10 +1,25 @@
-"""A supervised pool of worker processes for kernel work: hard deadlines, crash isolation, recycling.
+"""A supervised pool of worker processes for kernel work: lanes, bounded queues, hard deadlines, crash isolation.
 
 OCCT can abort the process or hang on some inputs (occt-notes.md) and OCP holds the GIL, so the
 service runs geometry jobs in separate processes started with ``spawn``. A job that outlives its
 deadline is answered 504 and its worker killed; a worker that dies mid-job is answered 500
 (``worker_crashed``); both are replaced, and no other request notices. Workers are recycled after
 ``max_jobs`` jobs or when their resident memory passes ``max_rss_mb``.
+
+Guarantees of the scheduling:
+
+- *Lanes.* ``workers`` general workers run every job; ``cheap_workers`` more run only the jobs their
+  callers mark cheap, so a cheap job never waits behind expensive ones; cheap jobs also go first in the
+  general workers' queue.
+- *Bounded waits.* At most ``max_queue`` jobs wait for a worker; one more is refused at once with
+  ``PoolBusy`` (503 with ``Retry-After``), and so is a job that found no worker within ``queue_timeout``
+  seconds. ``arun`` waits on the event loop and holds no thread while it waits.
+- *Only ready workers.* A new or replacement worker joins the pool once it has started (imports and
+  warm-up done); one that does not start within ``startup_timeout`` is killed and started again. A job's
+  deadline therefore counts the job alone, never a worker's start-up.
+- *Deaths outside a job.* A worker is checked alive before it is handed a job, and it acknowledges every
+  job it receives. A worker found dead, or dead before its acknowledgement, was not running the job: the
+  job runs once more on another worker instead of being answered 500.
 
 The pool knows no jobs of its own: it is given a ``Runner`` (``run(name, kwargs)``) and optionally a
 warm-up, both module-level functions (they are pickled by reference into every worker); the service
@@ -13,18 +28,19 @@ passes ``service.jobs.run`` and ``service.jobs.warm_up``.
 
 from __future__ import annotations
 
+import asyncio
 import contextvars
 import ctypes
 import logging
 import multiprocessing as mp
 import os
-import queue
 import shutil
 import signal
 import tempfile
 import threading
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
@@ -37,6 +53,7 @@ __all__ = [
     "JobTimeout",
     "WorkerCrashed",
     "PoolClosed",
+    "PoolBusy",
     "PoolConfig",
     "Pool",
     "Runner",
@@ -45,6 +62,8 @@ __all__ = [
     "KERNEL_SIGNALS",
     "KEEP_FREED_BYTES",
     "keep_freed_memory",
+    "clean_stale_temp_dirs",
+    "TEMP_PREFIX",
 ]
 
 log = logging.getLogger("surfbridge.pool")
@@ -85,16 +104,79 @@ class PoolClosed(SurfbridgeError):
     """The pool is shutting down or could not start a worker."""
 
     code = "service_unavailable"
+    #: seconds after which a retry may succeed (the ``Retry-After`` header), ``None`` when unknown.
+    retry_after: int | None = None
+
+
+class PoolBusy(PoolClosed):
+    """Every worker is busy and the queue is full (or the wait passed ``queue_timeout``): retry later."""
+
+    code = "service_busy"
 
 
 @dataclass(frozen=True)
 class PoolConfig:
+    """The pool's sizes and deadlines (``service.settings.Settings`` documents each)."""
+
     workers: int = 2
     job_timeout: float = 60.0
     max_jobs: int = 500
     max_rss_mb: float = 2048.0
-    memory_limit_mb: float = 8192.0
-    acquire_timeout: float = 120.0
+    memory_limit_mb: float = 6144.0
+    #: workers that run cheap jobs only (the cheap lane).
+    cheap_workers: int = 1
+    #: jobs that may wait for a worker; one more is refused with PoolBusy.
+    max_queue: int = 64
+    #: longest wait for a worker, seconds (PoolBusy beyond).
+    queue_timeout: float = 30.0
+    #: longest start of a worker (imports and warm-up), seconds; it is killed and started again beyond.
+    startup_timeout: float = 60.0
+    #: the Retry-After of a PoolBusy answer, seconds.
+    retry_after: int = 2
+
+
+#: the prefix of every worker's temporary directory: ``surfbridge-worker-<server pid>-<random>``.
+TEMP_PREFIX = "surfbridge-worker-"
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # pragma: no cover - another user's process
+        return True
+    return True
+
+
+def clean_stale_temp_dirs(root: str | None = None, max_age_s: float = 3600.0) -> list[str]:
+    """Remove the temporary directories of workers whose server is gone (killed with -9, say).
+
+    A directory ``surfbridge-worker-<pid>-*`` is removed when process ``pid`` no longer exists; one without a
+    server pid in its name (an older layout) when untouched for ``max_age_s``. Returns the removed paths.
+    """
+    base = root or tempfile.gettempdir()
+    removed: list[str] = []
+    try:
+        names = os.listdir(base)
+    except OSError:  # pragma: no cover - no temp dir
+        return removed
+    now = time.time()
+    for name in names:
+        if not name.startswith(TEMP_PREFIX):
+            continue
+        path = os.path.join(base, name)
+        owner = name[len(TEMP_PREFIX) :].split("-", 1)[0]
+        try:
+            stale = not _pid_alive(int(owner)) if owner.isdigit() else now - os.stat(path).st_mtime > max_age_s
+        except OSError:
+            continue
+        if stale and os.path.isdir(path):
+            shutil.rmtree(path, ignore_errors=True)
+            removed.append(path)
+    if removed:
+        log.info("removed %d stale worker temp dir(s)", len(removed))
+    return removed
 
 
 def _rss_mb() -> float:
@@ -158,6 +240,10 @@ def _worker_main(
             return
         name, kwargs = msg
         try:
+            conn.send(("started", None, 0.0))  # the job is received: a death from now on is the job's
+        except (OSError, BrokenPipeError):
+            return
+        try:
             result = run(name, kwargs)
             conn.send(("ok", result, _rss_mb()))
         except SurfbridgeError as exc:
@@ -175,9 +261,52 @@ def _worker_main(
             conn.send(("err", err, _rss_mb()))
 
 
+class _Waiter:
+    """A request waiting for a worker: woken with the worker (or an error) from any thread."""
+
+    __slots__ = ("cheap", "seq", "_event", "_loop", "_future", "worker", "error")
+
+    def __init__(self, cheap: bool, seq: int, loop: asyncio.AbstractEventLoop | None) -> None:
+        self.cheap = cheap
+        self.seq = seq
+        self.worker: _Worker | None = None
+        self.error: SurfbridgeError | None = None
+        self._loop = loop
+        self._future: asyncio.Future[None] | None = loop.create_future() if loop is not None else None
+        self._event = threading.Event() if loop is None else None
+
+    def wake(self) -> None:
+        if self._event is not None:
+            self._event.set()
+        elif self._loop is not None and self._future is not None:
+            fut = self._future
+
+            def done() -> None:
+                if not fut.done():
+                    fut.set_result(None)
+
+            try:
+                self._loop.call_soon_threadsafe(done)
+            except RuntimeError:  # pragma: no cover - the loop is closed
+                pass
+
+    def wait_sync(self, timeout: float) -> bool:
+        assert self._event is not None
+        return self._event.wait(timeout)
+
+    async def wait_async(self, timeout: float) -> bool:
+        assert self._future is not None
+        try:
+            await asyncio.wait_for(asyncio.shield(self._future), timeout)
+        except TimeoutError:
+            return False
+        return True
+
+
 class _Worker:
-    def __init__(self, ctx: Any, memory_limit_mb: float, run: Runner, warm_up: WarmUp | None) -> None:
-        self.temp_root = tempfile.mkdtemp(prefix="surfbridge-worker-")
+    def __init__(self, ctx: Any, memory_limit_mb: float, run: Runner, warm_up: WarmUp | None, lane: str) -> None:
+        self.lane = lane
+        self.temp_root = tempfile.mkdtemp(prefix=f"{TEMP_PREFIX}{os.getpid()}-")
         self.conn, child = ctx.Pipe(duplex=True)
         self.proc = ctx.Process(
             target=_worker_main, args=(child, memory_limit_mb, self.temp_root, run, warm_up), daemon=True
@@ -191,14 +320,21 @@ class _Worker:
     def wait_ready(self, timeout: float) -> bool:
         if self.ready:
             return True
-        if self.conn.poll(timeout):
-            try:
+        try:
+            if self.conn.poll(timeout):
                 tag, _, rss = self.conn.recv()
-            except (EOFError, OSError):
-                return False
-            self.ready = tag == "ready"
-            self.rss_mb = rss
+                self.ready = tag == "ready"
+                self.rss_mb = rss
+        except (EOFError, OSError):
+            return False
         return self.ready
+
+    def alive(self) -> bool:
+        """The process runs and has sent nothing unasked (an idle worker's pipe is silent)."""
+        try:
+            return bool(self.proc.is_alive()) and not self.conn.closed and not self.conn.poll(0)
+        except (OSError, ValueError, EOFError):
+            return False
 
     def _cleanup(self) -> None:
         self.conn.close()
@@ -219,7 +355,7 @@ class _Worker:
     def stop(self) -> None:
         try:
             self.conn.send(None)
-        except (OSError, BrokenPipeError):
+        except (OSError, BrokenPipeError, ValueError):
             pass
         self.proc.join(timeout=5)
         if self.proc.is_alive():
@@ -233,11 +369,19 @@ class Pool(Protocol):
 
     stats: dict[str, int]
 
-    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None) -> Any: ...
+    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any: ...
+
+    async def arun(
+        self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False
+    ) -> Any: ...
 
     def wait_ready(self, timeout: float = ...) -> None: ...
 
     def close(self) -> None: ...
+
+
+#: what ``_execute`` answers when the worker was dead before it received the job (run it elsewhere).
+_RETRY = object()
 
 
 class WorkerPool:
@@ -251,120 +395,262 @@ class WorkerPool:
         self._run = run
         self._warm_up = warm_up
         self._ctx = mp.get_context("spawn")
-        self._idle: queue.Queue[_Worker] = queue.Queue()
         self._lock = threading.Lock()
+        self._changed = threading.Condition(self._lock)
+        self._idle: list[_Worker] = []
+        self._waiters: list[_Waiter] = []
+        self._seq = 0
         self._closed = False
-        self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0}
-        for _ in range(max(1, self.config.workers)):
-            self._idle.put(self._new_worker())
+        self._lanes = {"any": max(1, self.config.workers), "cheap": max(0, self.config.cheap_workers)}
+        # the threads that carry jobs to workers (one per worker at most is busy) and start workers
+        self._executor = ThreadPoolExecutor(max_workers=sum(self._lanes.values()) + 2, thread_name_prefix="pool")
+        self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0, "retries": 0, "busy": 0}
+        clean_stale_temp_dirs()
+        for lane, count in self._lanes.items():
+            for _ in range(count):
+                self._spawn(lane)
 
-    def _new_worker(self) -> _Worker:
-        return _Worker(self._ctx, self.config.memory_limit_mb, self._run, self._warm_up)
+    # ------------------------------------------------------------------ workers joining and leaving
 
-    def _replace(self, old: _Worker | None, *, kill: bool) -> None:
-        if old is not None:
-            (old.kill if kill else old.stop)()
-        if self._closed:
-            return
+    def _spawn(self, lane: str, delay: float = 0.0) -> None:
+        """Start a worker in the background; it joins the pool once ready (retried until it is)."""
 
-        def spawn() -> None:
+        def start() -> None:
+            wait = delay
+            while not self._closed:
+                if wait:
+                    time.sleep(wait)
+                try:
+                    w = _Worker(self._ctx, self.config.memory_limit_mb, self._run, self._warm_up, lane)
+                except Exception:  # noqa: BLE001 - no process could be started: try again later
+                    log.exception("could not start a %s worker", lane)
+                    wait = min(30.0, max(1.0, 2 * wait))
+                    continue
+                if w.wait_ready(self.config.startup_timeout) and not self._closed:
+                    self._release(w)
+                    return
+                log.error("a %s worker did not start within %g s; starting another", lane, self.config.startup_timeout)
+                w.kill()
+                wait = min(30.0, max(1.0, 2 * wait))
+
+        threading.Thread(target=start, daemon=True, name=f"pool-start-{lane}").start()
+
+    def _replace(self, old: _Worker, *, kill: bool) -> None:
+        (old.kill if kill else old.stop)()
+        if not self._closed:
+            self._spawn(old.lane)
+
+    def _release(self, w: _Worker) -> None:
+        """Give a ready worker to the first waiter that may use it (cheap jobs first), else keep it idle."""
+        with self._lock:
             if not self._closed:
-                self._idle.put(self._new_worker())
+                for waiter in sorted(self._waiters, key=lambda x: (not x.cheap, x.seq)):
+                    if w.lane == "cheap" and not waiter.cheap:
+                        continue
+                    self._waiters.remove(waiter)
+                    waiter.worker = w
+                    waiter.wake()
+                    return
+                self._idle.append(w)
+                self._changed.notify_all()
+                return
+        w.stop()
 
-        threading.Thread(target=spawn, daemon=True).start()
+    def _take(self, cheap: bool) -> _Worker | None:
+        """An idle worker for a job (under the lock): the cheap lane first for cheap jobs, never for others."""
+        order = ("cheap", "any") if cheap else ("any",)
+        for lane in order:
+            for w in self._idle:
+                if w.lane == lane:
+                    self._idle.remove(w)
+                    return w
+        return None
 
-    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None) -> Any:
-        """Run job ``name`` with ``kwargs`` in a worker; re-raise its domain errors here.
-
-        Raises:
-            JobTimeout: the deadline passed (the worker was killed).
-            WorkerCrashed: the worker died during the job.
-            PoolClosed: no worker became available.
-            SurfbridgeError: whatever the job raised on purpose (e.g. InvalidInput).
-        """
+    def _enqueue(self, cheap: bool, loop: asyncio.AbstractEventLoop | None) -> _Worker | _Waiter:
         if self._closed:
             raise PoolClosed("the worker pool is closed")
-        deadline = self.config.job_timeout if timeout is None else timeout
+        with self._lock:
+            got = self._take(cheap)
+            if got is not None:
+                return got
+            if len(self._waiters) >= self.config.max_queue:
+                self.stats["busy"] += 1
+                busy = PoolBusy(
+                    f"every worker is busy and {len(self._waiters)} jobs are waiting (the limit); retry in "
+                    f"{self.config.retry_after} s"
+                )
+                busy.retry_after = self.config.retry_after
+                raise busy
+            self._seq += 1
+            waiter = _Waiter(cheap, self._seq, loop)
+            self._waiters.append(waiter)
+            return waiter
+
+    def _give_up(self, waiter: _Waiter) -> _Worker | None:
+        """Withdraw a waiter; returns the worker it was handed meanwhile, if any."""
+        with self._lock:
+            if waiter in self._waiters:
+                self._waiters.remove(waiter)
+                return None
+        return waiter.worker
+
+    def _timed_out(self) -> PoolBusy:
+        self.stats["busy"] += 1
+        busy = PoolBusy(f"no worker became free within {self.config.queue_timeout:g} s; retry later")
+        busy.retry_after = self.config.retry_after
+        return busy
+
+    def _acquire(self, cheap: bool) -> _Worker:
+        got = self._enqueue(cheap, None)
+        if isinstance(got, _Worker):
+            return got
+        got.wait_sync(self.config.queue_timeout)
+        w = self._give_up(got)
+        if w is None:
+            raise self._timed_out()
+        return w
+
+    async def _aacquire(self, cheap: bool) -> _Worker:
+        got = self._enqueue(cheap, asyncio.get_running_loop())
+        if isinstance(got, _Worker):
+            return got
         try:
-            worker = self._idle.get(timeout=self.config.acquire_timeout)
-        except queue.Empty as exc:
-            raise PoolClosed("no worker became available in time; try again") from exc
-        if not worker.wait_ready(60.0):
+            await got.wait_async(self.config.queue_timeout)
+        except BaseException:  # cancelled (the client went away): hand a worker given meanwhile back
+            w = self._give_up(got)
+            if w is not None:
+                self._release(w)
+            raise
+        w = self._give_up(got)
+        if w is None:
+            raise self._timed_out()
+        return w
+
+    # ------------------------------------------------------------------ one job on one worker
+
+    def _execute(self, w: _Worker, name: str, kwargs: dict[str, Any], deadline: float) -> Any:
+        """Hand the job to ``w`` and wait for its answer; ``_RETRY`` when ``w`` was dead before the job."""
+        if not w.alive():
+            log.warning("worker %s was found dead before %s; replaced", w.proc.pid, name)
             self.stats["crashes"] += 1
-            self._replace(worker, kill=True)
-            raise PoolClosed("a worker failed to start; it is being replaced, try again")
-        start = time.monotonic()
+            self._replace(w, kill=True)
+            return _RETRY
         info = JOB_INFO.get()
         if info is not None:
-            info["worker_pid"] = worker.proc.pid
+            info["worker_pid"] = w.proc.pid
             info["job"] = name
+        start = time.monotonic()
         try:
-            worker.conn.send((name, kwargs))
-        except (OSError, BrokenPipeError) as exc:
+            w.conn.send((name, kwargs))
+        except (OSError, BrokenPipeError):
             self.stats["crashes"] += 1
-            self._replace(worker, kill=True)
-            raise WorkerCrashed("the worker was gone before the job started; it was replaced") from exc
-        if not worker.conn.poll(deadline):
-            self.stats["timeouts"] += 1
-            self._replace(worker, kill=True)
-            raise JobTimeout(f"the job did not finish within {deadline:g} s; it was stopped")
-        try:
-            tag, payload, rss = worker.conn.recv()
-        except (EOFError, OSError) as exc:
-            self.stats["crashes"] += 1
-            worker.proc.join(timeout=2)
-            code = worker.proc.exitcode
-            self._replace(worker, kill=True)
-            log.error("worker crashed during %s (exit code %s)", name, code)
-            crashed = WorkerCrashed(
-                f"the geometry kernel crashed while running {name} (exit code {code}); the worker was replaced"
-            )
-            crashed.exitcode = code
-            raise crashed from exc
+            self._replace(w, kill=True)
+            return _RETRY
+        except BaseException:  # the arguments do not pickle: the worker is untouched
+            self._release(w)
+            raise
+        started = False
+        while True:
+            left = deadline - (time.monotonic() - start)
+            if left <= 0 or not w.conn.poll(left):
+                self.stats["timeouts"] += 1
+                self._replace(w, kill=True)
+                raise JobTimeout(f"the job did not finish within {deadline:g} s; it was stopped")
+            try:
+                tag, payload, rss = w.conn.recv()
+            except (EOFError, OSError) as exc:
+                self.stats["crashes"] += 1
+                w.proc.join(timeout=2)
+                code = w.proc.exitcode
+                self._replace(w, kill=True)
+                if not started:
+                    log.warning("worker died before it received %s (exit code %s); run again", name, code)
+                    return _RETRY
+                log.error("worker crashed during %s (exit code %s)", name, code)
+                crashed = WorkerCrashed(
+                    f"the geometry kernel crashed while running {name} (exit code {code}); the worker was replaced"
+                )
+                crashed.exitcode = code
+                raise crashed from exc
+            if tag == "started":
+                started = True
+                continue
+            break
         self.stats["jobs"] += 1
-        worker.jobs += 1
-        worker.rss_mb = rss
+        w.jobs += 1
+        w.rss_mb = rss
         log.debug("job %s took %.1f ms", name, 1e3 * (time.monotonic() - start))
-        if worker.jobs >= self.config.max_jobs or rss > self.config.max_rss_mb:
+        if w.jobs >= self.config.max_jobs or rss > self.config.max_rss_mb:
             self.stats["recycled"] += 1
-            self._replace(worker, kill=False)
+            self._replace(w, kill=False)
         else:
-            self._idle.put(worker)
+            self._release(w)
         if tag == "err":
             raise payload
         return payload
 
+    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
+        """Run job ``name`` with ``kwargs`` in a worker (blocking); re-raise its domain errors here.
+
+        Raises:
+            JobTimeout: the deadline passed (the worker was killed).
+            WorkerCrashed: the worker died during the job.
+            PoolBusy: the queue is full, or no worker became free within ``queue_timeout``.
+            PoolClosed: the pool is closed.
+            SurfbridgeError: whatever the job raised on purpose (e.g. InvalidInput).
+        """
+        deadline = self.config.job_timeout if timeout is None else timeout
+        for attempt in range(2):
+            out = self._execute(self._acquire(cheap), name, kwargs, deadline)
+            if out is not _RETRY:
+                return out
+            self.stats["retries"] += attempt == 0
+        raise PoolClosed("two workers in a row were gone before the job started; try again")
+
+    async def arun(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
+        """``run`` for the event loop: the wait for a worker holds no thread; the job's pipe is watched by one
+        of the pool's own threads (one per busy worker).
+
+        Raises:
+            The errors of ``run``.
+        """
+        deadline = self.config.job_timeout if timeout is None else timeout
+        loop = asyncio.get_running_loop()
+        for attempt in range(2):
+            w = await self._aacquire(cheap)
+            ctx = contextvars.copy_context()
+            out = await loop.run_in_executor(self._executor, ctx.run, self._execute, w, name, kwargs, deadline)
+            if out is not _RETRY:
+                return out
+            self.stats["retries"] += attempt == 0
+        raise PoolClosed("two workers in a row were gone before the job started; try again")
+
     def wait_ready(self, timeout: float = 120.0) -> None:
-        """Block until every worker has started (used at start-up and in tests)."""
-        got: list[_Worker] = []
+        """Block until every worker has started and is idle (used at start-up and in tests)."""
         end = time.monotonic() + timeout
-        for _ in range(max(1, self.config.workers)):
-            w = self._idle.get(timeout=max(0.1, end - time.monotonic()))
-            w.wait_ready(max(0.1, end - time.monotonic()))
-            got.append(w)
-        for w in got:
-            self._idle.put(w)
+        total = sum(self._lanes.values())
+        with self._lock:
+            while len(self._idle) < total and not self._closed:
+                left = end - time.monotonic()
+                if left <= 0:
+                    break
+                self._changed.wait(left)
 
     def close(self) -> None:
-        self._closed = True
-        while True:
-            try:
-                w = self._idle.get_nowait()
-            except queue.Empty:
-                break
+        with self._lock:
+            self._closed = True
+            idle, self._idle = self._idle, []
+            waiters, self._waiters = self._waiters, []
+        for waiter in waiters:
+            waiter.wake()
+        for w in idle:
             w.stop()
+        self._executor.shutdown(wait=False)
 
-    def worker_pids(self) -> list[int]:
-        """PIDs of idle workers (diagnostics and tests)."""
-        items: list[_Worker] = []
-        while True:
-            try:
-                items.append(self._idle.get_nowait())
-            except queue.Empty:
-                break
-        for w in items:
-            self._idle.put(w)
-        return [int(w.proc.pid or 0) for w in items]
+    def worker_pids(self, lane: str = "any") -> list[int]:
+        """PIDs of the idle workers of ``lane`` (diagnostics and tests)."""
+        with self._lock:
+            return [int(w.proc.pid or 0) for w in self._idle if w.lane == lane]
 
 
 class InlinePool:
@@ -374,9 +660,15 @@ class InlinePool:
         self._run = run
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0}
 
-    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None) -> Any:
+    def run(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
         self.stats["jobs"] += 1
         return self._run(name, kwargs)
+
+    async def arun(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
+        """``run`` in a thread of the event loop's executor (the event loop never runs the job)."""
+        loop = asyncio.get_running_loop()
+        ctx = contextvars.copy_context()
+        return await loop.run_in_executor(None, ctx.run, self.run, name, kwargs, timeout, cheap)
 
     def wait_ready(self, timeout: float = 0.0) -> None:
         return None

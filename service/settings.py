@@ -53,14 +53,25 @@ class Settings:
     export_check_samples: int = 9
     #: worker processes for geometry jobs (0: run jobs in the server process, no isolation).
     workers: int = 2
+    #: more worker processes that run cheap jobs only (small evaluations, conversions, knot operations).
+    cheap_workers: int = 1
+    #: jobs that may wait for a worker; one more answers 503 service_busy with Retry-After.
+    max_queue: int = 64
+    #: longest wait for a worker, seconds (503 service_busy with Retry-After beyond).
+    queue_timeout: float = 30.0
+    #: a request's headers must arrive within this many seconds (the connection is closed beyond).
+    header_timeout: float = 10.0
+    #: a request's body must arrive within this many seconds (408 body_timeout beyond).
+    body_timeout: float = 30.0
     #: hard deadline of one job, seconds (504 beyond; the worker is killed and replaced).
     job_timeout: float = 60.0
     #: a worker is recycled after this many jobs ...
     max_jobs_per_worker: int = 500
     #: ... or when its resident memory exceeds this many MiB.
     max_worker_rss_mb: float = 2048.0
-    #: address-space limit of a worker process, MiB (allocations beyond fail cleanly).
-    worker_memory_limit_mb: float = 8192.0
+    #: address-space limit of a worker process, MiB (allocations beyond fail cleanly); lowered at start so
+    #: that all workers' limits together stay within 75 % of the machine's memory.
+    worker_memory_limit_mb: float = 6144.0
     #: entity instances in one uploaded STEP file.
     max_step_entities: int = 200_000
     #: parenthesis nesting depth in one uploaded STEP file (OCCT's parser crashes near 100,000).
@@ -154,11 +165,21 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     ),
     "export_check_samples": ("samples per direction of the point check every export runs", "-"),
     "workers": ("worker processes (0: jobs run in the server process, no isolation)", "-"),
+    "cheap_workers": (
+        "more worker processes for cheap jobs only (evaluations of <= 20,000 points, conversions, knot operations "
+        "on bodies <= 64 KiB), so that these never wait behind expensive jobs",
+        "-",
+    ),
+    "max_queue": ("jobs waiting for a worker", "503 service_busy (Retry-After)"),
+    "queue_timeout": ("longest wait for a worker, seconds", "503 service_busy (Retry-After)"),
+    "header_timeout": ("seconds for a request's headers to arrive; the connection is closed beyond", "-"),
+    "body_timeout": ("seconds for a request's body to arrive", "408 body_timeout"),
     "job_timeout": ("hard deadline of one job, seconds; the worker is killed and replaced", "504 job_timeout"),
     "max_jobs_per_worker": ("jobs before a worker is recycled", "-"),
     "max_worker_rss_mb": ("resident memory (MiB) above which a worker is recycled after its job", "-"),
     "worker_memory_limit_mb": (
-        "address-space limit of a worker (MiB); an allocation beyond fails",
+        "address-space limit of a worker (MiB), lowered at start so that all workers fit in 75 % of the "
+        "machine's memory; an allocation beyond fails",
         "422 out_of_memory",
     ),
     "max_step_entities": ("entity instances in an uploaded STEP file", "422 step_too_complex"),
@@ -178,6 +199,12 @@ GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
     "MAX_COORDINATE": (limits.MAX_COORDINATE, "|coordinate| of any pole or point", "coordinate_too_large"),
     "MIN_WEIGHT": (limits.MIN_WEIGHT, "smallest weight (weights must be > 0)", "weight_not_positive"),
     "MAX_WEIGHT_RATIO": (limits.MAX_WEIGHT_RATIO, "max(weight) / min(weight)", "weight_ratio_too_large"),
+    "MAX_KNOT": (limits.MAX_KNOT, "|knot| of any knot vector (so that every knot range is finite)", "knot_too_large"),
+    "MIN_KNOT_RANGE": (
+        limits.MIN_KNOT_RANGE,
+        "knot range (last - first) relative to max(1, |knot|): below it the knots lose their digits",
+        "knot_range_too_small",
+    ),
     "MIN_KNOT_SPACING": (
         limits.MIN_KNOT_SPACING,
         "distinct knots closer than this x the knot range",
@@ -211,7 +238,7 @@ def limits_markdown(settings: Settings | None = None) -> str:
         "Every limit the service enforces, its environment variable, its default and the problem code a "
         "violation answers (application/problem+json with `code` and the offending `field`). Generated from "
         "`service/settings.py` (`SETTINGS_DOC`, `GEOMETRY_LIMITS`); `tests/test_hostile.py` keeps this file "
-        "in step.",
+        "in step. Validation errors list the first 20 errors (`errors`) and their count (`error_count`).",
         "",
         "## Service settings (`Settings`, overridable by environment variables)",
         "",
@@ -247,7 +274,10 @@ def limits_markdown(settings: Settings | None = None) -> str:
         "report it); the worker is replaced and other requests are unaffected |",
         "| 422 | unreadable_file | a worker died of a fault signal while reading an uploaded file that passed "
         "the layout checks: the file is what crashed the reader |",
-        "| 503 | service_unavailable | no worker became free in time, or the pool is shutting down; retry |",
+        "| 503 | service_busy | every worker is busy and `max_queue` jobs wait, or no worker became free within "
+        "`queue_timeout`; the answer carries Retry-After |",
+        "| 503 | service_unavailable | the pool is shutting down, or two workers in a row were gone before the "
+        "job started; retry |",
         "| 504 | job_timeout | the job outlived `job_timeout`; the worker was killed and replaced |",
         "",
     ]

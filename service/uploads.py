@@ -7,6 +7,8 @@ the kernel, against the limits in ``Settings``: a violation answers 422 naming `
 STEP (ISO 10303-21): the ``ISO-10303-21;`` start, a ``HEADER;`` section and a ``DATA;`` section each
 closed by ``ENDSEC;``, the ``END-ISO-10303-21;`` end, at most ``max_step_entities`` instances and
 parentheses nested at most ``max_step_depth`` deep (strings and comments excluded), balanced.
+The checks run in the worker that reads the file (the ``import`` job), never on the server's event loop;
+they are linear in the file's size (16 MiB of adversarial text is refused in well under a second).
 IGES: 80-column records (section letter in column 73, sequence number in 74-80), section letters S, G,
 D, P, T in order, the T record's counts, and at most
 ``max_iges_entities`` directory entries.
@@ -14,7 +16,11 @@ D, P, T in order, the T record's counts, and at most
 
 from __future__ import annotations
 
+import asyncio
+import hashlib
 import re
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
 
@@ -22,12 +28,14 @@ import numpy as np
 
 from surfbridge.converters.core.errors import InvalidInput
 
-__all__ = ["UploadLimits", "sniff_format", "check_step", "check_iges", "check_upload"]
+__all__ = ["UploadLimits", "sniff_format", "check_step", "check_iges", "check_upload", "CrashMemory", "run_upload"]
 
-#: a STEP string literal ('' escapes a quote inside) and a comment.
 #: a string literal or a comment, whichever starts first (one left-to-right pass: an apostrophe inside a
-#: comment starts no string, and ``/*`` inside a string starts no comment).
-_STEP_STRING_OR_COMMENT = re.compile(rb"'(?:[^']|'')*'|/\*.*?\*/", re.S)
+#: comment starts no string, and ``/*`` inside a string starts no comment). A quote inside a string is
+#: written '' (two strings back to back here, the same for the checks). Linear time: an unterminated string
+#: or comment runs to the end of the text instead of being retried from every later start (the lazy
+#: ``/\*.*?\*/`` was quadratic on ``/* `` x 20,000: 9 s).
+_STEP_STRING_OR_COMMENT = re.compile(rb"'[^']*(?:'|\Z)|/\*(?:.*?\*/|.*\Z)", re.S)
 _STEP_ENTITY = re.compile(rb"#\s*\d+\s*=")
 _FIELD = ("file",)
 
@@ -73,10 +81,10 @@ def sniff_format(data: bytes) -> str:
 def _max_depth(text: bytes) -> tuple[int, int]:
     """(deepest parenthesis nesting, final balance) of ``text`` (strings and comments already removed)."""
     arr = np.frombuffer(text, dtype=np.uint8)
-    step = (arr == 0x28).astype(np.int32) - (arr == 0x29).astype(np.int32)
+    step = (arr == 0x28).view(np.int8) - (arr == 0x29).view(np.int8)
     if step.size == 0:
         return 0, 0
-    depth = np.cumsum(step)
+    depth = np.cumsum(step, dtype=np.int32)
     if depth.min() < 0:
         return int(depth.max()), -1
     return int(depth.max()), int(depth[-1])
@@ -88,11 +96,36 @@ def check_step(data: bytes, limits: UploadLimits) -> None:
     Raises:
         InvalidInput: ``malformed_step`` (layout) or ``step_too_complex`` (entities, nesting), field ``file``.
     """
-    body = _STEP_STRING_OR_COMMENT.sub(lambda m: b"''" if m.group(0)[:1] == b"'" else b" ", data)
+    # strings and comments: a bounded number (each costs a Python call below)
+    tokens = data.count(b"'") // 2 + data.count(b"/*")
+    if tokens > 4 * limits.max_step_entities + 1000:
+        raise _refuse(
+            f"the STEP file holds about {tokens} strings and comments, over the limit of "
+            f"{4 * limits.max_step_entities + 1000} (4 per entity instance)",
+            "step_too_complex",
+        )
+    unterminated: list[bytes] = []
+
+    def blank(m: re.Match[bytes]) -> bytes:
+        text = m.group(0)
+        if text[:1] == b"'":
+            if len(text) == 1 or text[-1:] != b"'":
+                unterminated.append(b"string")
+            return b"''"
+        if not text.endswith(b"*/") or len(text) < 4:
+            unterminated.append(b"comment")
+        return b" "
+
+    body = _STEP_STRING_OR_COMMENT.sub(blank, data)
+    if unterminated:
+        raise _refuse(
+            f"the STEP file has an unterminated {unterminated[0].decode()} (a truncated or damaged file)",
+            "malformed_step",
+        )
     text = body.lstrip()
     if not text.startswith(b"ISO-10303-21"):
         raise _refuse("a STEP file starts with ISO-10303-21;", "malformed_step")
-    compact = re.sub(rb"\s+", b"", text)
+    compact = text.translate(None, b" \t\r\n\f\v")
     for token in (b"HEADER;", b"DATA;", b"ENDSEC;"):
         if token not in compact:
             raise _refuse(f"the STEP file has no {token.decode()} (a truncated or damaged file)", "malformed_step")
@@ -177,3 +210,60 @@ def check_upload(data: bytes, fmt: str | None, limits: UploadLimits) -> str:
     else:  # pragma: no cover - the route's pattern allows step, iges and brep only
         raise _refuse(f"unknown exchange format {fmt!r}", "unknown_format")
     return fmt
+
+
+class CrashMemory:
+    """Fingerprints (SHA-256) of uploads that crashed the reader, the most recent ``capacity`` of them: the same
+    bytes sent again are refused at once, without costing another worker. Thread-safe."""
+
+    def __init__(self, capacity: int = 10_000) -> None:
+        self.capacity = capacity
+        self._seen: OrderedDict[str, int | None] = OrderedDict()
+        self._lock = threading.Lock()
+
+    def remember(self, digest: str, exitcode: int | None) -> None:
+        with self._lock:
+            self._seen[digest] = exitcode
+            self._seen.move_to_end(digest)
+            while len(self._seen) > self.capacity:
+                self._seen.popitem(last=False)
+
+    def crashed(self, digest: str) -> bool:
+        with self._lock:
+            return digest in self._seen
+
+    def __len__(self) -> int:
+        return len(self._seen)
+
+
+def _unreadable(message: str) -> InvalidInput:
+    return InvalidInput(message, code="unreadable_file", field=_FIELD)
+
+
+async def run_upload(pool: Any, memory: CrashMemory, name: str, kwargs: dict[str, Any]) -> Any:
+    """Run a job reading the upload ``kwargs["data"]`` on the pool (waiting on the event loop).
+
+    A kernel fault of the worker while it reads the file answers 422 ``unreadable_file`` naming ``file`` (the
+    file is what crashed the reader) and its fingerprint is remembered: the same bytes are then refused at
+    once. Any other crash stays 500.
+
+    Raises:
+        InvalidInput: ``unreadable_file``, or the job's own refusals (layout checks, ...).
+    """
+    from .pool import WorkerCrashed
+
+    data: bytes = kwargs["data"]
+    # hashlib releases the GIL on large buffers: the event loop keeps serving while 16 MiB are hashed
+    digest = await asyncio.to_thread(lambda: hashlib.sha256(data).hexdigest())
+    if memory.crashed(digest):
+        raise _unreadable("this file crashed the reader before (same SHA-256); it cannot be read")
+    try:
+        return await pool.arun(name, kwargs)
+    except WorkerCrashed as exc:
+        if not exc.kernel_fault:
+            raise
+        memory.remember(digest, exc.exitcode)
+        raise _unreadable(
+            f"the file crashed the reader (worker exit code {exc.exitcode}); it passed the layout checks but "
+            "cannot be read"
+        ) from exc

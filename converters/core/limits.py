@@ -22,6 +22,8 @@ __all__ = [
     "MIN_WEIGHT",
     "MAX_WEIGHT_RATIO",
     "MIN_KNOT_SPACING",
+    "MAX_KNOT",
+    "MIN_KNOT_RANGE",
     "MAX_DERIVATIVE_ORDER",
     "MAX_CHECK_SAMPLES",
     "MIN_MODEL_SIZE",
@@ -42,6 +44,10 @@ MIN_WEIGHT = 1.0e-9
 MAX_WEIGHT_RATIO = 1.0e9
 #: distinct knots closer than this, relative to the knot span of the vector, are refused.
 MIN_KNOT_SPACING = 1.0e-9
+#: |knot| of any knot vector: every knot range (last - first) is then finite (knots near 1e308 overflowed it).
+MAX_KNOT = 1.0e9
+#: smallest knot range relative to max(1, |knot|): a narrower range keeps too few digits of the parameter.
+MIN_KNOT_RANGE = 1.0e-9
 #: highest derivative order served by /v1/evaluate.
 MAX_DERIVATIVE_ORDER = 2
 #: samples per direction in a cross-check grid.

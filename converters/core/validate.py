@@ -22,6 +22,7 @@ __all__ = [
     "point_field",
     "choice_field",
     "check_nder",
+    "check_knot_values",
     "frozen",
     "read_only",
 ]
@@ -225,3 +226,32 @@ def check_nder(nder: Any) -> int:
             field=("nder",),
         )
     return int(nder)
+
+
+def check_knot_values(knots: np.ndarray, field: Sequence[str | int]) -> np.ndarray:
+    """Knot values (finite, sorted or not) within ``limits.MAX_KNOT``, whose range (last - first) is at least
+    ``limits.MIN_KNOT_RANGE`` x max(1, |knot|): the range and every parameter in it are then finite numbers
+    with digits to spare (knots near 1e308 overflowed the range to infinity).
+
+    Raises:
+        InvalidInput: ``knot_too_large`` naming the first knot over the limit, or ``knot_range_too_small``.
+    """
+    big = np.abs(knots) > limits.MAX_KNOT
+    if big.any():
+        i = int(np.flatnonzero(big)[0])
+        raise InvalidInput(
+            f"|knot| must be <= {limits.MAX_KNOT:g}, got {float(knots[i]):.17g}",
+            code="knot_too_large",
+            field=(*field, i),
+        )
+    if knots.size >= 2:
+        scale = max(1.0, float(np.max(np.abs(knots))))
+        span = float(knots[-1] - knots[0])
+        if 0.0 < span < limits.MIN_KNOT_RANGE * scale:
+            raise InvalidInput(
+                f"the knot range {span:.3g} must be at least {limits.MIN_KNOT_RANGE:g} x max(1, |knot|) "
+                f"= {limits.MIN_KNOT_RANGE * scale:.3g} (too few digits of the parameter are left)",
+                code="knot_range_too_small",
+                field=tuple(field),
+            )
+    return knots

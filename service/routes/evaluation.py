@@ -9,12 +9,15 @@ import numpy as np
 from fastapi import APIRouter
 from fastapi.responses import Response
 
+from surfbridge.converters.core.errors import KernelError
+
+from ..offload import JobRoute
 from ..schemas import EvaluateRequest, EvaluateResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
 __all__ = ["router"]
 
-router = APIRouter()
+router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 
 def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
@@ -27,9 +30,15 @@ def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
             return o.item()
         raise TypeError(type(o).__name__)
 
-    return Response(
-        json.dumps(payload, default=conv, allow_nan=False), status_code=status, media_type="application/json"
-    )
+    try:
+        text = json.dumps(payload, default=conv, allow_nan=False)
+    except ValueError as exc:  # a non-finite number: never handed to the client (nor a 500)
+        raise KernelError(
+            "the evaluation gave non-finite numbers (the surface's values overflow); scale the surface down",
+            code="non_finite_result",
+            field=("surface",),
+        ) from exc
+    return Response(text, status_code=status, media_type="application/json")
 
 
 @router.post("/v1/evaluate", tags=["geometry"], responses=ERRORS, response_model=EvaluateResponse)

@@ -7,12 +7,13 @@ from importlib import metadata
 from typing import Annotated, Any
 
 import numpy as np
-from fastapi import APIRouter, Path
+from fastapi import APIRouter, Path, Request
 
 import surfbridge
 from surfbridge.converters.examples import EXAMPLES, example
 
 from ..errors import NotFound
+from ..pool import Pool
 from ..schemas import ExampleInfo, Problem, VersionResponse
 
 __all__ = ["router", "app_version"]
@@ -25,23 +26,33 @@ def app_version() -> str:
 
 
 @router.get("/healthz", tags=["meta"])
-def healthz() -> dict[str, str]:
-    """Liveness."""
+async def healthz() -> dict[str, str]:
+    """Liveness: answered on the event loop, never waiting for a thread or a worker."""
     return {"status": "ok"}
 
 
-@router.get("/v1/version", tags=["meta"])
-def version() -> VersionResponse:
-    """surfbridge, OCCT, Python and numpy versions."""
-    from surfbridge.converters import occt
+async def _occt_version(request: Request) -> str:
+    """OCCT's version, asked of a worker once (cheap lane) and kept: the server process never loads OCP."""
+    known = getattr(request.app.state, "occt_version", None)
+    if isinstance(known, str):
+        return known
+    pool: Pool = request.app.state.pool
+    found = str(await pool.arun("version", {}, cheap=True))
+    request.app.state.occt_version = found
+    return found
 
+
+@router.get("/v1/version", tags=["meta"])
+async def version(request: Request) -> VersionResponse:
+    """surfbridge, OCCT, Python and numpy versions (OCCT's as a worker reports it)."""
+    occt = await _occt_version(request)
     try:
         b3d: str | None = metadata.version("build123d")
     except metadata.PackageNotFoundError:  # pragma: no cover - build123d is a dependency
         b3d = None
     return VersionResponse(
         surfbridge=app_version(),
-        occt=occt.occt_version(),
+        occt=occt,
         python=platform.python_version(),
         numpy=np.__version__,
         build123d=b3d,

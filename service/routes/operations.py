@@ -10,6 +10,7 @@ from fastapi.responses import JSONResponse, Response
 
 from .. import engine
 from ..errors import NotFound
+from ..offload import JobRoute
 from ..pool import Pool
 from ..schemas import (
     AnalyzeRequest,
@@ -30,7 +31,7 @@ from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
 __all__ = ["router"]
 
-router = APIRouter()
+router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 
 def _operation(name: str, req: Any, pool: Pool, settings: Settings, exclude: frozenset[str] = frozenset()) -> Any:

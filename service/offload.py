@@ -1,0 +1,237 @@
+"""JSON geometry routes served in a worker: the body is validated, the route run and its answer encoded there.
+
+The server process of a JSON geometry route (a sync ``POST`` endpoint with a pydantic body) only reads
+the body's bytes and relays the bytes a worker answers: validating a large body (10^6 parameter pairs:
+seconds of CPU with the GIL held), running the route and serializing its answer (millions of floats)
+all happen in the worker, so the event loop never waits for them and ``/healthz`` answers at once.
+
+The routers' ``route_class`` (``JobRoute``) gives every such route this handler; the endpoint functions are
+unchanged and run in the worker with an ``InlinePool`` (the job runs right there). With ``workers = 0``
+the same code runs in a thread of the server process. Errors keep the HTTP contract: a body that fails
+validation answers 422 problem+json with the first ``MAX_ERRORS`` errors and their total count.
+
+A request is *cheap* (the pool's cheap lane) when its body is small and its route's work is bounded by a
+small number the body states (``cheap_request``).
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import re
+from collections.abc import Callable, Coroutine
+from functools import cache
+from typing import Annotated, Any, get_args, get_origin, get_type_hints
+
+from fastapi import Request
+from fastapi.responses import Response
+from fastapi.routing import APIRoute
+from pydantic import BaseModel, TypeAdapter, ValidationError
+
+from .errors import MAX_ERRORS, RequestInvalid
+from .pool import InlinePool, Pool
+from .settings import Settings
+
+__all__ = ["JobRoute", "serve", "cheap_request", "route_key", "MAX_ERRORS", "CHEAP_BODY_BYTES"]
+
+#: bodies up to this size may be cheap.
+CHEAP_BODY_BYTES = 64 * 1024
+#: points (params or grid) of a cheap evaluation.
+CHEAP_EVAL_POINTS = 20_000
+#: routes whose work is bounded by the body's own size (no mesh, no OCCT check grid).
+_CHEAP_PATHS = frozenset(
+    {
+        "/v1/convert",
+        "/v1/operations/split",
+        "/v1/operations/elevate",
+        "/v1/operations/insert-knots",
+        "/v1/operations/extract-bezier",
+    }
+)
+
+
+def route_key(route: APIRoute) -> str:
+    """``"POST /v1/evaluate"``: how the server names a route to the worker."""
+    return f"{','.join(sorted(route.methods or ()))} {route.path_format}"
+
+
+def _base(annotation: Any) -> Any:
+    return get_args(annotation)[0] if get_origin(annotation) is Annotated else annotation
+
+
+def _body_param(route: APIRoute) -> tuple[str, type[BaseModel]] | None:
+    hints = get_type_hints(route.endpoint, include_extras=True)
+    for name in inspect.signature(route.endpoint).parameters:
+        base = _base(hints.get(name))
+        if isinstance(base, type) and issubclass(base, BaseModel):
+            return name, base
+    return None
+
+
+def _offloadable(route: APIRoute) -> bool:
+    if route.methods != {"POST"} or inspect.iscoroutinefunction(route.endpoint):
+        return False
+    hints = get_type_hints(route.endpoint, include_extras=True)
+    bases = {_base(hints.get(n)) for n in inspect.signature(route.endpoint).parameters}
+    return Pool in bases and _body_param(route) is not None
+
+
+def cheap_request(path: str, body: bytes) -> bool:
+    """True when a request's work is bounded by small numbers: a small body on a route that does no
+    meshing and no OCCT check grid, or an evaluation of at most ``CHEAP_EVAL_POINTS`` points."""
+    if len(body) > CHEAP_BODY_BYTES:
+        return False
+    if path in _CHEAP_PATHS:
+        return True
+    if path != "/v1/evaluate":
+        return False
+    try:
+        spec = json.loads(body)
+    except ValueError:
+        return True  # refused at once by validation
+    if not isinstance(spec, dict):
+        return True
+    grid, params = spec.get("grid"), spec.get("params")
+    if isinstance(grid, dict):
+        nu, nv = grid.get("nu"), grid.get("nv")
+        return isinstance(nu, int) and isinstance(nv, int) and nu * nv <= CHEAP_EVAL_POINTS
+    return not isinstance(params, list) or len(params) <= CHEAP_EVAL_POINTS
+
+
+_LINE_COLUMN = re.compile(r"line (\d+) column (\d+)")
+
+
+def _byte_offset(body: bytes, message: str) -> int | None:
+    m = _LINE_COLUMN.search(message)
+    if m is None:
+        return None
+    line, column = int(m.group(1)), int(m.group(2))
+    lines = body.split(b"\n", line - 1)
+    return sum(len(x) + 1 for x in lines[: line - 1]) + column - 1
+
+
+def _parse_error(exc: ValidationError, body: bytes) -> RequestInvalid | None:
+    """The body is not JSON (or is empty): 422 naming ``body`` with the byte offset in the detail."""
+    first = exc.errors(include_url=False, include_input=False)[0]
+    if first.get("type") != "json_invalid":
+        return None
+    if not body.strip():
+        return RequestInvalid("the request body is required (a JSON object)", code="schema_missing", field=("body",))
+    msg = str(first.get("msg", ""))
+    offset = _byte_offset(body, msg)
+    where = f" at byte offset {offset}" if offset is not None else ""
+    return RequestInvalid(f"the request body could not be parsed{where} ({msg})", code="invalid_body", field=("body",))
+
+
+def validation_problem(exc: ValidationError, prefix: tuple[str | int, ...] = ()) -> RequestInvalid:
+    """A pydantic error as the 422 problem: the first ``MAX_ERRORS`` errors (field, code, message) and the count."""
+    from surfbridge.schema import locate
+
+    from .errors import field_path
+
+    listed = []
+    first_loc: tuple[str | int, ...] = ()
+    for e in exc.errors(include_url=False, include_input=False, include_context=False)[:MAX_ERRORS]:
+        loc = (*prefix, *locate(e.get("loc", ())))
+        first_loc = first_loc or loc
+        listed.append(
+            {"field": field_path(loc), "code": str(e.get("type", "invalid")), "message": str(e.get("msg", ""))}
+        )
+    first = listed[0]
+    out = RequestInvalid(
+        f"{first['field']}: {first['message']}" if first["field"] else first["message"],
+        code=f"schema_{first['code']}",
+        field=first_loc or ("body",),
+    )
+    out.errors = listed
+    out.error_count = exc.error_count()
+    return out
+
+
+@cache
+def _routes() -> dict[str, APIRoute]:
+    from .routes import ROUTERS
+
+    return {route_key(r): r for router in ROUTERS for r in router.routes if isinstance(r, APIRoute)}
+
+
+def _encode(route: APIRoute, result: Any) -> tuple[int, str | None, list[tuple[str, str]], bytes]:  # an Answer
+    """The endpoint's return value as (status, media type, headers, body), as FastAPI would send it."""
+    if isinstance(result, Response):
+        headers = [
+            (k.decode("latin-1"), v.decode("latin-1")) for k, v in result.raw_headers if k.lower() != b"content-length"
+        ]
+        return result.status_code, result.media_type, headers, bytes(result.body)
+    model = route.response_model
+    adapter: TypeAdapter[Any] = TypeAdapter(model if model is not None else Any)
+    value = (
+        result
+        if model is not None and isinstance(model, type) and isinstance(result, model)
+        else adapter.validate_python(result)
+    )
+    return route.status_code or 200, "application/json", [], adapter.dump_json(value, by_alias=True)
+
+
+def serve(
+    key: str, body: bytes, path_params: dict[str, str], settings: Settings
+) -> tuple[int, str | None, list[tuple[str, str]], bytes]:
+    """Run route ``key`` on a raw JSON body (in a worker): validate, call the endpoint, encode its answer.
+
+    Raises:
+        RequestInvalid: the body or a path parameter fails validation (422, errors capped).
+        SurfbridgeError: whatever the endpoint raises.
+    """
+    from . import jobs
+
+    route = _routes()[key]
+    hints = get_type_hints(route.endpoint, include_extras=True)
+    args: dict[str, Any] = {}
+    for name in inspect.signature(route.endpoint).parameters:
+        base = _base(hints.get(name))
+        if base is Settings:
+            args[name] = settings
+        elif base is Pool:
+            args[name] = InlinePool(jobs.run)
+        elif isinstance(base, type) and issubclass(base, BaseModel):
+            try:
+                args[name] = base.model_validate_json(body)
+            except ValidationError as exc:
+                raise _parse_error(exc, body) or validation_problem(exc) from None
+        else:
+            try:
+                args[name] = TypeAdapter(hints[name]).validate_python(path_params.get(name))
+            except ValidationError as exc:
+                raise validation_problem(exc, (name,)) from None
+    return _encode(route, route.endpoint(**args))
+
+
+def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+    key = route_key(route)
+
+    async def handle(request: Request) -> Response:
+        pool: Pool = request.app.state.pool
+        settings: Settings = request.app.state.settings
+        body = await request.body()
+        status, media_type, headers, content = await pool.arun(
+            "route",
+            {"route": key, "body": body, "path_params": dict(request.path_params), "settings": settings},
+            cheap=cheap_request(route.path_format, body),
+        )
+        from .pool import JOB_INFO
+
+        info = JOB_INFO.get()
+        if info is not None:
+            info["job"] = route.name
+        return Response(content, status_code=status, media_type=media_type, headers=dict(headers))
+
+    return handle
+
+
+class JobRoute(APIRoute):
+    """The route class of the geometry routers: a JSON geometry route (a sync POST endpoint with a pydantic body
+    and the pool) is served through a worker (``serve``); any other route is FastAPI's own."""
+
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        if _offloadable(self):
+            return _handler(self)
+        return super().get_route_handler()

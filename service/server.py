@@ -1,0 +1,59 @@
+"""The HTTP server's connection protocol: uvicorn's h11 protocol with a deadline on the request headers.
+
+uvicorn closes idle keep-alive connections but has no deadline for headers that trickle in (a client
+sending one byte every few seconds keeps a connection, and its memory, for ever). A connection whose
+request line and headers are not complete ``header_timeout`` seconds after the request's first byte (or
+after the connection opened) is closed here. The body's deadline is the app's (``BodyLimit``, 408).
+"""
+
+from __future__ import annotations
+
+import asyncio
+
+import h11
+from uvicorn.protocols.http.h11_impl import H11Protocol
+
+__all__ = ["protocol_with_header_timeout"]
+
+
+def protocol_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
+    """An ``H11Protocol`` subclass that closes a connection whose headers take over ``header_timeout`` s."""
+
+    class HeaderDeadlineProtocol(H11Protocol):
+        _header_timer: asyncio.TimerHandle | None = None
+
+        def _arm(self) -> None:
+            if self._header_timer is None:
+                self._header_timer = self.loop.call_later(header_timeout, self._expire)
+
+        def _disarm(self) -> None:
+            if self._header_timer is not None:
+                self._header_timer.cancel()
+                self._header_timer = None
+
+        def _expire(self) -> None:
+            self._header_timer = None
+            if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
+                self.logger.info("closing a connection whose request headers took over %g s", header_timeout)
+                self.transport.close()
+
+        def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
+            super().connection_made(transport)
+            self._arm()
+
+        def data_received(self, data: bytes) -> None:
+            super().data_received(data)
+            if self.conn.their_state is h11.IDLE:
+                self._arm()  # headers incomplete: the deadline runs from the request's first byte
+            else:
+                self._disarm()
+
+        def on_response_complete(self) -> None:
+            super().on_response_complete()
+            self._disarm()  # the next request's deadline starts with its first byte (keep-alive covers idling)
+
+        def connection_lost(self, exc: Exception | None) -> None:
+            self._disarm()
+            super().connection_lost(exc)
+
+    return HeaderDeadlineProtocol
