@@ -275,9 +275,7 @@ def _url_host(host: str) -> str:
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
-    import uvicorn
-
-    from .app import create_app
+    from .app import create_app, serve
     from .logs import configure
     from .settings import Settings
     from .viewer import STATIC
@@ -292,7 +290,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     viewer = f"viewer {base}/" if (STATIC / "index.html").is_file() else "viewer not built"
     # on stdout: stderr carries the (JSON) request log
     print(f"surfbridge: {viewer}  API docs {base}/docs  OpenAPI {base}/openapi.json", flush=True)
-    uvicorn.run(app, host=host, port=port, log_level=args.log_level, access_log=False)
+    serve(app, host, port, args.log_level)  # uvicorn with the header deadline (service.app.serve)
     return EXIT_OK
 
 

@@ -67,6 +67,7 @@ from surfbridge.schema import (  # noqa: F401 - the value models, re-exported fo
     LatticeModel,
     Point,
     PolyKnot,
+    Real,
     RevolutionModel,
     SkinningModel,
     SphereModel,
@@ -93,8 +94,9 @@ class Grid(_Model):
 
 class EvaluateRequest(_Model):
     surface: SurfaceModel
-    params: list[Annotated[list[float], Field(min_length=2, max_length=3)]] | None = Field(
+    params: list[Annotated[list[Real], Field(min_length=2, max_length=3)]] | None = Field(
         None,
+        fail_fast=True,  # the first bad pair refuses the body: 10^6 bad pairs cost no 10^6 errors
         description="[[u, v], ...] (give params or grid); triangular kinds also take barycentric [u, v, w] "
         "(summing to 1) or, with a domain_triangle, Cartesian [x, y]",
     )

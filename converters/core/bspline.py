@@ -13,7 +13,7 @@ from .basis import compress_knots, expand_knots
 from .errors import InvalidInput
 from .evaluation import NAMES, NORMAL_EPS
 from .surface import Conversion, Domain, Surface, identity_map
-from .validate import as_float_array, check_degree, check_pole_grid, check_weights, frozen
+from .validate import as_float_array, check_degree, check_knot_values, check_pole_grid, check_weights, frozen
 
 __all__ = ["BSplineSurface", "check_knots", "unroll_periodic"]
 
@@ -40,7 +40,7 @@ def check_knots(
         InvalidInput: naming the rule that failed.
     """
     kf, mf = (f"{field_prefix}_knots", f"{field_prefix}_mults") if field_prefix else ("knots", "mults")
-    k = as_float_array(knots, (kf,), ndim=1)
+    k = check_knot_values(as_float_array(knots, (kf,), ndim=1), (kf,))
     try:
         m_raw = np.asarray(mults)
     except (ValueError, TypeError) as exc:  # pragma: no cover - numpy accepts almost anything

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
+from ..offload import JobRoute
 from ..schemas import ConvertRequest, ConvertResponse, CrosscheckRequest, CrosscheckResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
 __all__ = ["router"]
 
-router = APIRouter()
+router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 
 @router.post("/v1/convert", tags=["geometry"], responses=ERRORS)

@@ -1,6 +1,6 @@
 """Files in and out: ``/v1/export/{format}``, ``/v1/import`` (STEP, IGES) and ``/v1/ffd/mesh`` (a deformed mesh).
 
-The uploads are read on the event loop; their layout checks and the jobs run in the thread pool.
+The uploads are read on the event loop; their layout checks and the jobs run in a worker.
 """
 
 from __future__ import annotations
@@ -11,22 +11,22 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Path, Query, Request
 from fastapi.responses import Response
 from pydantic import ValidationError
-from starlette.concurrency import run_in_threadpool
 
 import surfbridge.converters as converters
 from surfbridge.converters.core.errors import prefixed
 from surfbridge.schema import invalid_input
 
 from .. import engine
+from ..offload import JobRoute
 from ..pool import Pool, WorkerCrashed
 from ..schemas import ExportRequest, ImportResponse, LatticeModel
 from ..settings import Settings
-from ..uploads import UploadLimits, check_upload
+from ..uploads import UploadLimits, run_upload
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
 __all__ = ["router", "ExportFormat", "run_upload_job"]
 
-router = APIRouter()
+router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 #: the export formats as a path-parameter enum, made from the one table in ``engine``.
 ExportFormat = Enum("ExportFormat", {k: k for k in engine.EXPORT_FORMATS}, type=str)  # type: ignore[misc]
@@ -152,8 +152,9 @@ async def import_(
             data = await upload.read()
     else:
         data = await request.body()
-    fmt = await run_in_threadpool(check_upload, data, format, _upload_limits(s))
-    result = await run_in_threadpool(run_upload_job, pool, "import", {"data": data, "format": fmt})
+    # the layout checks run in the worker, before its reader (never on the event loop)
+    kwargs = {"data": data, "format": format, "limits": _upload_limits(s)}
+    result = await run_upload(pool, request.app.state.crashed_files, "import", kwargs)
     return ImportResponse.model_validate(result)
 
 
@@ -216,8 +217,7 @@ async def ffd_mesh(
         lattice = LatticeModel.model_validate_json(lattice_text)
     except ValidationError as exc:
         raise prefixed(invalid_input(exc), "lattice") from None
-    out = await run_in_threadpool(
-        run_upload_job, pool, "ffd_mesh", {"data": data, "format": fmt, "lattice": lattice, "settings": s}
-    )
+    kwargs = {"data": data, "format": fmt, "lattice": lattice, "settings": s}
+    out = await run_upload(pool, request.app.state.crashed_files, "ffd_mesh", kwargs)
     headers = {"Content-Disposition": f'attachment; filename="{out.filename}"', **out.headers}
     return Response(out.data, media_type=out.media_type, headers=headers)
