@@ -30,6 +30,9 @@ __all__ = [
     "EXACT_RELATIVE_TOLERANCE",
     "point_tolerance",
     "ModelCheckReport",
+    "FaceFigures",
+    "BodyFigures",
+    "FIGURE_RTOL",
     "crosscheck_model",
     "trimmed_samples",
 ]
@@ -46,6 +49,11 @@ EXACT_RELATIVE_TOLERANCE = 1e-11
 DERIVATIVE_RELATIVE_TOLERANCE = 1e-9
 #: normal angle tolerance in degrees.
 NORMAL_ANGLE_TOLERANCE_DEG = 1e-6
+#: relative tolerance of a body's area and volume, native against OCCT's ``BRepGProp``. Measured on the 14 real
+#: files: native and OCCT agree within 2e-10 on most; the worst, a file of 133 faces whose faces carry cubic
+#: pcurves of 46 spans, within 1.9e-6 in area (2e-5 on single faces, where a dense sampling sides with the
+#: native figure) and 4.7e-5 in volume (a divergence-theorem volume carries the file's own gaps between faces).
+FIGURE_RTOL = 1e-4
 
 
 class Kernel(Protocol):
@@ -361,22 +369,56 @@ def _operation_checks(patches: Sequence[BSplineSurface], kernel: Kernel, tol: fl
 
 
 @dataclass(frozen=True)
+class FaceFigures:
+    """One face's area: native (``converters.ops.mass``: Green's theorem on its loops) and OCCT's
+    (``BRepGProp`` on the built face)."""
+
+    body: int
+    face: int
+    name: str | None
+    kind: str
+    area: float
+    area_occt: float | None
+
+
+@dataclass(frozen=True)
+class BodyFigures:
+    """One body: OCCT's sewing and validity, and its area and volume native and by OCCT."""
+
+    body: int
+    name: str | None
+    kind: str
+    faces: int
+    free_edges: int
+    valid: bool
+    area: float
+    area_occt: float
+    volume: float | None
+    volume_occt: float | None
+
+
+@dataclass(frozen=True)
 class ModelCheckReport:
     """The cross-check of a model: per face, the native evaluator against OCCT on the patches, at samples
-    inside the face's loops (the trimmed region) and on the loops themselves; ``passed`` is their
-    conjunction. The model-level figures (sewing, free edges, BRepCheck, area and volume) are OCCT's and
-    come with the export (``X-Surfbridge-*`` headers)."""
+    inside the face's loops (the trimmed region) and on the loops themselves (``checks``, one per face);
+    per body (``bodies``, when OCCT built the model), its free edges after sewing, BRepCheck, and its
+    area and volume integrated natively against OCCT's. ``passed`` is the conjunction of the face checks
+    and ``body_checks`` (free edges of solids, validity, area and volume within ``figure_rtol``)."""
 
     passed: bool
     max_point_deviation: float
     faces: int
     samples: int
     checks: tuple[Check, ...]
-
+    face_figures: tuple[FaceFigures, ...] = ()
+    bodies: tuple[BodyFigures, ...] = ()
+    body_checks: tuple[Check, ...] = ()
+    area: float | None = None
+    area_occt: float | None = None
+    volume: float | None = None
+    volume_occt: float | None = None
     def to_dict(self) -> dict[str, Any]:
-        out = asdict(self)
-        out["checks"] = [asdict(c) for c in self.checks]
-        return out
+        return asdict(self)
 
 
 def trimmed_samples(face: Face, samples: int) -> tuple[np.ndarray, np.ndarray]:
@@ -409,10 +451,16 @@ def _inside_many(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 
 def crosscheck_model(
-    model: Model, kernel: Kernel, samples: int = 21, tolerance: float | None = None
+    model: Model,
+    kernel: Kernel,
+    samples: int = 21,
+    tolerance: float | None = None,
+    built: Any = None,
+    figure_rtol: float = FIGURE_RTOL,
 ) -> ModelCheckReport:
     """Every face of ``model``: its native evaluator against OCCT's evaluation of its converted patches at
-    the face's trimmed samples (``trimmed_samples``).
+    the face's trimmed samples (``trimmed_samples``); with ``built`` (``kernel.model_shape(model)``), every
+    body's sewing, validity, area and volume, native against OCCT.
 
     Args:
         model: the model.
@@ -420,6 +468,8 @@ def crosscheck_model(
         samples: grid values per direction of each face's domain.
         tolerance: absolute point tolerance; default ``point_tolerance`` of each face's conversion with
             the model's size.
+        built: the model as OCCT built it, for the body figures (None: faces only).
+        figure_rtol: relative tolerance of native against OCCT areas and volumes (per body).
 
     Raises:
         InvalidInput: ``samples_out_of_range``, ``bad_tolerance``.
@@ -443,4 +493,52 @@ def crosscheck_model(
         dev = float(np.linalg.norm(native - theirs, axis=-1).max()) if u.size else 0.0
         worst, total = max(worst, dev), total + int(u.size)
         checks.append(Check(f"bodies.{b}.faces.{f}", dev, tol, dev <= tol, f"{u.size} samples in the trimmed region"))
-    return ModelCheckReport(all(c.passed for c in checks), worst, len(checks), total, tuple(checks))
+    if built is None:
+        return ModelCheckReport(all(c.passed for c in checks), worst, len(checks), total, tuple(checks))
+    return _with_figures(model, built, checks, worst, total, figure_rtol)
+
+
+def _relative(a: float, b: float) -> float:
+    return abs(a - b) / max(abs(b), 1e-300)
+
+
+def _with_figures(
+    model: Model, built: Any, checks: list[Check], worst: float, total: int, rtol: float
+) -> ModelCheckReport:
+    from .ops.mass import model_figures
+
+    native = model_figures(model)
+    faces: list[FaceFigures] = []
+    bodies: list[BodyFigures] = []
+    body_checks: list[Check] = []
+    k = 0
+    for b, (body, bb) in enumerate(zip(model.bodies, built.bodies, strict=True)):
+        occt_areas = bb.face_areas(len(body.faces))
+        for f, face in enumerate(body.faces):
+            faces.append(FaceFigures(b, f, face.name, face.surface.kind, native.faces[k].area, occt_areas[f]))
+            k += 1
+        vol, vol_occt = native.body_volumes[b], bb.volume
+        bodies.append(
+            BodyFigures(
+                b, body.name, body.kind, len(body.faces), int(bb.free_edges), bool(bb.valid),
+                native.body_areas[b], float(bb.area), vol, vol_occt,
+            )
+        )
+        where = f"bodies.{b}"
+        rel = _relative(native.body_areas[b], bb.area)
+        body_checks.append(Check(f"{where}.area", rel, rtol, rel <= rtol, "relative difference, native vs BRepGProp"))
+        if vol is not None and vol_occt is not None:
+            rel = _relative(vol, vol_occt)
+            body_checks.append(
+                Check(f"{where}.volume", rel, rtol, rel <= rtol, "relative difference, native vs BRepGProp")
+            )
+        if body.kind == "solid":
+            body_checks.append(
+                Check(f"{where}.free_edges", float(bb.free_edges), 0.0, bb.free_edges == 0, "edges of one face only")
+            )
+        body_checks.append(Check(f"{where}.valid", 0.0 if bb.valid else 1.0, 0.0, bool(bb.valid), "BRepCheck_Analyzer"))
+    passed = all(c.passed for c in checks) and all(c.passed for c in body_checks)
+    return ModelCheckReport(
+        passed, worst, len(checks), total, tuple(checks), tuple(faces), tuple(bodies), tuple(body_checks),
+        native.area, float(built.area), native.volume, float(built.volume),
+    )

@@ -298,9 +298,11 @@ def _cmd_check(args: argparse.Namespace) -> int:
     from . import engine
 
     body = _given(samples=args.samples, tolerance=args.tolerance)
-    req = _validate(
-        CrosscheckRequest, {"surface": _read_spec(args.spec), "step_roundtrip": args.step_roundtrip, **body}
-    )
+    spec = _read_spec(args.spec)
+    if isinstance(spec, dict) and set(spec) == {"model"}:
+        return _check_model(args, spec["model"], body)
+    req = _validate(CrosscheckRequest, {"surface": spec, "step_roundtrip": args.step_roundtrip, **body})
+    assert req.surface is not None  # given above
     report = engine.check(
         _build(req.surface),
         samples=req.samples,
@@ -314,6 +316,30 @@ def _cmd_check(args: argparse.Namespace) -> int:
     else:
         _print_report(report)
     return EXIT_OK if report.passed else EXIT_CHECK_FAILED
+
+
+def _check_model(args: argparse.Namespace, model_spec: Any, body: dict[str, Any]) -> int:
+    """``check`` of a model: as POST /v1/crosscheck with ``model`` (every face inside its loops; every body's
+    sewing, BRepCheck, area and volume native against OCCT)."""
+    from . import engine
+
+    if args.step_roundtrip:
+        raise InvalidInput("--step-roundtrip is for one surface", code="roundtrip_for_model", field=("step_roundtrip",))
+    req = _validate(CrosscheckRequest, {"model": model_spec, **body})
+    out = engine.check_model(engine.build_model(req.model), req.samples, req.tolerance)
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return EXIT_OK if out["passed"] else EXIT_CHECK_FAILED
+    print(f"{'PASSED' if out['passed'] else 'FAILED'}  max point deviation {out['max_point_deviation']:.3g} "
+          f"({len(out['faces'])} faces, {out['samples']} samples, OCCT {out['occt_version']})")
+    for f in out["faces"]:
+        if not f["passed"]:
+            print(f"  {f['field']}: deviation {f['max_point_deviation']:.3g} over {f['tolerance']:.3g}")
+    for c in out["checks"]:
+        print(f"  {'ok  ' if c['passed'] else 'FAIL'} {c['name']}: {c['max_deviation']:.3g} ({c['detail']})")
+    print(f"  area native {out['area']['native']!r}, OCCT {out['area']['occt']!r}")
+    print(f"  volume native {out['volume']['native']!r}, OCCT {out['volume']['occt']!r}")
+    return EXIT_OK if out["passed"] else EXIT_CHECK_FAILED
 
 
 def _cmd_convert(args: argparse.Namespace) -> int:
@@ -582,7 +608,8 @@ def build_parser() -> argparse.ArgumentParser:
     k = sub.add_parser(
         "check",
         help="the cross-check report alone",
-        description="The cross-check of POST /v1/crosscheck, as text or JSON.",
+        description="The cross-check of POST /v1/crosscheck, as text or JSON: of one surface, or of a model "
+        '(a file {"model": ...}, as `import` writes it).',
         epilog=EXIT_HELP,
     )
     k.add_argument("spec", metavar="SPEC", help=spec_help)

@@ -4,7 +4,7 @@ export, import, operate."""
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
@@ -170,6 +170,52 @@ def check(
     deviation_map: bool = False,
 ) -> CrosscheckReport:
     return crosscheck(kernel_ready(surface), _occt(), samples, tolerance, step_roundtrip, operations, deviation_map)
+
+
+def check_model(model: Model, samples: int = 21, tolerance: float | None = None) -> dict[str, Any]:
+    """The model cross-check as ``/v1/crosscheck`` answers it for ``{model}``: every face native against
+    OCCT inside its loops, with its area native and by OCCT; every body's free edges after sewing,
+    BRepCheck, area and volume native against OCCT (``crosscheck_model`` with the built model).
+
+    Raises:
+        InvalidInput: ``solid_not_closed`` (naming ``model.bodies.<b>``) and the kernel door's rules.
+    """
+    from surfbridge.converters.crosscheck import crosscheck_model
+
+    occt = _occt()
+    try:
+        built = occt.model_shape(model, model.tolerance)
+    except SurfbridgeError as exc:
+        raise prefixed(exc, "model") from None
+    r = crosscheck_model(model, occt, samples, tolerance, built=built)
+    faces = []
+    for c, fig in zip(r.checks, r.face_figures, strict=True):
+        faces.append(
+            {
+                "field": f"model.bodies.{fig.body}.faces.{fig.face}",
+                "body": fig.body,
+                "face": fig.face,
+                "name": fig.name,
+                "kind": fig.kind,
+                "area": fig.area,
+                "area_occt": fig.area_occt,
+                "max_point_deviation": c.max_deviation,
+                "tolerance": c.tolerance,
+                "passed": c.passed,
+                "samples": int(c.detail.split()[0]),
+            }
+        )
+    return {
+        "passed": r.passed,
+        "max_point_deviation": r.max_point_deviation,
+        "samples": r.samples,
+        "occt_version": occt.occt_version(),
+        "faces": faces,
+        "bodies": [asdict(b) for b in r.bodies],
+        "checks": [{**asdict(c), "name": f"model.{c.name}"} for c in r.body_checks],
+        "area": {"native": r.area, "occt": r.area_occt},
+        "volume": {"native": r.volume, "occt": r.volume_occt},
+    }
 
 
 @dataclass(frozen=True)
@@ -394,7 +440,8 @@ def export_model(
     with each face the native mesher cannot certify meshed by BRepMesh alone (``-Mesh-Fallback`` lists them).
 
     Headers: ``X-Surfbridge-Bodies``, ``-Faces``, ``-Solids``, ``-Free-Edges`` (after sewing), ``-Valid``
-    (BRepCheck_Analyzer on the whole shape), ``-Area``, ``-Volume`` (BRepGProp), ``-Max-Deviation`` and
+    (BRepCheck_Analyzer on the whole shape); with ``run_check`` (the request's ``crosscheck``, default true)
+    ``-Area``, ``-Volume`` (BRepGProp, seconds on a part of a few hundred faces), ``-Max-Deviation`` and
     ``-Check-Passed`` (``crosscheck_model``: every face, native vs OCCT inside its loops), and for meshes
     ``-Mesher``, ``-Triangles``, ``-Linear-Deflection``, and for the native mesher ``-Mesh-Bound`` (the
     certified deviation of the native faces) and ``-Mesh-Fallback`` (``bodies.<b>.faces.<f>: reason``,
@@ -431,10 +478,10 @@ def export_model(
         "X-Surfbridge-Solids": str(sum(b.kind == "solid" for b in built.bodies)),
         "X-Surfbridge-Free-Edges": str(sum(b.free_edges for b in built.bodies)),
         "X-Surfbridge-Valid": str(all(b.valid for b in built.bodies)).lower(),
-        "X-Surfbridge-Area": repr(built.area),
-        "X-Surfbridge-Volume": repr(built.volume),
     }
-    if run_check:  # every face: native vs OCCT at samples inside its loops
+    if run_check:  # OCCT's area and volume; every face: native vs OCCT at samples inside its loops
+        headers["X-Surfbridge-Area"] = repr(built.area)
+        headers["X-Surfbridge-Volume"] = repr(built.volume)
         from surfbridge.converters.crosscheck import crosscheck_model
 
         report = crosscheck_model(model, occt, samples=settings.export_check_samples)

@@ -138,7 +138,13 @@ class ConvertResponse(BaseModel):
 
 
 class CrosscheckRequest(_Model):
-    surface: SurfaceModel
+    surface: SurfaceModel | None = Field(None, description="one surface of any kind (give surface or model)")
+    model: CadModel | None = Field(
+        None,
+        description="a whole part or assembly (give surface or model): every face checked inside its loops, every "
+        "body sewn and checked (BRepCheck), areas and volumes integrated natively against OCCT's; the answer is "
+        "a ModelCrosscheckResponse. step_roundtrip, operations and deviation_map apply to a surface only",
+    )
     samples: int = Field(21, ge=2, le=limits.MAX_CHECK_SAMPLES, description="grid values per direction (+ knot lines)")
     tolerance: float | None = Field(
         None,
@@ -186,6 +192,51 @@ class CrosscheckResponse(BaseModel):
     deviation_map: DeviationMap | None = Field(None, description="per-sample figures, when asked for")
 
 
+class FaceCheckModel(BaseModel):
+    field: str = Field(description="the face's path, model.bodies.<b>.faces.<f>")
+    body: int
+    face: int
+    name: str | None
+    kind: str = Field(description="the face surface's kind")
+    area: float = Field(description="native area of the trimmed face (Green's theorem on its loops)")
+    area_occt: float | None = Field(description="BRepGProp's area of the face OCCT built")
+    max_point_deviation: float = Field(description="native vs OCCT at samples inside the loops, model units")
+    tolerance: float
+    passed: bool
+    samples: int
+
+
+class BodyCheckModel(BaseModel):
+    body: int
+    name: str | None
+    kind: Literal["solid", "shell", "faces"]
+    faces: int
+    free_edges: int = Field(description="edges bounding one face only after sewing")
+    valid: bool = Field(description="BRepCheck_Analyzer")
+    area: float = Field(description="native")
+    area_occt: float
+    volume: float | None = Field(description="native (divergence theorem), solids only")
+    volume_occt: float | None
+
+
+class FigurePair(BaseModel):
+    native: float | None
+    occt: float | None
+
+
+class ModelCrosscheckResponse(BaseModel):
+    passed: bool = Field(description="every face within its tolerance, solids closed, bodies valid, areas and "
+                         "volumes within the relative tolerance (checks)")
+    max_point_deviation: float
+    samples: int
+    occt_version: str
+    faces: list[FaceCheckModel]
+    bodies: list[BodyCheckModel]
+    checks: list[CheckModel] = Field(description="per body: area, volume (relative difference), free_edges, valid")
+    area: FigurePair
+    volume: FigurePair
+
+
 class MeshOptions(_Model):
     linear_deflection: float | None = Field(
         None, gt=0, description="absolute chordal deflection; default 1e-3 x model size, at least 1e-4 x size"
@@ -213,7 +264,11 @@ class ExportRequest(_Model):
     mesh: MeshOptions | None = None
     solid: bool = Field(False, description="make a solid from a closed shell (422 when the faces are not closed)")
     schema_: Literal["AP214", "AP242"] = Field("AP214", alias="schema", description="STEP application protocol")
-    crosscheck: bool = Field(True, description="run the cross-check and report it in X-Surfbridge-* headers")
+    crosscheck: bool = Field(
+        True,
+        description="run the cross-check and report it in X-Surfbridge-* headers (for a model also OCCT's area "
+        "and volume, X-Surfbridge-Area and -Volume: seconds on a part of a few hundred faces; false skips them)",
+    )
 
 
 class ImportedFaceModel(BaseModel):

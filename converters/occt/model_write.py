@@ -129,14 +129,32 @@ class _PartFigures:
     def __init__(self, part: TopoDS_Shape, solid: bool) -> None:
         self._part = part
         self._solid = solid
+        self._face_areas: list[float] | None = None
 
     @functools.cached_property
     def valid(self) -> bool:
         return bool(BRepCheck_Analyzer(self._part).IsValid())
 
     @functools.cached_property
-    def figures(self) -> tuple[float, float | None]:
-        return _figures(self._part, self._solid)
+    def area(self) -> float:
+        if self._face_areas is not None:  # the same integration, face by face
+            return float(sum(self._face_areas))
+        return _figures(self._part, False)[0]
+
+    @functools.cached_property
+    def volume(self) -> float | None:
+        return _volume(self._part) if self._solid else None
+
+    def face_areas(self, faces: Sequence[TopoDS_Face]) -> list[float]:
+        """``BRepGProp`` area of each face, by the integration of ``_figures`` (cached per part)."""
+        if self._face_areas is None:
+            out = []
+            for f in faces:
+                props = GProp_GProps()
+                _S(BRepGProp, "SurfaceProperties")(_twin(f), props, PROPERTY_EPS)
+                out.append(float(props.Mass()))
+            self._face_areas = out
+        return self._face_areas
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,12 +195,20 @@ class BuiltBody:
     @property
     def area(self) -> float:
         """``BRepGProp::SurfaceProperties`` of the body's faces (see ``_figures``)."""
-        return self._figures.figures[0]
+        return self._figures.area
 
     @property
     def volume(self) -> float | None:
         """``BRepGProp::VolumeProperties`` of a solid (> 0); None for other kinds."""
-        return self._figures.figures[1]
+        return self._figures.volume
+
+    def face_areas(self, count: int) -> list[float]:
+        """``BRepGProp`` area of each of the body's ``count`` model faces (the OCCT faces of one model face
+        summed, by ``face_of``)."""
+        out = [0.0] * count
+        for area, k in zip(self._figures.face_areas(self.faces), self.face_of, strict=True):
+            out[k] += area
+        return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -635,9 +661,15 @@ def _figures(shape: TopoDS_Shape, solid: bool) -> tuple[float, float | None]:
     area = float(props.Mass())
     if not solid:
         return area, None
+    return area, _volume(shape, faces)
+
+
+def _volume(shape: TopoDS_Shape, twins: Sequence[TopoDS_Face] | None = None) -> float:
+    """``BRepGProp::VolumeProperties`` of the shape's faces (their twins), to ``PROPERTY_EPS``."""
+    faces = [_twin(_S(TopoDS, "Face")(f)) for f in _explore(shape, TopAbs_FACE)] if twins is None else twins
     props = GProp_GProps()
-    _S(BRepGProp, "VolumeProperties")(comp, props, PROPERTY_EPS)
-    return area, float(props.Mass())
+    _S(BRepGProp, "VolumeProperties")(_compound(faces), props, PROPERTY_EPS)
+    return float(props.Mass())
 
 
 def _largest_gap(sewing: BRepBuilderAPI_Sewing) -> float | None:

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
+from surfbridge.converters.core.errors import InvalidInput
+
 from ..offload import JobRoute
-from ..schemas import ConvertRequest, ConvertResponse, CrosscheckRequest, CrosscheckResponse
+from ..schemas import ConvertRequest, ConvertResponse, CrosscheckRequest, CrosscheckResponse, ModelCrosscheckResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
 __all__ = ["router"]
@@ -21,8 +23,18 @@ def convert(req: ConvertRequest, s: SettingsDep, pool: PoolDep) -> ConvertRespon
 
 
 @router.post("/v1/crosscheck", tags=["geometry"], responses=ERRORS)
-def crosscheck(req: CrosscheckRequest, s: SettingsDep, pool: PoolDep) -> CrosscheckResponse:
-    """Native evaluator vs OCCT on a sample grid (+ operations, + optional STEP round trip)."""
+def crosscheck(req: CrosscheckRequest, s: SettingsDep, pool: PoolDep) -> CrosscheckResponse | ModelCrosscheckResponse:
+    """Native evaluator vs OCCT on a sample grid (+ operations, + optional STEP round trip); for a model,
+    every face inside its loops and every body's sewing, validity, area and volume."""
+    if (req.surface is None) == (req.model is None):
+        raise InvalidInput("give exactly one of surface and model", code="surface_or_model", field=("surface",))
+    if req.model is not None:
+        out = pool.run(
+            "crosscheck_model",
+            {"model": req.model, "samples": req.samples, "tolerance": req.tolerance, "settings": s},
+        )
+        return ModelCrosscheckResponse.model_validate(out)
+    assert req.surface is not None
     report = pool.run(
         "crosscheck",
         {
