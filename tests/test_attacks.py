@@ -1,0 +1,414 @@
+"""The attacks of the reliability issue (F1-F9), each reproduced against a live ``surfbridge serve`` with a wall-clock
+bound on the answer and on a concurrent ``/healthz`` (margins generous: the machine is shared, 2 cores)."""
+
+from __future__ import annotations
+
+import asyncio
+import http.client
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from surfbridge.converters import example
+from surfbridge.converters.core import limits
+from surfbridge.service.app import worker_memory_limit_mb
+from surfbridge.service.pool import TEMP_PREFIX, WorkerCrashed, clean_stale_temp_dirs
+from surfbridge.service.settings import Settings
+from surfbridge.service.uploads import CrashMemory, run_upload
+
+ROOT = Path(__file__).resolve().parents[1]
+#: the bound a concurrent /healthz must keep (the issue's 0.5 s, with room for a noisy shared machine).
+HEALTH_BOUND = 1.0
+
+
+class Answer:
+    """A response: status, headers (lower-case names), body, and ``json()``."""
+
+    def __init__(self, status: int, headers: dict[str, str], content: bytes) -> None:
+        self.status_code, self.headers, self.content = status, headers, content
+        self.text = content.decode("utf-8", "replace")
+
+    def json(self) -> Any:
+        return json.loads(self.content)
+
+
+class Client:
+    """One keep-alive HTTP/1.1 connection to the service (the standard library's http.client)."""
+
+    def __init__(self, base: str, timeout: float = 120) -> None:
+        host, port = base.removeprefix("http://").split(":")
+        self.conn = http.client.HTTPConnection(host, int(port), timeout=timeout)
+
+    def request(self, method: str, path: str, body: bytes | None = None, json_body: Any = None) -> Answer:
+        if json_body is not None:
+            body = json.dumps(json_body).encode()
+        headers = {"content-type": "application/json"} if body is not None else {}
+        self.conn.request(method, path, body=body, headers=headers)
+        r = self.conn.getresponse()
+        return Answer(r.status, {k.lower(): v for k, v in r.getheaders()}, r.read())
+
+    def close(self) -> None:
+        self.conn.close()
+
+
+def _get(base: str, path: str, timeout: float = 60) -> Answer:
+    c = Client(base, timeout)
+    try:
+        return c.request("GET", path)
+    finally:
+        c.close()
+
+
+def _post_json(base: str, path: str, body: Any, timeout: float = 120) -> Answer:
+    c = Client(base, timeout)
+    try:
+        return c.request("POST", path, json_body=body)
+    finally:
+        c.close()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(scope="module")
+def server() -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
+    """A live service: 2 general workers and a cheap one, a short header deadline and a small queue."""
+    port = _free_port()
+    env = {
+        **os.environ,
+        "SURFBRIDGE_WORKERS": "2",
+        "SURFBRIDGE_HEADER_TIMEOUT": "2",
+        "SURFBRIDGE_MAX_QUEUE": "6",
+    }
+    cmd = [sys.executable, "-c", "from surfbridge.service.cli import main; raise SystemExit(main())", "serve"]
+    proc = subprocess.Popen(
+        [*cmd, "--host", "127.0.0.1", "--port", str(port), "--log-level", "warning"],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    base = f"http://127.0.0.1:{port}"
+    end = time.monotonic() + 180
+    while time.monotonic() < end:
+        try:
+            if _get(base, "/healthz", 1).status_code == 200:
+                # every worker ready: a cheap and a general job answered
+                _post_json(base, "/v1/convert", {"surface": example("nurbs_wave")})
+                _post_json(base, "/v1/export/step", {"surface": example("nurbs_wave")})
+                break
+        except OSError:
+            time.sleep(0.5)
+    try:
+        yield base, proc
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+class HealthProbe:
+    """``/healthz`` every 50 ms in a thread while an attack runs; ``worst`` is the slowest answer, seconds."""
+
+    def __init__(self, base: str) -> None:
+        self.base = base
+        self.worst = 0.0
+        self.failures = 0
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        c = Client(self.base, 30)
+        while not self._stop.is_set():
+            if True:  # one probe
+                t0 = time.perf_counter()
+                try:
+                    ok = c.request("GET", "/healthz").status_code == 200
+                except (OSError, http.client.HTTPException):
+                    ok = False
+                    c.close()
+                    c = Client(self.base, 30)
+                self.worst = max(self.worst, time.perf_counter() - t0)
+                self.failures += not ok
+                time.sleep(0.05)
+        c.close()
+
+    def __enter__(self) -> HealthProbe:
+        self._thread.start()
+        time.sleep(0.2)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=40)
+
+
+def _post(base: str, path: str, body: bytes, timeout: float = 120) -> tuple[Answer, float]:
+    c = Client(base, timeout)
+    t0 = time.perf_counter()
+    try:
+        r = c.request("POST", path, body=body)
+    finally:
+        c.close()
+    return r, time.perf_counter() - t0
+
+
+def _workers(pid: int) -> list[int]:
+    out = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stat = Path(f"/proc/{entry}/stat").read_text().rsplit(")", 1)[1].split()
+                cmdline = Path(f"/proc/{entry}/cmdline").read_bytes()
+            except OSError:
+                continue
+            if int(stat[1]) == pid and b"multiprocessing" in cmdline and b"spawn_main" in cmdline:
+                out.append(int(entry))
+    return out
+
+
+# ---------------------------------------------------------------- F1: huge validation errors
+
+
+@pytest.mark.slow
+def test_f1_a_million_invalid_params_is_refused_at_once_with_a_capped_error_list(server: tuple[str, Any]) -> None:
+    base, _ = server
+    body = json.dumps({"surface": example("nurbs_wave"), "params": [[1]] * 1_000_000}).encode()
+    assert len(body) > 3_000_000
+    with HealthProbe(base) as probe:
+        r, took = _post(base, "/v1/evaluate", body)
+    assert r.status_code == 422, r.text[:300]
+    problem = r.json()
+    assert (problem["code"], problem["field"]) == ("schema_too_short", "params.0")
+    assert 1 <= len(problem["errors"]) <= 20 and problem["error_count"] >= 1
+    assert len(r.content) < 20_000  # was 115 MB
+    assert took < 2.0, took  # was 18.4 s (target 0.5 s; measured ~0.4 s)
+    assert probe.worst < HEALTH_BOUND and probe.failures == 0, probe.worst  # was 17.3 s
+
+
+@pytest.mark.slow
+def test_f1_a_million_valid_pairs_leave_healthz_unaffected(server: tuple[str, Any]) -> None:
+    base, _ = server
+    body = json.dumps({"surface": example("nurbs_wave"), "params": [[0.5, 0.5]] * 1_000_000}).encode()
+    with HealthProbe(base) as probe:
+        r, took = _post(base, "/v1/evaluate", body)
+    assert r.status_code == 422 and r.json()["code"] == "too_expensive", r.text[:300]
+    assert took < 6.0, took  # was 4.6-7.2 s, all of it on the event loop
+    assert probe.worst < HEALTH_BOUND, probe.worst
+
+
+# ---------------------------------------------------------------- F2: knots near 1e308
+
+
+@pytest.mark.slow
+def test_f2_huge_knots_are_refused_and_the_connection_survives(server: tuple[str, Any]) -> None:
+    base, _ = server
+    spec = example("nurbs_wave")
+    n = len(spec["u_knots"])
+    spec["u_knots"] = [-1e308 + i * 1e307 for i in range(n - 1)] + [1e308]
+    c = Client(base, 60)
+    for body in ({"surface": spec, "grid": {"nu": 5, "nv": 5}}, {"surface": spec, "params": [[0.0, 0.5]]}):
+        r = c.request("POST", "/v1/evaluate", json_body=body)
+        assert r.status_code == 422, r.text[:300]
+        assert (r.json()["code"], r.json()["field"]) == ("knot_too_large", "surface.u_knots.0")
+    ok = c.request("POST", "/v1/evaluate", json_body={"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}})
+    assert ok.status_code == 200  # the same keep-alive connection, not reset
+    c.close()
+    spec["u_knots"] = [limits.MAX_KNOT * (1 + i * 1e-12) for i in range(n)]
+    r = _post_json(base, "/v1/evaluate", {"surface": spec, "grid": {"nu": 2, "nv": 2}})
+    assert r.status_code == 422 and r.json()["code"] in ("knot_too_large", "knot_range_too_small"), r.text[:300]
+
+
+# ---------------------------------------------------------------- F3: the STEP pre-check
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "data",
+    [
+        b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n" + b"/* " * (16 * 2**20 // 3 - 20),
+        b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n" + b"#1=A();" * (16 * 2**20 // 7 - 10),
+        b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n/*" + b"*" * (16 * 2**20 - 100),
+    ],
+    ids=["comment-starts", "entities", "unterminated-comment"],
+)
+def test_f3_adversarial_step_of_16_mib_is_refused_within_a_second(server: tuple[str, Any], data: bytes) -> None:
+    base, _ = server
+    assert len(data) <= 16 * 2**20
+    with HealthProbe(base) as probe:
+        r, took = _post(base, "/v1/import", data)
+    assert r.status_code == 422 and r.json()["field"] == "file", r.text[:300]
+    assert r.json()["code"] in ("step_too_complex", "malformed_step")
+    assert took < 3.0, took  # 60 KB took 9 s before (target 1 s; measured 0.3-0.6 s)
+    assert probe.worst < HEALTH_BOUND, probe.worst
+
+
+# ---------------------------------------------------------------- F4: cheap requests behind queued jobs
+
+
+def _flood(base: str, n: int, body: dict[str, Any]) -> list[Answer]:
+    out: list[Answer] = []
+    threads = [threading.Thread(target=lambda: out.append(_post_json(base, "/v1/crosscheck", body))) for _ in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=300)
+    return out
+
+
+@pytest.mark.slow
+def test_f4_cheap_requests_and_liveness_do_not_wait_behind_expensive_jobs(server: tuple[str, Any]) -> None:
+    base, _ = server
+    heavy = {"surface": example("nurbs_wave"), "samples": 120, "step_roundtrip": True}
+    answers: list[Answer] = []
+    flood = threading.Thread(target=lambda: answers.extend(_flood(base, 16, heavy)))
+    small = json.dumps({"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}}).encode()
+    with HealthProbe(base) as probe:
+        flood.start()
+        time.sleep(1.0)
+        cheap = [_post(base, "/v1/evaluate", small) for _ in range(5)]
+        flood.join(timeout=300)
+    assert all(r.status_code == 200 for r, _ in cheap)
+    assert max(t for _, t in cheap) < 2.0, [t for _, t in cheap]  # was 39 s behind 48 crosschecks
+    assert probe.worst < HEALTH_BOUND, probe.worst  # was 6.5 s
+    codes = sorted({r.status_code for r in answers})
+    assert set(codes) <= {200, 503}, codes
+    busy = [r for r in answers if r.status_code == 503]
+    assert busy, "16 expensive jobs on 2 workers with a queue of 6: some must be refused"
+    assert all(r.json()["code"] == "service_busy" and int(r.headers["retry-after"]) >= 1 for r in busy)
+
+
+# ---------------------------------------------------------------- F6: worker deaths outside a job
+
+
+@pytest.mark.slow
+def test_f6_an_idle_worker_killed_costs_no_request(server: tuple[str, Any]) -> None:
+    base, proc = server
+    workers = _workers(proc.pid)
+    assert len(workers) == 3, workers
+    for pid in workers[:2]:
+        os.kill(pid, signal.SIGKILL)
+    time.sleep(0.3)
+    small = json.dumps({"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}}).encode()
+    for path in ("/v1/evaluate", "/v1/convert", "/v1/export/step"):
+        body = small if path == "/v1/evaluate" else json.dumps({"surface": example("nurbs_wave")}).encode()
+        r, _ = _post(base, path, body)
+        assert r.status_code == 200, (path, r.text[:300])  # was 500 worker_crashed
+
+
+# ---------------------------------------------------------------- F7: crashing uploads remembered
+
+
+class _CrashingPool:
+    def __init__(self) -> None:
+        self.calls = 0
+
+    async def arun(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
+        self.calls += 1
+        err = WorkerCrashed("boom")
+        err.exitcode = -signal.SIGSEGV
+        raise err
+
+
+def test_f7_a_file_that_crashed_the_reader_is_refused_at_once_the_next_time() -> None:
+    from surfbridge.converters import InvalidInput
+
+    pool, memory = _CrashingPool(), CrashMemory(capacity=2)
+    data = b"IGES bytes that crash the reader"
+    for _ in range(3):
+        with pytest.raises(InvalidInput) as err:
+            asyncio.run(run_upload(pool, memory, "import", {"data": data}))
+        assert (err.value.code, err.value.field) == ("unreadable_file", ("file",))
+    assert pool.calls == 1  # the second and third time cost no worker
+    for other in (b"a", b"b", b"c"):  # the memory is bounded
+        with pytest.raises(InvalidInput):
+            asyncio.run(run_upload(pool, memory, "import", {"data": other}))
+    assert len(memory) == 2
+
+
+# ---------------------------------------------------------------- F8: smaller findings
+
+
+@pytest.mark.slow
+def test_f8_slow_headers_are_cut_off(server: tuple[str, Any]) -> None:
+    base, _ = server
+    port = int(base.rsplit(":", 1)[1])
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+        s.sendall(b"POST /v1/evaluate HTTP/1.1\r\nHost: x\r\n")
+        t0 = time.monotonic()
+        closed = False
+        while time.monotonic() - t0 < 10:
+            try:
+                s.sendall(b"X")
+                s.settimeout(0.5)
+                if s.recv(1) == b"":
+                    closed = True
+                    break
+            except TimeoutError:
+                continue
+            except OSError:
+                closed = True
+                break
+        took = time.monotonic() - t0
+    assert closed and took < 6.0, took  # header_timeout = 2 s here (was open for 60 s)
+
+
+@pytest.mark.slow
+def test_f8_strict_numbers_trailing_garbage_and_version(server: tuple[str, Any]) -> None:
+    base, proc = server
+    spec = example("nurbs_wave")
+    spec["poles"][0][0] = [True, 0, 0]
+    r = _post_json(base, "/v1/evaluate", {"surface": spec, "grid": {"nu": 2, "nv": 2}})
+    assert r.status_code == 422 and r.json()["field"] == "surface.poles.0.0.0", r.text[:300]
+    r = _post_json(base, "/v1/evaluate", {"surface": example("nurbs_wave"), "params": [[True, 0.5]]})
+    assert r.status_code == 422 and r.json()["field"] == "params.0.0", r.text[:300]
+    body = json.dumps({"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}}).encode()
+    r, _ = _post(base, "/v1/evaluate", body + b" trailing")
+    assert r.status_code == 422 and (r.json()["code"], r.json()["field"]) == ("invalid_body", "body"), r.text
+    assert f"byte offset {len(body) + 1}" in r.json()["detail"]
+    v = _get(base, "/v1/version")
+    assert v.status_code == 200 and v.json()["occt"]
+    maps = Path(f"/proc/{proc.pid}/maps").read_text()
+    assert "/OCP/" not in maps and "libTKernel" not in maps  # the server never loaded OCP (+220 MB)
+
+
+def test_f8_stale_worker_temp_dirs_are_removed() -> None:
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    root = tempfile.mkdtemp()
+    stale = Path(root) / f"{TEMP_PREFIX}{dead.pid}-abc"
+    live = Path(root) / f"{TEMP_PREFIX}{os.getpid()}-def"
+    stale.mkdir()
+    live.mkdir()
+    (stale / "reader.tmp").write_bytes(b"x")
+    assert clean_stale_temp_dirs(root) == [str(stale)]
+    assert not stale.exists() and live.exists()
+
+
+# ---------------------------------------------------------------- F5: memory limits fit the machine
+
+
+def test_f5_worker_memory_limits_fit_the_machine_together() -> None:
+    machine = 24 * 1024.0
+    for workers in (1, 2, 4, 8):
+        s = Settings(workers=workers)
+        total = (workers + s.cheap_workers) * worker_memory_limit_mb(s, machine)
+        assert total <= 0.75 * machine + 1e-6, (workers, total)
+    assert worker_memory_limit_mb(Settings(), machine) == Settings().worker_memory_limit_mb  # 3 x 6 GiB fit
