@@ -19,7 +19,7 @@ Guarantees of the scheduling:
   deadline therefore counts the job alone, never a worker's start-up.
 - *Deaths outside a job.* A worker is checked alive before it is handed a job, and it acknowledges every
   job it receives. A worker found dead, or dead before its acknowledgement, was not running the job: the
-  job runs once more on another worker instead of being answered 500.
+  job runs again on another worker (every dead worker found is replaced) instead of being answered 500.
 
 The pool knows no jobs of its own: it is given a ``Runner`` (``run(name, kwargs)``) and optionally a
 warm-up, both module-level functions (they are pickled by reference into every worker); the service
@@ -600,12 +600,12 @@ class WorkerPool:
             SurfbridgeError: whatever the job raised on purpose (e.g. InvalidInput).
         """
         deadline = self.config.job_timeout if timeout is None else timeout
-        for attempt in range(2):
+        for attempt in range(sum(self._lanes.values()) + 1):  # each dead worker found is replaced
             out = self._execute(self._acquire(cheap), name, kwargs, deadline)
             if out is not _RETRY:
                 return out
             self.stats["retries"] += attempt == 0
-        raise PoolClosed("two workers in a row were gone before the job started; try again")
+        raise PoolClosed("every worker tried was gone before the job started; try again")
 
     async def arun(self, name: str, kwargs: dict[str, Any], timeout: float | None = None, cheap: bool = False) -> Any:
         """``run`` for the event loop: the wait for a worker holds no thread; the job's pipe is watched by one
@@ -616,14 +616,14 @@ class WorkerPool:
         """
         deadline = self.config.job_timeout if timeout is None else timeout
         loop = asyncio.get_running_loop()
-        for attempt in range(2):
+        for attempt in range(sum(self._lanes.values()) + 1):  # each dead worker found is replaced
             w = await self._aacquire(cheap)
             ctx = contextvars.copy_context()
             out = await loop.run_in_executor(self._executor, ctx.run, self._execute, w, name, kwargs, deadline)
             if out is not _RETRY:
                 return out
             self.stats["retries"] += attempt == 0
-        raise PoolClosed("two workers in a row were gone before the job started; try again")
+        raise PoolClosed("every worker tried was gone before the job started; try again")
 
     def wait_ready(self, timeout: float = 120.0) -> None:
         """Block until every worker has started and is idle (used at start-up and in tests)."""

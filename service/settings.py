@@ -276,7 +276,7 @@ def limits_markdown(settings: Settings | None = None) -> str:
         "the layout checks: the file is what crashed the reader |",
         "| 503 | service_busy | every worker is busy and `max_queue` jobs wait, or no worker became free within "
         "`queue_timeout`; the answer carries Retry-After |",
-        "| 503 | service_unavailable | the pool is shutting down, or two workers in a row were gone before the "
+        "| 503 | service_unavailable | the pool is shutting down, or every worker tried was gone before the "
         "job started; retry |",
         "| 504 | job_timeout | the job outlived `job_timeout`; the worker was killed and replaced |",
         "",
