@@ -200,8 +200,11 @@ def test_a_249_face_rhino_solid_meshes_natively() -> None:
     mm = mesh_model(imported.model, d, tolerance=imported.tolerance)
     assert mm.fallback == () and mm.bound <= d and len(mm.faces) == 249
     v, t, _, _ = mm.merged()
-    # a closed solid; the few free edges left are where two faces' samples do not weld (reported, counted)
-    assert sum(mm.free_edges) <= 0.002 * t.shape[0]
+    # a closed solid (BRepMesh's mesh of it, welded by position, has no open edge either): edges shorter
+    # than the file's tolerance are matched, the poles' degenerate edges are one vertex, the samples
+    # within rounding of a grid line are put on it
+    assert sum(mm.free_edges) == 0 and free_edges(t)[0] == 0
+    assert deviations(imported.model, mm) <= 1.0
 
 
 # ------------------------------------------------------------------ over HTTP

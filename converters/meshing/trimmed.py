@@ -69,10 +69,14 @@ MATCH_TOLERANCE = 1e-6
 AFFINE_RTOL = 1e-10
 #: loop points this close to the patch domain's edge (x its extent) are put on it.
 _SNAP = 1e-9
+#: loop samples this close to a grid line (x the lines' extent) are put on it (the move is in the bound).
+_LINE_SNAP = 1e-10
 #: the bisection of a grid-line crossing runs this many halvings.
 _BISECT = 60
 #: sample fractions of a loop curve closer than this are one sample.
 _FRACTION_GAP = 1e-12
+#: a loop curve whose five matching points coincide within this x the model's size is a pole, not an edge.
+_DEGENERATE = 1e-12
 #: relative allowance for rounding on derivative bounds.
 _REL = 1e-9
 
@@ -527,7 +531,7 @@ def _mesh_body(
     if not regions:
         return [], 0.0, 0
     # ---------------------------------------------------------------- shared edges
-    pairs = _match_curves(curves, regions, tol)
+    pairs = _match_curves(curves, regions, tol, size)
     try:
         groups = _sample_sets(curves, regions, pairs)
     except _Fallback as exc:
@@ -563,6 +567,10 @@ def _mesh_body(
             a, bb = where[i], where[j][::-1] if rev else where[j]
             if a.size == bb.size:
                 links.append((a, bb))
+    for ci, ids in where.items():  # a degenerate curve (a pole) is one vertex
+        e3 = curves[ci].ends3
+        if ids.size and np.abs(e3 - e3[0]).max() <= _DEGENERATE * size:
+            links.append((ids, np.full(ids.size, ids[0])))
     for r, m, _ in out_regions:  # exact duplicates inside a face (a loop sample on a grid node)
         base = offsets[id(r)]
         _, first, inv = np.unique(m["uv"], axis=0, return_index=True, return_inverse=True)
@@ -734,8 +742,12 @@ def _make_curves(r: _Region, ri: int, loops: list[list[BSplineCurve]], target: f
 
 
 # ============================================================ shared edges
-def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float) -> list[tuple[int, int, bool]]:
-    """Pairs (i, j, reversed) of loop curves whose 3-D images coincide within ``tol`` at five fractions."""
+def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float, size: float) -> list[tuple[int, int, bool]]:
+    """Pairs (i, j, reversed) of loop curves whose 3-D images coincide within ``tol`` at five fractions.
+
+    A curve is degenerate (a pole, no edge) only when its five points coincide within ``_DEGENERATE`` x
+    the model's size: a curve shorter than the tolerance is still an edge. Each curve takes the candidate
+    with the smallest deviation (forward or reversed), so short curves near each other are not swapped."""
     f = np.linspace(0.0, 1.0, 5)
     pts = np.empty((len(curves), 5, 3))
     for i, c in enumerate(curves):
@@ -743,7 +755,7 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float) -> l
         uv = _clip_domain(r, _curve_uv(c, f))
         pts[i] = _surface_points(r, uv, False)[0]
         c.ends3 = pts[i]
-    live = np.flatnonzero(np.abs(pts - pts[:, :1]).max(axis=(1, 2)) > tol)
+    live = np.flatnonzero(np.abs(pts - pts[:, :1]).max(axis=(1, 2)) > _DEGENERATE * size)
     out: list[tuple[int, int, bool]] = []
     if live.size < 2:
         return out
@@ -751,27 +763,29 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float) -> l
     keyed: dict[tuple[int, ...], list[int]] = {}
     for k, i in enumerate(live.tolist()):
         keyed.setdefault(tuple(cell[k]), []).append(int(i))
-    used: set[int] = set()
+    # every candidate pair within tol, best first; a curve joins one pair only
+    found: list[tuple[float, int, int, bool]] = []
     for k, i in enumerate(live.tolist()):
-        if int(i) in used:
-            continue
         base = cell[k]
         cands: list[int] = []
         for dx in (-1, 0, 1):
             for dy in (-1, 0, 1):
                 for dz in (-1, 0, 1):
                     cands.extend(keyed.get((base[0] + dx, base[1] + dy, base[2] + dz), []))
-        for j in sorted(cands):
-            if j == i or j in used:
-                continue
-            if np.abs(pts[i] - pts[j]).max() <= tol:
-                out.append((int(i), j, False))
-            elif np.abs(pts[i] - pts[j][::-1]).max() <= tol:
-                out.append((int(i), j, True))
-            else:
-                continue
-            used.update((int(i), j))
-            break
+        cj = np.asarray([j for j in cands if j > i], dtype=np.int64)
+        if cj.size == 0:
+            continue
+        fwd = np.abs(pts[cj] - pts[i]).max(axis=(1, 2))
+        rev = np.abs(pts[cj][:, ::-1] - pts[i]).max(axis=(1, 2))
+        for j, a, b in zip(cj.tolist(), fwd.tolist(), rev.tolist(), strict=True):
+            if min(a, b) <= tol:
+                found.append((min(a, b), int(i), j, b < a))
+    used: set[int] = set()
+    for _, i, j, rev_ in sorted(found):
+        if i in used or j in used:
+            continue
+        out.append((i, j, rev_))
+        used.update((i, j))
     return out
 
 
@@ -875,19 +889,23 @@ def _mesh_region(
     nu, nv = U.size - 1, V.size - 1
     # ---------------------------------------------------------------- loop polylines (samples snapped on lines)
     loop_uv: list[np.ndarray] = []
+    loop_raw: list[np.ndarray] = []  # the same samples before the snap onto the grid lines
     loop_curve: list[list[tuple[int, int, int]]] = []  # per loop: (curve, start index in the loop, count)
     chord = 0.0
     for ids in r.loops:
-        pts, spans = [], []
+        pts, raw, spans = [], [], []
         at = 0
         for ci in ids:
             fr = sets[ci]
-            uv = _snap(_clip_domain(r, _curve_uv(curves[ci], fr)), U, V)
+            clipped = _clip_domain(r, _curve_uv(curves[ci], fr))
+            uv = _snap(clipped, U, V)
             pts.append(uv[:-1])  # the end is the next curve's start
+            raw.append(clipped[:-1])
             spans.append((ci, at, fr.size))
             at += fr.size - 1
             chord = max(chord, curves[ci].chord)
         loop_uv.append(np.concatenate(pts))
+        loop_raw.append(np.concatenate(raw))
         loop_curve.append(spans)
     nu, nv = U.size - 1, V.size - 1
     # ---------------------------------------------------------------- vertices: grid nodes, then loop samples
@@ -982,6 +1000,14 @@ def _mesh_region(
     tri = new[tri]
     uv = all_uv[used]
     xyz, nrm = _surface_points(r, uv, True)
+    # the snap moved loop samples onto grid lines: the loop polyline moves by at most the largest move
+    raw_uv = np.concatenate(loop_raw)
+    snapped = np.flatnonzero(np.any(raw_uv != all_uv[n_grid:], axis=1))
+    snap_move = 0.0
+    if snapped.size:
+        a3 = _surface_points(r, raw_uv[snapped], False)[0]
+        b3 = _surface_points(r, all_uv[n_grid + snapped], False)[0]
+        snap_move = float(np.linalg.norm(a3 - b3, axis=1).max())
     # ---------------------------------------------------------------- bound per triangle (its cell's piece)
     piece, _, _ = _piece_of(r, centres[tcell])
     nb = r.vb.size - 1
@@ -1003,7 +1029,7 @@ def _mesh_region(
         fn,
         ok,
     )
-    bound = max(worst, chord) * (1.0 + 1e-12) + _ABS_MARGIN * size
+    bound = max(worst, chord + snap_move) * (1.0 + 1e-12) + _ABS_MARGIN * size
     # ---------------------------------------------------------------- normals, orientation
     ln = np.linalg.norm(nrm[:, :3], axis=1)
     bad = ~(ln > 1e-8 * nrm[:, 3])
@@ -1029,10 +1055,11 @@ def _mesh_region(
 
 
 def _snap(uv: np.ndarray, U: np.ndarray, V: np.ndarray) -> np.ndarray:
-    """Points within rounding of a grid line put on it (the crossings found by bisection)."""
+    """Points within ``_LINE_SNAP`` x the lines' extent of a grid line put on it (the crossings found by
+    bisection land within rounding of the curve's parameter speed; the caller bounds the 3-D move)."""
     out = uv.copy()
     for k, lines in ((0, U), (1, V)):
-        e = 1e-13 * (lines[-1] - lines[0])
+        e = _LINE_SNAP * (lines[-1] - lines[0])
         i = np.clip(np.searchsorted(lines, out[:, k]), 1, lines.size - 1)
         for cand in (lines[i - 1], lines[i]):
             close = np.abs(out[:, k] - cand) <= e
