@@ -5,7 +5,10 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
+from functools import cache
 from typing import Any
+
+from fastapi.routing import APIRoute
 
 from surfbridge.converters.core.errors import InvalidInput
 
@@ -115,11 +118,29 @@ def _import(kw: dict[str, Any]) -> dict[str, Any]:
     return engine.import_file(kw["data"], fmt)
 
 
-def _route(kw: dict[str, Any]) -> Any:
-    """A whole JSON geometry route: its body validated, its endpoint run, its answer encoded (``service.offload``)."""
-    from .offload import serve
+@cache
+def _route_table() -> dict[str, APIRoute]:
+    """Every route of ``service.routes`` by its ``route_key`` (``"POST /v1/evaluate"``)."""
+    from .offload import route_key
+    from .routes import ROUTERS
 
-    return serve(kw["route"], kw["body"], kw.get("path_params", {}), _settings(kw))
+    return {route_key(r): r for router in ROUTERS for r in router.routes if isinstance(r, APIRoute)}
+
+
+def _route(kw: dict[str, Any]) -> Any:
+    """A whole JSON geometry route: its body validated, its endpoint run (its jobs inline, here), its answer
+    encoded (``service.offload.serve``).
+
+    Raises:
+        InvalidInput: ``unknown_route`` for a key no router serves.
+    """
+    from .offload import serve
+    from .pool import InlinePool
+
+    route = _route_table().get(str(kw["route"]))
+    if route is None:
+        raise InvalidInput(f"unknown route {kw['route']!r}", code="unknown_route", field=("route",))
+    return serve(route, kw["body"], kw.get("path_params", {}), _settings(kw), InlinePool(run))
 
 
 def _version(kw: dict[str, Any]) -> str:

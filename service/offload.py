@@ -20,7 +20,6 @@ import inspect
 import json
 import re
 from collections.abc import Callable, Coroutine
-from functools import cache
 from typing import Annotated, Any, get_args, get_origin, get_type_hints
 
 from fastapi import Request
@@ -29,7 +28,7 @@ from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from .errors import MAX_ERRORS, RequestInvalid
-from .pool import InlinePool, Pool
+from .pool import JOB_INFO, Pool
 from .settings import Settings
 
 __all__ = ["JobRoute", "serve", "cheap_request", "route_key", "MAX_ERRORS", "CHEAP_BODY_BYTES"]
@@ -148,13 +147,6 @@ def validation_problem(exc: ValidationError, prefix: tuple[str | int, ...] = ())
     return out
 
 
-@cache
-def _routes() -> dict[str, APIRoute]:
-    from .routes import ROUTERS
-
-    return {route_key(r): r for router in ROUTERS for r in router.routes if isinstance(r, APIRoute)}
-
-
 def _encode(route: APIRoute, result: Any) -> tuple[int, str | None, list[tuple[str, str]], bytes]:  # an Answer
     """The endpoint's return value as (status, media type, headers, body), as FastAPI would send it."""
     if isinstance(result, Response):
@@ -173,17 +165,18 @@ def _encode(route: APIRoute, result: Any) -> tuple[int, str | None, list[tuple[s
 
 
 def serve(
-    key: str, body: bytes, path_params: dict[str, str], settings: Settings
+    route: APIRoute, body: bytes, path_params: dict[str, str], settings: Settings, pool: Pool
 ) -> tuple[int, str | None, list[tuple[str, str]], bytes]:
-    """Run route ``key`` on a raw JSON body (in a worker): validate, call the endpoint, encode its answer.
+    """Run ``route`` on a raw JSON body (in a worker): validate, call the endpoint, encode its answer.
+
+    ``pool`` is what the endpoint's ``Pool`` parameter receives: in a worker an ``InlinePool`` of the
+    worker's own job table (the caller passes it, so that this module never imports the jobs or the routes
+    it serves: the routers import ``JobRoute`` from here).
 
     Raises:
         RequestInvalid: the body or a path parameter fails validation (422, errors capped).
         SurfbridgeError: whatever the endpoint raises.
     """
-    from . import jobs
-
-    route = _routes()[key]
     hints = get_type_hints(route.endpoint, include_extras=True)
     args: dict[str, Any] = {}
     for name in inspect.signature(route.endpoint).parameters:
@@ -191,7 +184,7 @@ def serve(
         if base is Settings:
             args[name] = settings
         elif base is Pool:
-            args[name] = InlinePool(jobs.run)
+            args[name] = pool
         elif isinstance(base, type) and issubclass(base, BaseModel):
             try:
                 args[name] = base.model_validate_json(body)
@@ -217,8 +210,6 @@ def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Respons
             {"route": key, "body": body, "path_params": dict(request.path_params), "settings": settings},
             cheap=cheap_request(route.path_format, body),
         )
-        from .pool import JOB_INFO
-
         info = JOB_INFO.get()
         if info is not None:
             info["job"] = route.name
