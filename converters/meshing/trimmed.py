@@ -384,6 +384,7 @@ class _Region:
     gconst: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (P, 2)
     U: np.ndarray = field(default_factory=lambda: np.zeros(0))  # grid lines
     V: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    domain: tuple[float, ...] | None = None  # (u0, u1, v0, v1), the patch's
 
 
 def _regions_of(face: Face, b: int, f: int) -> list[tuple[BSplineSurface, bool, list[list[BSplineCurve]]]]:
@@ -426,6 +427,37 @@ def _surface_points(r: _Region, uv: np.ndarray, normals: bool) -> tuple[np.ndarr
     nrm = np.empty((uv.shape[0] if normals else 0, 4))
     kernels.bezier_points(r.nets, _kernels.c64(piece, np.int64), _kernels.c64(s), _kernels.c64(t), xyz, nrm)
     return xyz, nrm
+
+
+def _curves_uv(curves: list[_Curve], ids: Sequence[int], fr: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """``_curve_uv`` of several curves at once (one kernel call per degree): the points of curve
+    ``ids[i]`` at its fractions ``fr[i]``."""
+    out: list[np.ndarray] = [np.zeros((0, 2))] * len(ids)
+    by_degree: dict[int, list[int]] = {}
+    for i, ci in enumerate(ids):
+        by_degree.setdefault(curves[ci].seg.shape[1], []).append(i)
+    for group in by_degree.values():
+        segs, ks, ts, sizes = [], [], [], []
+        base = 0
+        for i in group:
+            c, f = curves[ids[i]], fr[i]
+            k = np.clip(np.searchsorted(c.breaks, f, side="right") - 1, 0, c.seg.shape[0] - 1)
+            t = (f - c.breaks[k]) / (c.breaks[k + 1] - c.breaks[k])
+            segs.append(c.seg)
+            ks.append(k + base)
+            ts.append(np.minimum(np.maximum(t, 0.0), 1.0))
+            sizes.append(f.size)
+            base += c.seg.shape[0]
+        pts = np.empty((sum(sizes), 2))
+        kernels.curve_points(
+            _kernels.c64(np.concatenate(segs)),
+            _kernels.c64(np.concatenate(ks), np.int64),
+            _kernels.c64(np.concatenate(ts)),
+            pts,
+        )
+        for i, part in zip(group, np.split(pts, np.cumsum(sizes)[:-1]), strict=True):
+            out[i] = part
+    return out
 
 
 def _curve_uv(c: _Curve, f: np.ndarray) -> np.ndarray:
@@ -670,8 +702,12 @@ def _split_lonely_loops(r: _Region, curves: list[_Curve]) -> None:
     """A grid line (along v, at the middle of its u range) through each loop whose u range holds no grid
     line: then every loop crosses a cell boundary, so it falls into chains from boundary to boundary and
     each cell's part of the region has no hole."""
+    every = [c for ids in r.loops for c in ids]
+    pts = _curves_uv(curves, every, [curves[c].need for c in every])
+    at = 0
     for ids in r.loops:
-        uv = _clip_domain(r, np.concatenate([_curve_uv(curves[c], curves[c].need) for c in ids]))
+        uv = _clip_domain(r, np.concatenate(pts[at : at + len(ids)]))
+        at += len(ids)
         lo, hi = float(uv[:, 0].min()), float(uv[:, 0].max())
         if not np.any((r.U > lo) & (r.U < hi)) and hi > lo:
             r.U = np.unique(np.append(r.U, 0.5 * (lo + hi)))
@@ -750,38 +786,47 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float, size
     with the smallest deviation (forward or reversed), so short curves near each other are not swapped."""
     f = np.linspace(0.0, 1.0, 5)
     pts = np.empty((len(curves), 5, 3))
+    by_region: dict[int, list[int]] = {}
     for i, c in enumerate(curves):
-        r = regions[c.region]
-        uv = _clip_domain(r, _curve_uv(c, f))
-        pts[i] = _surface_points(r, uv, False)[0]
+        by_region.setdefault(c.region, []).append(i)
+    for ri, ids in by_region.items():
+        r = regions[ri]
+        uv = _clip_domain(r, np.concatenate(_curves_uv(curves, ids, [f] * len(ids))))
+        pts[ids] = _surface_points(r, uv, False)[0].reshape(len(ids), 5, 3)
+    for i, c in enumerate(curves):
         c.ends3 = pts[i]
     live = np.flatnonzero(np.abs(pts - pts[:, :1]).max(axis=(1, 2)) > _DEGENERATE * size)
     out: list[tuple[int, int, bool]] = []
     if live.size < 2:
         return out
+    # candidates: curves whose middle points fall in neighbouring cells of side 64 tol (the middle point is
+    # the same sample forward and reversed), every pair once, found by sorted cell keys
     cell = np.floor(pts[live, 2] / (64.0 * tol + 1e-300)).astype(np.int64)
-    keyed: dict[tuple[int, ...], list[int]] = {}
-    for k, i in enumerate(live.tolist()):
-        keyed.setdefault(tuple(cell[k]), []).append(int(i))
-    # every candidate pair within tol, best first; a curve joins one pair only
-    found: list[tuple[float, int, int, bool]] = []
-    for k, i in enumerate(live.tolist()):
-        base = cell[k]
-        cands: list[int] = []
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                for dz in (-1, 0, 1):
-                    cands.extend(keyed.get((base[0] + dx, base[1] + dy, base[2] + dz), []))
-        cj = np.asarray([j for j in cands if j > i], dtype=np.int64)
-        if cj.size == 0:
-            continue
-        fwd = np.abs(pts[cj] - pts[i]).max(axis=(1, 2))
-        rev = np.abs(pts[cj][:, ::-1] - pts[i]).max(axis=(1, 2))
-        for j, a, b in zip(cj.tolist(), fwd.tolist(), rev.tolist(), strict=True):
-            if min(a, b) <= tol:
-                found.append((min(a, b), int(i), j, b < a))
+    cell -= cell.min(axis=0) - 1
+    span = int(cell.max()) + 2
+    key = (cell[:, 0] * span + cell[:, 1]) * span + cell[:, 2]
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    ii, jj = [], []
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for dz in (-1, 0, 1):
+                nk = key + (dx * span + dy) * span + dz
+                lo, hi = np.searchsorted(sk, nk, side="left"), np.searchsorted(sk, nk, side="right")
+                cnt = hi - lo
+                a = np.repeat(np.arange(live.size), cnt)
+                b = order[np.repeat(lo, cnt) + (np.arange(a.size) - np.repeat(np.cumsum(cnt) - cnt, cnt))]
+                ii.append(a)
+                jj.append(b)
+    a, b = np.concatenate(ii), np.concatenate(jj)
+    a, b = live[a[a < b]], live[b[a < b]]
+    fwd = np.abs(pts[b] - pts[a]).max(axis=(1, 2))
+    rev = np.abs(pts[b][:, ::-1] - pts[a]).max(axis=(1, 2))
+    dev = np.minimum(fwd, rev)
+    ok = np.flatnonzero(dev <= tol)
+    found = sorted(zip(dev[ok].tolist(), a[ok].tolist(), b[ok].tolist(), (rev[ok] < fwd[ok]).tolist(), strict=True))
     used: set[int] = set()
-    for _, i, j, rev_ in sorted(found):
+    for _, i, j, rev_ in found:
         if i in used or j in used:
             continue
         out.append((i, j, rev_))
@@ -790,7 +835,9 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float, size
 
 
 def _clip_domain(r: _Region, uv: np.ndarray) -> np.ndarray:
-    (u0, u1), (v0, v1) = r.patch.domain()
+    if r.domain is None:
+        r.domain = tuple(float(x) for pair in r.patch.domain() for x in pair)
+    u0, u1, v0, v1 = r.domain
     out = np.minimum(np.maximum(uv, (u0, v0)), (u1, v1))
     eu, ev = _SNAP * (u1 - u0), _SNAP * (v1 - v0)
     for k, (lo, hi, e) in enumerate(((u0, u1, eu), (v0, v1, ev))):
