@@ -370,7 +370,7 @@ def _operation_checks(patches: Sequence[BSplineSurface], kernel: Kernel, tol: fl
 
 @dataclass(frozen=True)
 class FaceFigures:
-    """One face's area: native (``converters.ops.mass``: Green's theorem on its loops) and OCCT's
+    """One face's area: native (``converters.core.mass``: Green's theorem on its loops) and OCCT's
     (``BRepGProp`` on the built face)."""
 
     body: int
@@ -505,7 +505,7 @@ def _relative(a: float, b: float) -> float:
 def _with_figures(
     model: Model, built: Any, checks: list[Check], worst: float, total: int, rtol: float
 ) -> ModelCheckReport:
-    from .ops.mass import model_figures
+    from .core.mass import model_figures
 
     native = model_figures(model)
     faces: list[FaceFigures] = []

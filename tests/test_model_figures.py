@@ -1,4 +1,4 @@
-"""Native area and volume of trimmed faces and models (``converters.ops.mass``), and the model cross-check.
+"""Native area and volume of trimmed faces and models (``converters.core.mass``), and the model cross-check.
 
 Oracles: closed forms (a square less a circle, a hemisphere closed by a disc, a cube, a sphere), the
 parameter area of a loop by the shoelace formula on a dense polyline, OCCT's ``BRepGProp`` on the built
@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 
 from surfbridge.converters import occt
+from surfbridge.converters.core import mass
+from surfbridge.converters.core.mass import face_figures, model_figures
 from surfbridge.converters.core.model import Body, Face, Loop, Model, signed_area
 from surfbridge.converters.crosscheck import FIGURE_RTOL, crosscheck_model
-from surfbridge.converters.ops import mass
-from surfbridge.converters.ops.mass import face_figures, model_figures
 
 from .test_models_occt import _circle7, _circle9, _cube, _hemisphere_with_disc, _square_with_hole
 from .test_realworld import REALWORLD

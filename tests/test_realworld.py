@@ -236,15 +236,28 @@ def test_the_rebuilt_model_has_the_file_s_area_and_volume(name: str, record_prop
 
 
 def test_files_with_load_failures_are_read_with_their_messages() -> None:
-    """exchange.read_step / read_iges refuse these (a Fail in the load check list); OCCT transfers every
-    face, and read_model keeps the messages as warnings."""
+    """OCCT records load failures on these (a unit, the Global Section) and transfers every face: read_model
+    keeps the messages as warnings, and the face readers (exchange.read_step / read_iges) read every face
+    too, as many as the file's counts in the MANIFEST and the model's faces."""
     _require_corpus()
+    manifest = _manifest()
     for name, needle in [("U_Joint_2.stp", "si_unit"), ("model1.igs", "Global Section")]:
         imported, _ = _imported(name)
         fails = [w for w in imported.warnings if w.startswith("OCCT load fail")]
         assert fails and any(needle in w for w in fails), imported.warnings[:5]
+        faces = (occt.read_step if name.endswith(".stp") else occt.read_iges)((REALWORLD / name).read_bytes())
+        assert len(faces) == int(manifest[name]["faces"]) == len(imported.model.faces())
+
+
+def test_a_syntax_failure_is_still_refused() -> None:
+    """A record OCCT cannot parse is read with uninitialised values: both readers refuse the file, naming it."""
+    _require_corpus()
+    data = (REALWORLD / "io1-ug-214.stp").read_bytes()
+    head, _, tail = data.partition(b"CARTESIAN_POINT(")
+    broken = head + b"CARTESIAN_POINT(#?!" + tail
+    for read in (occt.read_step, lambda d: occt.read_model(d, "step")):
         with pytest.raises(InvalidInput, match="damaged"):
-            (occt.read_step if name.endswith(".stp") else occt.read_iges)((REALWORLD / name).read_bytes())
+            read(broken)
 
 
 def test_assemblies_keep_their_names_and_placements() -> None:

@@ -1,4 +1,5 @@
-"""The compiled evaluation kernels (numba): spans, Cox-de Boor basis, span-wise contraction, quotient rule, normals.
+"""The compiled evaluation kernels (numba): spans, Cox-de Boor basis, span-wise contraction, quotient rule, normals;
+and the crossing test of trimming loops' polylines (``segments_cross``).
 
 The single implementation of B-spline evaluation: ``basis``, ``evaluation`` and ``bspline`` call these
 kernels and add the Python-side checks. The native mesher's loops live beside it
@@ -25,6 +26,7 @@ __all__ = [
     "unit_normals",
     "surface_points",
     "surface_grid",
+    "segments_cross",
     "warm",
 ]
 
@@ -817,8 +819,64 @@ def surface_grid(
             _store(hd, e, nder, mode, binom, out, i * nb + j, slots, nslot, eps)
 
 
+# ------------------------------------------------------------------ loops: the crossing test of polylines
+@_FORCE
+def _orient(ox: float, oy: float, sx: float, sy: float, tx: float, ty: float) -> float:  # pragma: no cover
+    return (sx - ox) * (ty - oy) - (sy - oy) * (tx - ox)
+
+
+@_JIT
+def segments_cross(p: np.ndarray, q: np.ndarray, same: bool, chunk: int) -> tuple[int, int]:  # pragma: no cover
+    """The first pair (i, j) of segments of the closed polylines ``p`` (n, 2) and ``q`` (m, 2) that cross
+    or touch, (-1, -1) when none do. Segment i runs from point i to point i + 1 (the last closes the
+    polyline). Within one polyline (``same``), only pairs j > i + 1 other than (0, n - 1) are compared
+    (neighbours share their end). Segments are taken in chunks of ``chunk``, and only chunks whose
+    bounding boxes meet are compared segment by segment. Touching counts, and collinear segments cross
+    where their boxes overlap."""
+    n, m = p.shape[0], q.shape[0]
+    kp, kq = (n + chunk - 1) // chunk, (m + chunk - 1) // chunk
+    plo = np.full((kp, 2), np.inf)
+    phi = np.full((kp, 2), -np.inf)
+    qlo = np.full((kq, 2), np.inf)
+    qhi = np.full((kq, 2), -np.inf)
+    for i in range(n):
+        c, k = i // chunk, (i + 1) % n
+        for d in range(2):
+            plo[c, d] = min(plo[c, d], p[i, d], p[k, d])
+            phi[c, d] = max(phi[c, d], p[i, d], p[k, d])
+    for j in range(m):
+        c, k = j // chunk, (j + 1) % m
+        for d in range(2):
+            qlo[c, d] = min(qlo[c, d], q[j, d], q[k, d])
+            qhi[c, d] = max(qhi[c, d], q[j, d], q[k, d])
+    for ci in range(kp):
+        for cj in range(ci if same else 0, kq):
+            if plo[ci, 0] > qhi[cj, 0] or qlo[cj, 0] > phi[ci, 0] or plo[ci, 1] > qhi[cj, 1] or qlo[cj, 1] > phi[ci, 1]:
+                continue
+            for i in range(ci * chunk, min(n, (ci + 1) * chunk)):
+                ax, ay = p[i, 0], p[i, 1]
+                bx, by = p[(i + 1) % n, 0], p[(i + 1) % n, 1]
+                for j in range(cj * chunk, min(m, (cj + 1) * chunk)):
+                    if same and (j - i <= 1 or (i == 0 and j == n - 1)):
+                        continue
+                    cx, cy = q[j, 0], q[j, 1]
+                    dx, dy = q[(j + 1) % m, 0], q[(j + 1) % m, 1]
+                    if max(min(ax, bx), min(cx, dx)) > min(max(ax, bx), max(cx, dx)):
+                        continue
+                    if max(min(ay, by), min(cy, dy)) > min(max(ay, by), max(cy, dy)):
+                        continue
+                    d1, d2 = _orient(ax, ay, bx, by, cx, cy), _orient(ax, ay, bx, by, dx, dy)
+                    d3, d4 = _orient(cx, cy, dx, dy, ax, ay), _orient(cx, cy, dx, dy, bx, by)
+                    if d1 * d2 <= 0.0 and d3 * d4 <= 0.0:
+                        return i, j
+    return -1, -1
+
+
 def warm() -> None:
-    """Compile (or load from the cache) every evaluation kernel on a tiny input."""
+    """Compile (or load from the cache) every kernel on a tiny input."""
+    square = c64([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    segments_cross(square, square, True, 32)
+    segments_cross(square, square, False, 32)
     flat = c64([0.0, 0.0, 1.0, 1.0])
     t = c64([0.25, 0.75])
     spans = np.empty(2, dtype=np.int64)

@@ -3,6 +3,7 @@ B-spline curve value type, its evaluator, and the operations that make curves co
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -78,13 +79,22 @@ class BSplineCurve:
     def rational(self) -> bool:
         return self.weights is not None
 
-    @property
+    @functools.cached_property
     def flat(self) -> np.ndarray:
-        return expand_knots(self.knots, self.mults)
+        """The expanded knot vector (read-only; computed once: the curve is immutable)."""
+        f = expand_knots(self.knots, self.mults)
+        f.setflags(write=False)
+        return f
 
     def homogeneous(self) -> np.ndarray:
+        return self._homogeneous.copy()
+
+    @functools.cached_property
+    def _homogeneous(self) -> np.ndarray:
         w = np.ones(self.poles.shape[0]) if self.weights is None else self.weights
-        return np.concatenate([self.poles * w[:, None], w[:, None]], axis=1)
+        h = np.concatenate([self.poles * w[:, None], w[:, None]], axis=1)
+        h.setflags(write=False)
+        return h
 
     def domain(self) -> tuple[float, float]:
         f = self.flat
@@ -93,7 +103,7 @@ class BSplineCurve:
     def homogeneous_derivatives(self, t: np.ndarray, nder: int) -> np.ndarray:
         """(k, nder+1, 4) derivatives of the homogeneous curve."""
         t = np.asarray(t, dtype=np.float64).ravel()
-        flat, p, h = self.flat, self.degree, self.homogeneous()
+        flat, p, h = self.flat, self.degree, self._homogeneous
         spans = find_spans(flat, p, h.shape[0], t)
         b = basis_derivatives(flat, p, spans, t, min(nder, p))
         idx = (spans - p)[:, None] + np.arange(p + 1)[None, :]

@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _kernels
 from .curves import BSplineCurve
 from .errors import InvalidInput
 from .surface import Surface
@@ -38,8 +39,6 @@ LOOP_CLOSURE = 1e-7
 LOOP_SAMPLES = 4
 #: the crossing test compares chunks of this many segments whose bounding boxes meet ...
 _CHUNK = 32
-#: ... this many chunk pairs at a time (bounds its memory: _PAIR_BLOCK x _CHUNK^2 pairs).
-_PAIR_BLOCK = 512
 BODY_KINDS = ("solid", "shell", "faces")
 
 
@@ -73,6 +72,10 @@ class Loop:
         """(start, end) (u, v) of each curve."""
         out = []
         for c in self.curves:
+            f, p = c.flat, c.degree
+            if f[0] == f[p] and f[-1] == f[-p - 1]:  # clamped: the ends are the end poles
+                out.append((c.poles[0, :2].copy(), c.poles[-1, :2].copy()))
+                continue
             a, b = c.domain()
             pts = _uv(c, np.array([a, b]))
             out.append((pts[0], pts[1]))
@@ -105,7 +108,10 @@ def loop_polyline(loop: Loop) -> np.ndarray:
     for c in loop.curves:
         spans = max(1, c.knots.size - 1)
         n = max(2, LOOP_SAMPLES * spans * c.degree)
-        edges = np.concatenate([np.linspace(c.knots[i], c.knots[i + 1], n // spans + 1)[:-1] for i in range(spans)])
+        per = n // spans
+        k = np.asarray(c.knots, dtype=float)
+        frac = np.arange(per) / per
+        edges = (k[:-1, None] + (k[1:] - k[:-1])[:, None] * frac[None, :]).ravel() if k.size > 1 else k
         pts.append(_uv(c, edges))
     return np.concatenate(pts)
 
@@ -120,55 +126,12 @@ def _segments_cross(p: np.ndarray, q: np.ndarray, same: bool) -> tuple[int, int]
     """The first pair of segments of closed polylines ``p`` and ``q`` that cross or touch (within one
     polyline, neighbouring segments share their end and are not compared).
 
-    The segments are taken in chunks of ``_CHUNK``; only chunks whose bounding boxes meet are compared
-    segment by segment (all at once), so the cost grows with the length of the loops, not its square.
+    Compiled (``_kernels.segments_cross``): the segments are taken in chunks of ``_CHUNK``, and only chunks
+    whose bounding boxes meet are compared segment by segment, so the cost grows with the length of the
+    loops, not its square.
     """
-    n, m = p.shape[0], q.shape[0]
-    a0, a1 = p, np.roll(p, -1, axis=0)
-    b0, b1 = q, np.roll(q, -1, axis=0)
-
-    def boxes(s0: np.ndarray, s1: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
-        k = -(-count // _CHUNK)
-        idx = np.minimum(np.arange(k * _CHUNK), count - 1).reshape(k, _CHUNK)
-        lo = np.minimum(s0[idx], s1[idx]).min(axis=1)
-        hi = np.maximum(s0[idx], s1[idx]).max(axis=1)
-        return lo, hi
-
-    plo, phi = boxes(a0, a1, n)
-    qlo, qhi = boxes(b0, b1, m)
-    meet = np.all((plo[:, None] <= qhi[None, :]) & (qlo[None, :] <= phi[:, None]), axis=-1)
-    if same:
-        meet = np.triu(meet)
-    ci, cj = np.nonzero(meet)
-    if ci.size == 0:
-        return None
-    offs = np.arange(_CHUNK)
-    for start in range(0, ci.size, _PAIR_BLOCK):
-        bi, bj = ci[start : start + _PAIR_BLOCK], cj[start : start + _PAIR_BLOCK]
-        si = bi[:, None] * _CHUNK + offs  # (P, C) segment indices of p
-        sj = bj[:, None] * _CHUNK + offs
-        valid = (si < n)[:, :, None] & (sj < m)[:, None, :]
-        si, sj = np.minimum(si, n - 1), np.minimum(sj, m - 1)
-        A0, A1 = a0[si][:, :, None], a1[si][:, :, None]
-        B0, B1 = b0[sj][:, None, :], b1[sj][:, None, :]
-
-        def orient(o: np.ndarray, s: np.ndarray, t: np.ndarray) -> np.ndarray:
-            return (s[..., 0] - o[..., 0]) * (t[..., 1] - o[..., 1]) - (s[..., 1] - o[..., 1]) * (t[..., 0] - o[..., 0])
-
-        d1, d2 = orient(A0, A1, B0), orient(A0, A1, B1)
-        d3, d4 = orient(B0, B1, A0), orient(B0, B1, A1)
-        # touching counts (a loop may not meet itself or another); collinear segments only where their boxes meet
-        lo = np.maximum(np.minimum(A0, A1), np.minimum(B0, B1))
-        hi = np.minimum(np.maximum(A0, A1), np.maximum(B0, B1))
-        hit = valid & (d1 * d2 <= 0) & (d3 * d4 <= 0) & np.all(lo <= hi, axis=-1)
-        if same:
-            i, j = si[:, :, None], sj[:, None, :]
-            hit &= (j - i > 1) & ~((i == 0) & (j == n - 1))
-        where = np.argwhere(hit)
-        if where.size:
-            k, a, b = where[0]
-            return int(si[k, a]), int(sj[k, b])
-    return None
+    i, j = _kernels.segments_cross(_kernels.c64(p), _kernels.c64(q), same, _CHUNK)
+    return None if i < 0 else (int(i), int(j))
 
 
 def _inside(point: np.ndarray, poly: np.ndarray) -> bool:

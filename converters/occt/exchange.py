@@ -211,7 +211,7 @@ def _read_xs(reader: Any, data: bytes, name: str, what: str, stream: bool = True
         if status != IFSelect_RetDone:
             raise InvalidInput(f"OCCT could not read the {what} file ({status})", code="bad_file")
         fail = _first_load_fail(reader)
-        if fail is not None:  # a damaged entity is read as garbage (uninitialised poles): refuse the file
+        if fail is not None:  # an unparsed entity is read as garbage (uninitialised poles): refuse the file
             raise InvalidInput(f"the {what} file is damaged: {fail}", code="bad_file")
         if reader.NbRootsForTransfer() == 0:
             raise InvalidInput(f"the {what} file holds no shape to transfer", code="bad_file")
@@ -224,18 +224,26 @@ def _read_xs(reader: Any, data: bytes, name: str, what: str, stream: bool = True
     return shape  # type: ignore[no-any-return]
 
 
+#: OCCT's message for a record it could not parse: the file is syntactically damaged, and the entity is
+#: read with uninitialised values. Other load messages (presentation styling, a date field, a seam curve)
+#: leave the geometry intact: the file is read (``read_model`` reports them as warnings).
+SYNTAX_ERROR = "Undefined Parsing"
+
+
 def _first_load_fail(reader: Any) -> str | None:
-    """The first Fail message recorded while loading the file, or None when loading recorded none."""
+    """The first syntax failure (``SYNTAX_ERROR``) recorded while loading the file, or None."""
     checks = reader.WS().ModelCheckList()
     if checks.IsEmpty(True):
         return None
     checks.Start()
     while checks.More():
         check = checks.Value()
-        if check.HasFailed():
-            return f"entity {checks.Number()}: {check.CFail(1)}"
+        for i in range(1, check.NbFails() + 1):
+            text = str(check.CFail(i))
+            if SYNTAX_ERROR in text:
+                return f"entity {checks.Number()}: {text.strip()}"
         checks.Next()
-    return "load failures recorded"
+    return None
 
 
 def _check_iges_layout(data: bytes) -> None:
@@ -283,8 +291,8 @@ def read_step(data: bytes) -> list[ImportedFace]:
         One ImportedFace per face, in OCCT's exploration order.
 
     Raises:
-        InvalidInput: ``code="bad_file"`` when OCCT cannot read the bytes, records a load failure
-            (a damaged entity), finds nothing to transfer or no face; other codes when a surface
+        InvalidInput: ``code="bad_file"`` when OCCT cannot read the bytes, records a syntax failure
+            (an entity it could not parse), finds nothing to transfer or no face; other codes when a surface
             breaks one of surfbridge's rules.
         KernelError: a face's surface could not be converted to a B-spline.
     """

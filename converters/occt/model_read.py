@@ -78,7 +78,7 @@ from ..core.model import LOOP_CLOSURE, Body, Face, Loop, Model, loop_polyline
 from ..core.operations import _segment_1d
 from . import _compat
 from ._errors import code_for, occt_door
-from .exchange import _check_iges_layout, _check_input, brep_shape
+from .exchange import SYNTAX_ERROR, _check_iges_layout, _check_input, brep_shape
 from .geom import from_geom
 from .model_write import SEWING_TOLERANCE
 
@@ -210,10 +210,7 @@ class _Repairs:
         self.periodic += other.periodic
 
 
-#: OCCT's message for a record it could not parse: the file is syntactically damaged, and the entity is
-#: read with uninitialised values. Other load messages (presentation styling, a date field, a seam curve)
-#: leave the geometry intact: they become warnings.
-_SYNTAX_ERROR = "Undefined Parsing"
+_SYNTAX_ERROR = SYNTAX_ERROR  # the one refusing load message (exchange.SYNTAX_ERROR); the others become warnings
 
 
 class _FaceFailure(Exception):

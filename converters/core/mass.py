@@ -22,9 +22,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.curves import BSplineCurve
-from ..core.model import Face, Loop, Model, _domain_loop
-from ..core.surface import Surface
+from .curves import BSplineCurve
+from .model import Face, Loop, Model, _domain_loop
+from .surface import Surface
 
 __all__ = ["FaceFigures", "ModelFigures", "face_figures", "model_figures", "RTOL"]
 
