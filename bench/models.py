@@ -15,8 +15,9 @@ Meshes instead: the native certified trimmed mesher (``meshing.trimmed.mesh_mode
 the built shape (``model_shape``, angular deflection 0.5), at the same linear deflection (x the model's
 size), each with its measured deviation: the largest |mesh point - S(its parameters)| over the triangles'
 centroids and edge midpoints (the native surface at the mesh's parameters; BRepMesh's (u, v) nodes).
-Then the native mesher again at the deflection whose measured deviation matches BRepMesh's, and the
-time ratio BRepMesh / native there.
+Then the native mesher again at the deflection whose measured deviation is within 3 % of BRepMesh's
+from below (geometric bisection on the deflection, ``_matched_deflection``), and the time ratio
+BRepMesh / native there.
 """
 
 from __future__ import annotations
@@ -151,6 +152,42 @@ def _brepmesh(built: Any, d: float) -> tuple[Any, list[tuple[int, int, Any, Any,
     return m, parts
 
 
+def _matched_deflection(model: Any, tol: float | None, d: float, dev_d: float, dev_b: float) -> tuple[float, int]:
+    """The deflection at which the native mesh's measured deviation is within ``MATCH_BAND`` below
+    ``dev_b`` (geometric bisection; the measured deviation is a step function of the deflection, so the
+    band may hold no deflection: then the largest one found at or below ``dev_b``), and the steps taken."""
+    from surfbridge.converters.meshing.trimmed import mesh_model
+
+    def dev(x: float) -> float:
+        nm = mesh_model(model, x, tolerance=tol)
+        return _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm.faces])
+
+    lo: tuple[float, float] | None = (d, dev_d) if dev_d <= dev_b else None  # (deflection, deviation) below
+    hi: tuple[float, float] | None = None if dev_d <= dev_b else (d, dev_d)  # above
+    steps = 0
+    while steps < MATCH_STEPS and not (lo is not None and lo[1] >= (1.0 - MATCH_BAND) * dev_b):
+        if lo is not None and hi is not None:
+            x = (lo[0] * hi[0]) ** 0.5
+        elif lo is not None:  # the deviation grows about linearly with the deflection: aim past the target
+            x = lo[0] * min(max(dev_b / max(lo[1], 1e-300), 1.05), 4.0)
+        else:
+            assert hi is not None
+            x = hi[0] * max(min(dev_b / hi[1], 0.95), 0.25)
+        got = dev(x)
+        steps += 1
+        if got <= dev_b:
+            lo = (x, got)
+        else:
+            hi = (x, got)
+    return (lo[0] if lo is not None else (hi[0] if hi is not None else d)), steps
+
+
+#: the native deviation is matched to BRepMesh's within this fraction, from below (``--mesh``).
+MATCH_BAND = 0.03
+#: at most this many native meshes are tried to match it.
+MATCH_STEPS = 14
+
+
 def run_mesh(deflection: float = 1e-3, repeat: int = 3, files: Path = REALWORLD) -> list[dict[str, Any]]:
     from surfbridge import occt
     from surfbridge.converters.meshing.trimmed import mesh_model
@@ -168,8 +205,8 @@ def run_mesh(deflection: float = 1e-3, repeat: int = 3, files: Path = REALWORLD)
         built = occt.model_shape(model, tol)
         t_brep, (bm, bparts) = _timed(lambda bb=built, dd=d: _brepmesh(bb, dd), repeat)
         dev_b = _deviation(model, bparts)
-        # the native mesher at the deflection whose measured deviation is BRepMesh's
-        d2 = d * max(1.0, dev_b / dev_n) if dev_n > 0 else d
+        # the native mesher at the deflection whose measured deviation is BRepMesh's (from below)
+        d2, steps = _matched_deflection(model, tol, d, dev_n, dev_b)
         t_nat2, nm2 = _timed(lambda m=model, dd=d2, tt=tol: mesh_model(m, dd, tolerance=tt), repeat)
         dev_n2 = _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm2.faces])
         rows.append(
@@ -186,6 +223,7 @@ def run_mesh(deflection: float = 1e-3, repeat: int = 3, files: Path = REALWORLD)
                 "BRepMesh triangles": int(bm.triangles.shape[0]),
                 "BRepMesh measured / d": f"{dev_b / d:.3f}",
                 "native at BRepMesh's deviation": _fmt(t_nat2),
+                "its deflection / d": f"{d2 / d:.3f} ({steps} steps)",
                 "its measured / d": f"{dev_n2 / d:.3f}",
                 "its triangles": nm2.triangles,
                 "BRepMesh / native (same deviation)": f"{statistics.median(t_brep) / statistics.median(t_nat2):.2f}",

@@ -246,3 +246,70 @@ def test_export_stl_of_a_holed_plate_natively(client: TestClient) -> None:
     assert b.status_code == 200 and b.headers["X-Surfbridge-Mesher"] == "brepmesh"
     scene = trimesh.load(io.BytesIO(b.content), file_type="glb")
     assert "model.bodies.0.faces.0" in scene.graph.nodes
+
+
+# ------------------------------------------------------------------ compiled kernels against their references
+def _star(rng: np.random.Generator, n: int, r0: float, r1: float, ccw: bool) -> np.ndarray:
+    """A random star-shaped polygon around (0.5, 0.5) with radii in [r0, r1]."""
+    a = np.sort(rng.uniform(0.0, 2.0 * np.pi, n))
+    r = rng.uniform(r0, r1, n)
+    p = np.stack([0.5 + r * np.cos(a), 0.5 + r * np.sin(a)], axis=1)
+    return p if ccw else p[::-1].copy()
+
+
+def _with_crossings(poly: np.ndarray, U: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """The polygon with its crossings of the grid lines inserted (each coordinate put on its line)."""
+    out = []
+    for p, q in zip(poly, np.roll(poly, -1, axis=0), strict=True):
+        out.append(p)
+        cuts = []
+        for k, lines in ((0, U), (1, V)):
+            lo, hi = min(p[k], q[k]), max(p[k], q[k])
+            for x in lines[(lines > lo) & (lines < hi)]:
+                t = (x - p[k]) / (q[k] - p[k])
+                pt = p + t * (q - p)
+                pt[k] = x
+                cuts.append((t, pt))
+        out.extend(pt for _, pt in sorted(cuts, key=lambda c: c[0]))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_the_compiled_cell_clipping_is_its_python_reference(seed: int) -> None:
+    from surfbridge.converters.meshing import kernels
+    from surfbridge.converters.meshing.trimmed import _clip_cells, _clip_cells_compiled, _loop_segments
+
+    rng = np.random.default_rng(seed)
+    U = np.unique(np.concatenate([[0.0, 0.5, 1.0], rng.uniform(0, 1, rng.integers(1, 12))]))
+    V = np.unique(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, rng.integers(1, 12))]))
+    loops = [_star(rng, int(rng.integers(3, 40)), 0.25, 0.45, True)]
+    if seed % 2:
+        loops.append(_star(rng, int(rng.integers(3, 20)), 0.05, 0.15, False))
+    loop_uv = [_with_crossings(p, U, V) for p in loops]
+    gu, gv = np.meshgrid(U, V, indexing="ij")
+    grid = np.stack([gu.ravel(), gv.ravel()], axis=1)
+    all_uv = np.concatenate([grid, *loop_uv])
+    _, sa, sb, cell, nxt, prv, _ = _loop_segments(loop_uv, all_uv, grid.shape[0], U, V)
+    order = np.argsort(cell, kind="stable")
+    bounds = np.flatnonzero(np.diff(cell[order])) + 1
+    nv = V.size - 1
+    ref_t, ref_c = _clip_cells(np.split(order, bounds), cell, sa, sb, nxt, prv, all_uv, U, V, nv)
+    got_t, got_c = _clip_cells_compiled(order, bounds, cell, sa, sb, nxt, prv, all_uv, U, V)
+    assert np.array_equal(got_t, ref_t) and np.array_equal(got_c, ref_c), f"seed {seed}"
+    # the oracle beyond the reference: the clipped parts and the free cells inside tile the polygons
+    a, b, c = (all_uv[got_t[:, k]] for k in range(3))
+    clipped = 0.5 * np.sum((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    free = np.setdiff1d(np.arange((U.size - 1) * nv), cell)
+    centres = np.stack([0.5 * (U[free // nv] + U[free // nv + 1]), 0.5 * (V[free % nv] + V[free % nv + 1])], 1)
+    inside = np.empty(free.size, dtype=np.bool_)
+    kernels.even_odd(np.ascontiguousarray(centres), all_uv[sa], all_uv[sb], inside)
+    full = float(np.sum(np.diff(U)[free // nv] * np.diff(V)[free % nv] * inside))
+    shoelace = sum(
+        0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])) for p in loop_uv
+    )
+    assert abs(clipped + full - shoelace) <= 1e-12, f"seed {seed}: {clipped + full} != {shoelace}"
+    # every clipped triangle lies in its cell
+    i, j = got_c // nv, got_c % nv
+    for k in range(3):
+        p = all_uv[got_t[:, k]]
+        assert np.all((p[:, 0] >= U[i]) & (p[:, 0] <= U[i + 1]) & (p[:, 1] >= V[j]) & (p[:, 1] <= V[j + 1]))

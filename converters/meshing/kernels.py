@@ -28,6 +28,7 @@ __all__ = [
     "loop_counts",
     "even_odd",
     "ear_clip",
+    "clip_cells",
 ]
 
 _MESH = njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
@@ -836,3 +837,189 @@ def loop_counts(
         else:
             n_out[q] = int(n)
             chord_out[q] = k / (8.0 * n * n)
+
+
+@_MESH_FORCE
+def _mod4(x: float) -> float:  # pragma: no cover - compiled
+    """Python's ``x % 4.0`` (the result in [0, 4], 4 only by rounding of a tiny negative x)."""
+    r = np.fmod(x, 4.0)
+    if r != 0.0 and r < 0.0:
+        r += 4.0
+    return r
+
+
+@_MESH_FORCE
+def _perimeter(x: float, y: float, x0: float, x1: float, y0: float, y1: float) -> float:  # pragma: no cover
+    """Counterclockwise position of a boundary point of the cell [x0, x1] x [y0, y1] in [0, 4)."""
+    d0, d1, d2, d3 = abs(y - y0), abs(x - x1), abs(y - y1), abs(x - x0)
+    side = 0
+    best = d0
+    if d1 < best:
+        side, best = 1, d1
+    if d2 < best:
+        side, best = 2, d2
+    if d3 < best:
+        side = 3
+    if side == 0:
+        return _mod4((x - x0) / (x1 - x0))
+    if side == 1:
+        return 1.0 + (y - y0) / (y1 - y0)
+    if side == 2:
+        return 2.0 + (x1 - x) / (x1 - x0)
+    p = 3.0 + (y1 - y) / (y1 - y0)
+    return 0.0 if p >= 4.0 else p
+
+
+@_MESH
+def clip_cells(
+    order: np.ndarray,
+    group: np.ndarray,
+    cell: np.ndarray,
+    sa: np.ndarray,
+    sb: np.ndarray,
+    seg_next: np.ndarray,
+    seg_prev: np.ndarray,
+    uv: np.ndarray,
+    U: np.ndarray,
+    V: np.ndarray,
+    tris: np.ndarray,
+    tri_cell: np.ndarray,
+) -> int:  # pragma: no cover - compiled
+    """Each crossed cell's part of the region, ear-clipped (``trimmed._clip_cells`` is the reference).
+
+    The loops' chains in the cell (runs of consecutive segments in it) and the cell's boundary between
+    them, walked counterclockwise from each chain's end to the next chain start (corners in between),
+    close into simple polygons without holes; each is ear-clipped (``ear_clip``).
+
+    Args:
+        order: the segments sorted by cell (stable); group: (G+1,) offsets of each cell's run in ``order``.
+        cell: (S,) each segment's cell (i * nv + j); sa, sb: (S,) its vertex ids; seg_next, seg_prev: (S,)
+            the loop's next and previous segments.
+        uv: (n, 2) vertex parameters (grid node (i, j) is vertex i * (nv + 1) + j); U, V: the grid lines.
+        tris: out (>= 6 S, 3) triangles (vertex ids); tri_cell: out their cells.
+
+    Returns:
+        The number of triangles, or -1 (a loop inside one cell), -2 (a boundary walk that does not close),
+        -3 (a part that ear clipping cannot triangulate).
+    """
+    nv = V.shape[0] - 1
+    ns = sa.shape[0]
+    chain_at = np.empty(ns + 1, dtype=np.int64)  # chain k's vertices: cverts[chain_at[k] : chain_at[k + 1]]
+    cverts = np.empty(2 * ns + 1, dtype=np.int64)
+    pos_s = np.empty(ns)
+    pos_e = np.empty(ns)
+    left = np.empty(ns, dtype=np.bool_)
+    poly = np.empty(6 * ns + 8, dtype=np.int64)
+    ids = np.empty(6 * ns + 8, dtype=np.int64)
+    pts = np.empty((6 * ns + 8, 2))
+    local = np.empty((6 * ns + 8, 3), dtype=np.int64)
+    cu = np.empty(4, dtype=np.int64)
+    cv = np.empty(4, dtype=np.int64)
+    cd = np.empty(4)
+    t = 0
+    for g in range(group.shape[0] - 1):
+        g0, g1 = group[g], group[g + 1]
+        if g1 == g0:
+            continue
+        c = cell[order[g0]]
+        i, j = c // nv, c % nv
+        x0, x1, y0, y1 = U[i], U[i + 1], V[j], V[j + 1]
+        # chains: runs of consecutive segments in this cell, in the order of their first segments
+        nch = 0
+        nvx = 0
+        for m in range(g0, g1):
+            s = order[m]
+            if cell[seg_prev[s]] == c:
+                continue
+            chain_at[nch] = nvx
+            r = s
+            cverts[nvx] = sa[r]
+            nvx += 1
+            while cell[seg_next[r]] == c and seg_next[r] != s:
+                r = seg_next[r]
+                cverts[nvx] = sa[r]
+                nvx += 1
+            cverts[nvx] = sb[r]
+            nvx += 1
+            nch += 1
+        if nch == 0:
+            return -1
+        chain_at[nch] = nvx
+        for k in range(nch):
+            a, b = cverts[chain_at[k]], cverts[chain_at[k + 1] - 1]
+            pos_s[k] = _perimeter(uv[a, 0], uv[a, 1], x0, x1, y0, y1)
+            pos_e[k] = _perimeter(uv[b, 0], uv[b, 1], x0, x1, y0, y1)
+            left[k] = True
+        cu[0], cv[0], cu[1], cv[1], cu[2], cv[2], cu[3], cv[3] = i, j, i + 1, j, i + 1, j + 1, i, j + 1
+        remaining = nch
+        while remaining > 0:
+            k0 = 0
+            while not left[k0]:
+                k0 += 1
+            n = 0
+            k = k0
+            closed = False
+            for _ in range(nch + 1):
+                if left[k]:
+                    left[k] = False
+                    remaining -= 1
+                for q in range(chain_at[k], chain_at[k + 1] - 1):
+                    poly[n] = cverts[q]
+                    n += 1
+                pe = pos_e[k]
+                # the next chain start counterclockwise from pe (0 distance allowed; ties: the lowest chain)
+                gap = np.inf
+                nxt = -1
+                for m in range(nch):
+                    if left[m] or m == k0:
+                        dm = _mod4(pos_s[m] - pe)
+                        if dm < gap:
+                            gap, nxt = dm, m
+                poly[n] = cverts[chain_at[k + 1] - 1]
+                n += 1
+                # the corners strictly between, counterclockwise
+                for q in range(4):
+                    cd[q] = _mod4(float(q) - pe)
+                for _q in range(4):
+                    best = -1
+                    for q in range(4):
+                        if cd[q] >= 0.0 and (best < 0 or cd[q] < cd[best]):
+                            best = q
+                    if best < 0:
+                        break
+                    if 0.0 < cd[best] < gap:
+                        poly[n] = cu[best] * (nv + 1) + cv[best]
+                        n += 1
+                    cd[best] = -1.0
+                if nxt == k0:
+                    closed = True
+                    break
+                k = nxt
+            if not closed:
+                return -2
+            # drop the repeated start of the next chain (it is the appended end when they touch)
+            m = 0
+            if n > 1:
+                for q in range(n):
+                    if poly[q] != poly[q - 1 if q > 0 else n - 1]:
+                        ids[m] = poly[q]
+                        m += 1
+            else:
+                for q in range(n):
+                    ids[m] = poly[q]
+                    m += 1
+            if m < 3:
+                continue
+            for q in range(m):
+                pts[q, 0] = uv[ids[q], 0]
+                pts[q, 1] = uv[ids[q], 1]
+            got = ear_clip(pts[:m], local)
+            if got < 0:
+                return -3
+            for q in range(got):
+                tris[t, 0] = ids[local[q, 0]]
+                tris[t, 1] = ids[local[q, 1]]
+                tris[t, 2] = ids[local[q, 2]]
+                tri_cell[t] = c
+                t += 1
+    return t

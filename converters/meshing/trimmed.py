@@ -962,44 +962,8 @@ def _mesh_region(
     loop_off = np.cumsum([0] + [p.shape[0] for p in loop_uv])
     all_uv = np.concatenate([grid_uv, *loop_uv])
     # ---------------------------------------------------------------- segments and their cells
-    # repeated points (a closing sample, a crossing on a sample) are one vertex: rep maps them to it
-    rep = np.arange(all_uv.shape[0])
-    seg_a, seg_b, loop_kept = [], [], []
-    for li, poly in enumerate(loop_uv):
-        n = poly.shape[0]
-        ids = n_grid + loop_off[li] + np.arange(n)
-        same = np.zeros(n, dtype=bool)
-        same[1:] = np.all(poly[1:] == poly[:-1], axis=1)
-        local = np.maximum.accumulate(np.where(same, 0, np.arange(n)))
-        last = local[-1]
-        if last != 0 and np.all(poly[last] == poly[0]):
-            local[local == last] = 0
-            same[last] = True
-        rep[ids] = ids[local]
-        kept = ids[~same]
-        if kept.size < 3:
-            raise _Fallback("a loop collapses to fewer than three points in the parameters")
-        seg_a.append(kept)
-        seg_b.append(np.roll(kept, -1))
-        loop_kept.append(kept.size)
-    sa, sb = np.concatenate(seg_a), np.concatenate(seg_b)
+    rep, sa, sb, cell, seg_next, seg_prev, _ = _loop_segments(loop_uv, all_uv, n_grid, U, V)
     pa, pb = all_uv[sa], all_uv[sb]
-    mid = 0.5 * (pa + pb)
-    ci = np.clip(np.searchsorted(U, mid[:, 0], side="right") - 1, 0, nu - 1)
-    cj = np.clip(np.searchsorted(V, mid[:, 1], side="right") - 1, 0, nv - 1)
-    # on a vertical line: the cell on the segment's left; on a horizontal line likewise
-    vert = (pa[:, 0] == pb[:, 0]) & np.isin(pa[:, 0], U)
-    i_line = np.searchsorted(U, pa[:, 0])
-    ci = np.where(vert, np.where(pb[:, 1] > pa[:, 1], i_line - 1, i_line), ci)
-    hor = (pa[:, 1] == pb[:, 1]) & np.isin(pa[:, 1], V)
-    j_line = np.searchsorted(V, pa[:, 1])
-    cj = np.where(hor, np.where(pb[:, 0] > pa[:, 0], j_line, j_line - 1), cj)
-    if np.any((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv)):
-        k = int(np.flatnonzero((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv))[0])
-        raise _Fallback(
-            f"a loop runs along the domain's edge with the face outside it (from {pa[k].tolist()} to {pb[k].tolist()})"
-        )
-    cell = ci * nv + cj
     # ---------------------------------------------------------------- cells without loops: inside or out
     crossed = np.zeros(nu * nv, dtype=bool)
     crossed[cell] = True
@@ -1020,16 +984,7 @@ def _mesh_region(
     # ---------------------------------------------------------------- crossed cells: walk and ear-clip
     order = np.argsort(cell, kind="stable")
     bounds = np.flatnonzero(np.diff(cell[order])) + 1
-    seg_next = np.empty(sa.size, dtype=np.int64)  # the loop's next and previous segments
-    seg_prev = np.empty(sa.size, dtype=np.int64)
-    start = 0
-    for n in loop_kept:
-        seg_next[start : start + n] = start + (np.arange(n) + 1) % n
-        seg_prev[start : start + n] = start + (np.arange(n) - 1) % n
-        start += n
-    clipped_tris, clipped_cells = _clip_cells(
-        np.split(order, bounds), cell, sa, sb, seg_next, seg_prev, all_uv, U, V, nv
-    )
+    clipped_tris, clipped_cells = _clip_cells_compiled(order, bounds, cell, sa, sb, seg_next, seg_prev, all_uv, U, V)
     tris.append(clipped_tris)
     tri_cell.append(clipped_cells)
     tri = np.concatenate(tris).astype(np.int64)
@@ -1101,6 +1056,70 @@ def _mesh_region(
     return {"xyz": xyz, "tris": tri, "normals": normals, "uv": uv, "curve_vids": curve_vids, "bound": bound}, bound
 
 
+def _loop_segments(
+    loop_uv: list[np.ndarray], all_uv: np.ndarray, n_grid: int, U: np.ndarray, V: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The loops' segments between distinct consecutive samples and the cell each lies in.
+
+    Args:
+        loop_uv: per loop its samples (n_k, 2), on the grid lines where they cross them.
+        all_uv: the grid nodes (``n_grid`` of them) then every loop's samples.
+        U, V: the grid lines.
+
+    Returns:
+        (rep, sa, sb, cell, seg_next, seg_prev, loop_kept): each vertex's representative (a repeated
+        sample is one vertex), each segment's end vertices, its cell ``i * nv + j`` (a segment on a grid
+        line: the cell on its left), the loop's next and previous segments, the segments per loop.
+    """
+    nu, nv = U.size - 1, V.size - 1
+    loop_off = np.cumsum([0] + [p.shape[0] for p in loop_uv])
+    # repeated points (a closing sample, a crossing on a sample) are one vertex: rep maps them to it
+    rep = np.arange(all_uv.shape[0])
+    seg_a, seg_b, loop_kept = [], [], []
+    for li, poly in enumerate(loop_uv):
+        n = poly.shape[0]
+        ids = n_grid + loop_off[li] + np.arange(n)
+        same = np.zeros(n, dtype=bool)
+        same[1:] = np.all(poly[1:] == poly[:-1], axis=1)
+        local = np.maximum.accumulate(np.where(same, 0, np.arange(n)))
+        last = local[-1]
+        if last != 0 and np.all(poly[last] == poly[0]):
+            local[local == last] = 0
+            same[last] = True
+        rep[ids] = ids[local]
+        kept = ids[~same]
+        if kept.size < 3:
+            raise _Fallback("a loop collapses to fewer than three points in the parameters")
+        seg_a.append(kept)
+        seg_b.append(np.roll(kept, -1))
+        loop_kept.append(kept.size)
+    sa, sb = np.concatenate(seg_a), np.concatenate(seg_b)
+    pa, pb = all_uv[sa], all_uv[sb]
+    mid = 0.5 * (pa + pb)
+    ci = np.clip(np.searchsorted(U, mid[:, 0], side="right") - 1, 0, nu - 1)
+    cj = np.clip(np.searchsorted(V, mid[:, 1], side="right") - 1, 0, nv - 1)
+    # on a vertical line: the cell on the segment's left; on a horizontal line likewise
+    vert = (pa[:, 0] == pb[:, 0]) & np.isin(pa[:, 0], U)
+    i_line = np.searchsorted(U, pa[:, 0])
+    ci = np.where(vert, np.where(pb[:, 1] > pa[:, 1], i_line - 1, i_line), ci)
+    hor = (pa[:, 1] == pb[:, 1]) & np.isin(pa[:, 1], V)
+    j_line = np.searchsorted(V, pa[:, 1])
+    cj = np.where(hor, np.where(pb[:, 0] > pa[:, 0], j_line, j_line - 1), cj)
+    if np.any((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv)):
+        k = int(np.flatnonzero((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv))[0])
+        raise _Fallback(
+            f"a loop runs along the domain's edge with the face outside it (from {pa[k].tolist()} to {pb[k].tolist()})"
+        )
+    seg_next = np.empty(sa.size, dtype=np.int64)
+    seg_prev = np.empty(sa.size, dtype=np.int64)
+    start = 0
+    for n in loop_kept:
+        seg_next[start : start + n] = start + (np.arange(n) + 1) % n
+        seg_prev[start : start + n] = start + (np.arange(n) - 1) % n
+        start += n
+    return rep, sa, sb, ci * nv + cj, seg_next, seg_prev, np.asarray(loop_kept, dtype=np.int64)
+
+
 def _snap(uv: np.ndarray, U: np.ndarray, V: np.ndarray) -> np.ndarray:
     """Points within ``_LINE_SNAP`` x the lines' extent of a grid line put on it (the crossings found by
     bisection land within rounding of the curve's parameter speed; the caller bounds the 3-D move)."""
@@ -1134,6 +1153,41 @@ def _perimeter(x: float, y: float, box: tuple[float, float, float, float]) -> fl
     return 0.0 if p >= 4.0 else p
 
 
+_CLIP_ERRORS = {
+    -1: "a loop lies inside one grid cell",
+    -2: "the cell's boundary walk did not close",
+    -3: "a cell's part of the region could not be triangulated",
+}
+
+
+def _clip_cells_compiled(
+    order: np.ndarray,
+    bounds: np.ndarray,
+    cell: np.ndarray,
+    sa: np.ndarray,
+    sb: np.ndarray,
+    seg_next: np.ndarray,
+    seg_prev: np.ndarray,
+    uv: np.ndarray,
+    U: np.ndarray,
+    V: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``_clip_cells`` in one kernel call (``kernels.clip_cells``): the segments ``order`` sorted by cell,
+    each cell's run starting at 0 and at ``bounds``."""
+    group = np.concatenate([[0], bounds, [order.size]]).astype(np.int64)
+    tris = np.empty((6 * sa.size + 8, 3), dtype=np.int64)
+    tcell = np.empty(6 * sa.size + 8, dtype=np.int64)
+    i64 = np.int64
+    got = kernels.clip_cells(
+        _kernels.c64(order, i64), group, _kernels.c64(cell, i64), _kernels.c64(sa, i64), _kernels.c64(sb, i64),
+        _kernels.c64(seg_next, i64), _kernels.c64(seg_prev, i64), _kernels.c64(uv), _kernels.c64(U),
+        _kernels.c64(V), tris, tcell,
+    )  # fmt: skip
+    if got < 0:
+        raise _Fallback(_CLIP_ERRORS[got])
+    return tris[:got], tcell[:got]
+
+
 def _clip_cells(
     groups: list[np.ndarray],
     cell: np.ndarray,
@@ -1147,7 +1201,9 @@ def _clip_cells(
     nv: int,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Each crossed cell's part of the region (the loops' chains in it and the cell boundary between
-    them, counterclockwise), ear-clipped. Returns the triangles (vertex ids) and their cells."""
+    them, counterclockwise), ear-clipped. Returns the triangles (vertex ids) and their cells.
+
+    The reference of ``kernels.clip_cells`` (the mesher calls the kernel; the tests compare the two)."""
     out_t: list[np.ndarray] = []
     out_c: list[int] = []
     for segs in groups:
