@@ -194,6 +194,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="surfbridge",
         # one schema per model (a model that import answers is what export takes, e.g. CadModel)
         separate_input_output_schemas=False,
+        # /docs and /redoc from the package's own Swagger UI and ReDoc (mount_viewer -> mount_docs): no CDN
+        docs_url=None,
+        redoc_url=None,
         version=app_version(),
         description=(
             "Classical CAGD surface constructions evaluated natively (numpy), converted exactly to OCCT "

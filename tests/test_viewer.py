@@ -1001,3 +1001,77 @@ def test_the_page_talks_only_to_the_public_api(browser: Session, server: str) ->
         if url.startswith(("blob:", "data:")):
             continue
         assert url == server + "/" or url.startswith((server + "/assets/", server + "/v1/")), url
+
+
+# ---------------------------------------------------------------- /docs and /redoc offline
+
+
+def _offline_page(browser: Session, server: str) -> tuple[Any, list[str], list[str]]:
+    """A new tab whose requests to any host but the server's are aborted (and recorded)."""
+    page = browser.page.context.new_page()
+    host = server.split("//", 1)[1]
+    outside: list[str] = []
+    asked: list[str] = []
+
+    def gate(route: Any) -> None:
+        url = route.request.url
+        asked.append(url)
+        if url.startswith(("data:", "blob:")) or url.split("//", 1)[-1].split("/", 1)[0] == host:
+            route.continue_()
+        else:
+            outside.append(url)
+            route.abort()
+
+    page.route("**/*", gate)
+    return page, outside, asked
+
+
+def test_docs_and_redoc_are_served_from_the_package(server: str) -> None:
+    from surfbridge.service.viewer import DOCS_ASSETS
+
+    versions = json.loads((DOCS_ASSETS / "versions.json").read_text())
+    lock = json.loads((Path(__file__).resolve().parent.parent / "web" / "package-lock.json").read_text())
+    for name in ("swagger-ui-dist", "redoc"):  # the bundles are the locked npm packages' own files
+        assert versions[name] == lock["packages"][f"node_modules/{name}"]["version"]
+    for path, asset in (("/docs", "swagger-ui-bundle.js"), ("/redoc", "redoc.standalone.js")):
+        status, ctype, body = _get(server + path)
+        assert status == 200 and ctype.startswith("text/html")
+        parser = _Refs()
+        parser.feed(body.decode())
+        assert parser.refs and all(r.startswith("/docs-assets/") for r in parser.refs), parser.refs
+        assert f"/docs-assets/{asset}" in parser.refs
+        for ref in parser.refs:
+            status, _, data = _get(server + ref)
+            assert status == 200 and data == (DOCS_ASSETS / ref.split("/")[-1]).read_bytes()
+    assert _get(server + "/docs/oauth2-redirect")[0] == 200
+
+
+def test_docs_render_the_operations_with_no_request_leaving_localhost(
+    browser: Session, server: str, shots: Path
+) -> None:
+    schema = json.loads(_get(server + "/openapi.json")[2])
+    operations = [(m.upper(), p) for p, item in schema["paths"].items() for m in item if m in ("get", "post")]
+    page, outside, asked = _offline_page(browser, server)
+    try:
+        page.goto(server + "/docs")
+        page.wait_for_selector(".opblock-summary-path", timeout=60_000)
+        shown = {
+            (page.locator(".opblock-summary-method").nth(k).inner_text().strip(), t.strip().replace("\u200b", ""))
+            for k, t in enumerate(page.locator(".opblock-summary-path").all_inner_texts())
+        }
+        assert shown == set(operations)
+        assert page.locator(".information-container .title").first.inner_text().startswith(schema["info"]["title"])
+        page.screenshot(path=str(shots / "docs-swagger-ui.png"))
+        page.goto(server + "/redoc")
+        page.wait_for_selector("[data-section-id^='tag/'], [data-section-id^='operation/']", timeout=60_000)
+        text = " ".join(page.inner_text("body").split())
+        for item in schema["paths"].values():
+            for method in ("get", "post"):
+                if method in item:
+                    summary = " ".join(item[method]["summary"].split())
+                    assert summary in text, summary
+        page.screenshot(path=str(shots / "docs-redoc.png"))
+    finally:
+        page.close()
+    assert outside == [], outside
+    assert any(u.endswith("/openapi.json") for u in asked)

@@ -1,5 +1,7 @@
 // Build the viewer into service/static: index.html, assets/app.js (the page + three.js, bundled and
-// minified by esbuild from node_modules, no network at run time), assets/app.css, assets/LICENSES.txt.
+// minified by esbuild from node_modules, no network at run time), assets/app.css, assets/LICENSES.txt; and
+// docs/: Swagger UI (swagger-ui-dist) and ReDoc (redoc's standalone bundle) as the npm packages ship them, for
+// the service's /docs and /redoc pages (service/viewer.py), with their licences in docs/LICENSES.txt.
 // Usage: npm --prefix web ci && npm --prefix web run build
 import { createHash } from 'node:crypto';
 import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -40,5 +42,41 @@ writeFileSync(
   `assets/app.js bundles three.js ${three.version}, under the MIT license:\n\n${license}`,
 );
 
+// /docs and /redoc: the packages' own prebuilt browser bundles, copied as they are
+const docs = join(out, 'docs');
+mkdirSync(docs, { recursive: true });
+const pkg = (name) => JSON.parse(readFileSync(join(here, 'node_modules', name, 'package.json'), 'utf8'));
+const DOCS_FILES = [
+  ['swagger-ui-dist', 'swagger-ui-bundle.js', 'swagger-ui-bundle.js'],
+  ['swagger-ui-dist', 'swagger-ui.css', 'swagger-ui.css'],
+  ['swagger-ui-dist', 'favicon-32x32.png', 'favicon-32x32.png'],
+  ['redoc', join('bundles', 'redoc.standalone.js'), 'redoc.standalone.js'],
+];
+for (const [name, from, to] of DOCS_FILES) copyFileSync(join(here, 'node_modules', name, from), join(docs, to));
+// ReDoc's sidebar shows its maker's logo from a CDN: that one address becomes an empty inline image, so the page
+// asks no other host for anything (the build fails if a new version moves it, rather than go online quietly)
+const REDOC_LOGO = 'https://cdn.redoc.ly/redoc/logo-mini.svg';
+const redocJs = join(docs, 'redoc.standalone.js');
+const redocText = readFileSync(redocJs, 'utf8');
+if (!redocText.includes(REDOC_LOGO)) throw new Error(`redoc: ${REDOC_LOGO} not found; check the bundle for CDN addresses`);
+const EMPTY_SVG = "data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg' width='1' height='1'/%3E";
+writeFileSync(redocJs, redocText.split(REDOC_LOGO).join(EMPTY_SVG));
+const licences = [
+  ['swagger-ui-dist', 'LICENSE', 'swagger-ui-bundle.js, swagger-ui.css, favicon-32x32.png'],
+  ['redoc', 'LICENSE', 'redoc.standalone.js'],
+].map(([name, file, what]) => {
+  const text = readFileSync(join(here, 'node_modules', name, file), 'utf8');
+  const bundled = readFileSync(join(here, 'node_modules', name, DOCS_FILES.find((f) => f[0] === name)[1] + '.LICENSE.txt'), 'utf8');
+  return `docs/${what}: ${name} ${pkg(name).version}\n\n${text}\n\nBundled third-party notices:\n\n${bundled}`;
+});
+writeFileSync(join(docs, 'LICENSES.txt'), licences.join('\n\n' + '-'.repeat(72) + '\n\n'));
+writeFileSync(
+  join(docs, 'versions.json'),
+  `${JSON.stringify({ 'swagger-ui-dist': pkg('swagger-ui-dist').version, redoc: pkg('redoc').version })}\n`,
+);
+
 const bytes = Object.values(result.metafile.outputs).reduce((n, o) => n + o.bytes, 0);
-console.log(`built ${out} (app.js ${(bytes / 1024).toFixed(0)} KiB, three ${three.version})`);
+console.log(
+  `built ${out} (app.js ${(bytes / 1024).toFixed(0)} KiB, three ${three.version}; ` +
+    `docs: swagger-ui-dist ${pkg('swagger-ui-dist').version}, redoc ${pkg('redoc').version})`,
+);
