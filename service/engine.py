@@ -94,8 +94,12 @@ def evaluate(
     normals: bool = False,
     clamp: bool = False,
     evaluator: str = "auto",
+    curvature: bool = False,
 ) -> dict[str, Any]:
-    """Evaluation at params or on a grid, all points at once (``evaluator``: see ``Surface.evaluate_grid``)."""
+    """Evaluation at params or on a grid, all points at once (``evaluator``: see ``Surface.evaluate_grid``);
+    order 3 and ``curvature`` as ``converters.ops.curvature`` computes them."""
+    asked = derivatives
+    derivatives = min(derivatives, 2)
     if (params is None) == (grid is None):
         raise InvalidInput("give exactly one of params or grid", code="params_or_grid", field=("params",))
     if params is not None:
@@ -148,7 +152,25 @@ def evaluate(
             res = surface.evaluate(gu, gv, derivatives, normals, evaluator)
         out = {"params": np.stack([gu, gv], axis=1), "grid": {"nu": nu, "nv": nv}}
     out.update(res)
+    if asked >= 3 or curvature:
+        _analysis_fields(surface, out, asked, curvature, evaluator)
     return out
+
+
+def _analysis_fields(surface: Surface, out: dict[str, Any], derivatives: int, curvature: bool, evaluator: str) -> None:
+    """Add the third derivatives (``derivatives == 3``) and the ``curvature`` object at ``out["params"]``."""
+    from surfbridge.converters.ops.curvature import THIRD_ORDER_NAMES, derivatives_order3
+    from surfbridge.converters.ops.curvature import curvature as curvature_of
+
+    u, v = out["params"][:, 0], out["params"][:, 1]
+    if derivatives >= 3:
+        d3 = derivatives_order3(surface, u, v)
+        for (k, l), name in THIRD_ORDER_NAMES.items():
+            out[name] = d3[:, k, l]
+    if curvature:
+        second = out if derivatives >= 2 else surface.evaluate(u, v, 2, False, evaluator)
+        c = curvature_of(second["du"], second["dv"], second["duu"], second["duv"], second["dvv"], surface.size())
+        out["curvature"] = c.to_dict()
 
 
 def convert(surface: Surface) -> dict[str, Any]:

@@ -33,6 +33,8 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
     s = _surface(kw)
     params, grid = kw.get("params"), kw.get("grid")
     nder, normals = kw.get("derivatives", 0), kw.get("normals", False)
+    if kw.get("curvature", False):  # curvature costs order 2 and returns about as many numbers as 4 vectors
+        nder, normals = max(nder, 2), True
     if params is not None and grid is None:
         budget.check_evaluate(s, len(params), nder, normals, _settings(kw), "params")
     elif grid is not None and params is None:
@@ -46,6 +48,7 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
         normals=kw.get("normals", False),
         clamp=kw.get("clamp", False),
         evaluator=kw.get("evaluator", "auto"),
+        curvature=kw.get("curvature", False),
     )
 
 
@@ -70,10 +73,21 @@ def _crosscheck(kw: dict[str, Any]) -> dict[str, Any]:
     return rep.to_dict()
 
 
+def _native_mesh(fmt: Any, mesh: Any) -> bool:
+    """True when an export of ``fmt`` with the ``mesh`` options runs the native mesher (``engine._mesher``)."""
+    entry = engine.EXPORT_FORMATS.get(str(fmt))
+    if entry is None or not entry[2]:
+        return False
+    options = mesh if isinstance(mesh, dict) else {}
+    return engine._mesher(options, bool(options.get("relative", False))) == "native"
+
+
 def _export(kw: dict[str, Any]) -> engine.Export:
     s = _surface(kw)
     settings = _settings(kw)
     budget.check_poles(s, settings)
+    if _native_mesh(kw["format"], kw.get("mesh")):
+        budget.check_native_mesh(s.to_bspline().patches, settings)
     return engine.export(
         s,
         kw["format"],
@@ -90,6 +104,9 @@ def _export_model(kw: dict[str, Any]) -> engine.Export:
     model = engine.build_model(kw["model"])
     for b, f, face in model.faces():
         budget.check_poles(face.surface, settings, ("model", "bodies", b, "faces", f, "surface"))
+    if _native_mesh(kw["format"], kw.get("mesh")):
+        patches = [p for _, _, face in model.faces() for p in face.surface.to_bspline().patches]
+        budget.check_native_mesh(patches, settings, ("model",))
     return engine.export_model(
         model,
         kw["format"],

@@ -9,6 +9,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from surfbridge.converters.core import limits
+from surfbridge.converters.ops.curvature import MAX_EVALUATE_ORDER
 
 __all__ = [
     "BezierModel",
@@ -20,6 +21,7 @@ __all__ = [
     "CurveModel",
     "EvaluateRequest",
     "EvaluateResponse",
+    "CurvatureResult",
     "ConvertRequest",
     "ConvertResponse",
     "CrosscheckRequest",
@@ -101,8 +103,19 @@ class EvaluateRequest(_Model):
         "(summing to 1) or, with a domain_triangle, Cartesian [x, y]",
     )
     grid: Grid | None = Field(None, description="a uniform nu x nv grid over the domain, u index outer")
-    derivatives: int = Field(0, ge=0, le=limits.MAX_DERIVATIVE_ORDER, description="0, 1 or 2")
+    derivatives: int = Field(
+        0,
+        ge=0,
+        le=MAX_EVALUATE_ORDER,
+        description="0, 1, 2 or 3 (order 3 through the exact patches, or natively for the T-spline kinds; 422 "
+        "derivative_order_unavailable for a kind with neither)",
+    )
     normals: bool = False
+    curvature: bool = Field(
+        False,
+        description="also the Gaussian, mean and principal curvatures and principal directions (first and second "
+        "fundamental forms; signs follow the normal du x dv, as OCCT's GeomLProp_SLProps)",
+    )
     clamp: bool = Field(False, description="clamp parameters into the domain instead of refusing them (422)")
     evaluator: Literal["auto", "native", "patches"] = Field(
         "auto",
@@ -114,6 +127,22 @@ class EvaluateRequest(_Model):
     )
 
 
+class CurvatureResult(BaseModel):
+    """Per point, in the order of ``params``; null values (never NaN) where ``status`` is "degenerate"."""
+
+    gaussian: list[float | None] = Field(description="K = (LN - M^2) / (EG - F^2)")
+    mean: list[float | None] = Field(description="H = (EN - 2FM + GL) / (2 (EG - F^2)), sign by the normal du x dv")
+    k1: list[float | None] = Field(description="the larger principal curvature, H + sqrt(H^2 - K)")
+    k2: list[float | None] = Field(description="the smaller principal curvature, H - sqrt(H^2 - K)")
+    dir1: list[list[float] | None] = Field(description="unit principal direction of k1 (tangent)")
+    dir2: list[list[float] | None] = Field(description="unit principal direction of k2: normal x dir1")
+    status: list[Literal["ok", "umbilic", "degenerate"]] = Field(
+        description='"umbilic": k1 = k2 and dir1, dir2 are any orthonormal tangent pair; "degenerate": the normal '
+        "is undefined (|du x dv| ~ 0)"
+    )
+    reason: list[str | None] = Field(description="why a point is umbilic or degenerate; null when ok")
+
+
 class EvaluateResponse(BaseModel):
     params: list[list[float]]
     points: list[list[float]]
@@ -123,6 +152,11 @@ class EvaluateResponse(BaseModel):
     duv: list[list[float]] | None = None
     dvv: list[list[float]] | None = None
     normals: list[list[float]] | None = Field(None, description="unit normals; [0,0,0] where undefined")
+    duuu: list[list[float]] | None = None
+    duuv: list[list[float]] | None = None
+    duvv: list[list[float]] | None = None
+    dvvv: list[list[float]] | None = None
+    curvature: CurvatureResult | None = Field(None, description="when asked for (curvature: true)")
     grid: Grid | None = None
 
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, fields, replace
 from functools import lru_cache
 
 from surfbridge.converters.core import limits
+from surfbridge.converters.ops.curvature import MAX_EVALUATE_ORDER
 
 __all__ = ["Settings", "get_settings", "SETTINGS_DOC", "GEOMETRY_LIMITS", "limits_markdown", "limits_summary"]
 
@@ -41,12 +42,18 @@ class Settings:
     max_eval_work: int = 500_000_000
     #: cross-check samples (the grid merged with the knot lines) OCCT evaluates in one request.
     max_check_points: int = 40_000
+    #: cross-check work: samples x basis products of OCCT's and the native evaluator (service.budget.check_work).
+    max_check_work: float = 30_000_000.0
+    #: native mesher: sub-cell Bezier coefficients its chord bounds hold (service.budget.native_mesh_volume).
+    max_mesh_subcell_poles: float = 4_000_000.0
     #: poles of the converted surface (all patches) for kernel work: conversion, files, checks, operations.
     max_total_poles: int = 62_500
     #: Bezier patches one extraction may produce.
     max_patches: int = 400
     #: vertices of one T-mesh (its conversion grows with the count).
     max_tspline_vertices: int = 5_000
+    #: T-mesh vertices of one T-spline skinning (2 x interior knots + 12 per section), estimated before building.
+    max_tspline_skinning_vertices: int = 2_000
     #: data points of an interpolation the cross-check hands to OCCT's approximation (cost ~ count^2).
     max_interpolation_check_points: int = 1_200
     #: samples per direction of the cross-check an export runs (native vs OCCT points + closed forms).
@@ -153,12 +160,27 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
         "422 too_expensive",
     ),
     "max_check_points": ("cross-check samples (the grid merged with the knot lines)", "422 too_expensive"),
+    "max_check_work": (
+        "cross-check work, estimated before it starts: samples x (OCCT's (p+1)(q+1) + the native evaluator's; "
+        "de Casteljau for bezier), about 2.5 s at the default",
+        "422 too_expensive (field samples)",
+    ),
+    "max_mesh_subcell_poles": (
+        "native mesh: Bezier pieces x k^2 sub-cells x (p+1)(q+1), estimated before meshing (about 100 bytes "
+        "and 1 us each: the default is about 400 MiB, 4 s)",
+        "422 too_expensive (field surface)",
+    ),
     "max_total_poles": (
         "poles of the converted surface, or of an operation's result, for kernel work",
         "422 too_expensive",
     ),
     "max_patches": ("Bezier patches of one extraction", "422 too_expensive"),
     "max_tspline_vertices": ("vertices of one T-mesh", "422 too_expensive"),
+    "max_tspline_skinning_vertices": (
+        "T-mesh vertices of one T-spline skinning (2 x a section's distinct interior knots + 12 per section, 3 x "
+        "with layout full), counted before building (about 4 ms each)",
+        "422 too_expensive (field surface.sections)",
+    ),
     "max_interpolation_check_points": (
         "data points of an interpolation whose cross-check runs OCCT's approximation of them (cost grows as count^2)",
         "422 too_expensive",
@@ -210,7 +232,16 @@ GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
         "distinct knots closer than this x the knot range",
         "knots_too_close",
     ),
-    "MAX_DERIVATIVE_ORDER": (limits.MAX_DERIVATIVE_ORDER, "derivative order of /v1/evaluate", "schema_less_than_equal"),
+    "MAX_DERIVATIVE_ORDER": (
+        limits.MAX_DERIVATIVE_ORDER,
+        "derivative order of the native evaluators (the library's nder)",
+        "bad_derivative_order",
+    ),
+    "MAX_EVALUATE_ORDER": (
+        MAX_EVALUATE_ORDER,
+        "derivative order of /v1/evaluate (order 3 through the exact patches, or the T-spline kinds' own evaluator)",
+        "schema_less_than_equal",
+    ),
     "MIN_MODEL_SIZE": (limits.MIN_MODEL_SIZE, "model size (bounding-box diagonal) sent to OCCT", "model_too_small"),
     "MIN_LENGTH": (limits.MIN_LENGTH, "radius / semi-axis of the analytic kinds", "length_too_small"),
     "MAX_MODEL_FACES": (limits.MAX_MODEL_FACES, "faces of one model", "too_many_faces"),

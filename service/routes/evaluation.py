@@ -43,8 +43,9 @@ def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
 
 @router.post("/v1/evaluate", tags=["geometry"], responses=ERRORS, response_model=EvaluateResponse)
 def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
-    """Points, derivatives up to order 2 and unit normals, vectorized: by the construction's own evaluator
-    or, by default where exact, by the compiled B-spline evaluator on its converted patches (``evaluator``)."""
+    """Points, derivatives up to order 3, unit normals and curvatures, vectorized: by the construction's own
+    evaluator or, by default where exact, by the compiled B-spline evaluator on its converted patches
+    (``evaluator``)."""
     out = pool.run(
         "evaluate",
         {
@@ -54,6 +55,7 @@ def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
             "grid": req.grid.model_dump() if req.grid else None,
             "derivatives": req.derivatives,
             "normals": req.normals,
+            "curvature": req.curvature,
             "clamp": req.clamp,
             "evaluator": req.evaluator,
         },
