@@ -7,7 +7,13 @@ numbers, and a request over a ``Settings`` budget answers 422 ``too_expensive`` 
 naming the field that drives the cost, in milliseconds instead of a 504 after the deadline.
 
 Units: *evaluation work* counts basis-function products (points x (p+1)(q+1) x derivative terms);
-*check points* count parameter samples OCCT evaluates; *poles* count control points of the result.
+*check points* count parameter samples OCCT evaluates; *check work* counts the cross-check's basis products
+(OCCT's and the native evaluator's, see ``check_work``); *mesh sub-cell poles* count the Bezier coefficients
+the native mesher's chord bounds hold at once (``native_mesh_volume``); *poles* count control points of the
+result; *T-mesh vertices* count the anchors a T-spline skinning builds (``tspline_skinning_vertices``).
+
+Every constant below that turns a count into time or bytes was measured on the reference machine (2 cores,
+shared, December 2026); the figures are in the comments next to each constant.
 """
 
 from __future__ import annotations
@@ -25,6 +31,10 @@ from .settings import Settings
 
 __all__ = [
     "check_spec",
+    "tspline_skinning_vertices",
+    "check_work",
+    "native_mesh_volume",
+    "check_native_mesh",
     "eval_terms",
     "check_evaluate",
     "check_samples",
@@ -44,22 +54,86 @@ RELATIVE_DEFLECTION_SCALE = 0.25
 RELATIVE_MESH_COST = 20.0
 
 
+#: T-spline skinning: seconds per T-mesh vertex of the whole construction and conversion, measured 1.2-6 ms
+#: (1,616 vertices in 2.0 s, 3,232 in 15 s, 6,416 in 40 s, 52,104 in 119 s: the fairness solve of each
+#: section and the T-mesh's ray rule both grow with the vertices; the machine was loaded, factor 2-3 noise).
+#: ``max_tspline_skinning_vertices`` (2,000) keeps a request to a few seconds.
+TSPLINE_SKINNING_SECONDS_PER_VERTEX = 4e-3
+#: the approximate mode's sections keep at most this many interior knots (``tspline_skinning.MAX_APPROX_KNOTS``).
+_APPROX_KNOTS = 200
+
+
+def _get(obj: Any, name: str) -> Any:
+    return obj.get(name) if isinstance(obj, Mapping) else getattr(obj, name, None)
+
+
+def _interior_knots(curve: Any) -> int:
+    """Distinct interior knots of a curve model (a ``bezier_curve`` has none); 0 when they cannot be read."""
+    knots, vector = _get(curve, "knots"), _get(curve, "knot_vector")
+    try:
+        if isinstance(knots, Sequence) and len(knots) >= 2:
+            return max(0, len(knots) - 2)
+        if isinstance(vector, Sequence) and len(vector) >= 2:
+            return max(0, int(np.unique(np.asarray(vector, dtype=np.float64)).size) - 2)
+    except (TypeError, ValueError):
+        return 0
+    return 0
+
+
+def tspline_skinning_vertices(spec: Any) -> int:
+    """The T-mesh vertex count of a ``tspline_skinning`` spec, before it is built.
+
+    Every section owns three vertical lines (its section line and two auxiliary ones), each with the four
+    boundary values of t plus interior knots: the section line all n_k of its section's distinct interior
+    knots, the auxiliary lines half each (``layout="split"``) or all of them (``"full"``, and every rational
+    section). So a section adds ``2 n_k + 12`` (split) or ``3 n_k + 12`` vertices; in the approximate mode
+    n_k is at most the simplified section's knot limit (200). Exact for the interpolate mode (the count the
+    construction refuses beyond ``tspline.MAX_VERTICES``).
+    """
+    sections = _get(spec, "sections")
+    if not isinstance(sections, Sequence):
+        return 0
+    full = _get(spec, "layout") == "full"
+    approximate = _get(spec, "mode") == "approximate"
+    total = 0
+    for c in sections:
+        n = _interior_knots(c)
+        if approximate:
+            n = min(n, _APPROX_KNOTS)
+        rational = _get(c, "weights") is not None and not approximate
+        total += (3 * n if full or rational else 2 * n) + 12
+    return total
+
+
 def check_spec(spec: Any, settings: Settings) -> None:
     """Refuse a surface whose construction alone is over budget (before building it).
 
     ``spec`` is the validated surface model (or its JSON object).
 
     Raises:
-        InvalidInput: ``too_expensive`` naming ``surface.vertices`` (a T-mesh over ``max_tspline_vertices``).
+        InvalidInput: ``too_expensive`` naming ``surface.vertices`` (a T-mesh over ``max_tspline_vertices``)
+            or ``surface.sections`` (a T-spline skinning whose T-mesh, ``tspline_skinning_vertices``, is over
+            ``max_tspline_skinning_vertices``).
     """
-    kind = spec.get("kind") if isinstance(spec, Mapping) else getattr(spec, "kind", None)
-    vertices = spec.get("vertices") if isinstance(spec, Mapping) else getattr(spec, "vertices", None)
+    kind = _get(spec, "kind")
+    vertices = _get(spec, "vertices")
     if kind == "tspline" and isinstance(vertices, list) and len(vertices) > settings.max_tspline_vertices:
         raise _too_expensive(
             f"the T-mesh has {len(vertices)} vertices, over the limit of {settings.max_tspline_vertices} for one "
             "request (its conversion grows with the vertex count)",
             ("surface", "vertices"),
         )
+    if kind == "tspline_skinning":
+        n = tspline_skinning_vertices(spec)
+        if n > settings.max_tspline_skinning_vertices:
+            raise _too_expensive(
+                f"the skinning's T-mesh would have {n} vertices (3 lines per section, each with the section's "
+                f"distinct interior knots: 2 x knots + 12 per section, 3 x with layout full), over the limit of "
+                f"{settings.max_tspline_skinning_vertices} (about {TSPLINE_SKINNING_SECONDS_PER_VERTEX * 1e3:g} ms "
+                f"of construction per vertex, so about {n * TSPLINE_SKINNING_SECONDS_PER_VERTEX:.0f} s); use "
+                'fewer sections or sections with fewer knots, or mode "approximate"',
+                ("surface", "sections"),
+            )
 
 
 def _too_expensive(message: str, field: Sequence[str | int], code: str = "too_expensive") -> InvalidInput:
@@ -132,7 +206,42 @@ def check_samples(surface: Surface, samples: int, settings: Settings, field: str
             f"the limit of {settings.max_check_points}; ask for fewer samples",
             (field,),
         )
+    work = check_work(surface, n)
+    if work > settings.max_check_work:
+        raise _too_expensive(
+            f"the cross-check would cost about {work:.3g} basis products ({n} samples: OCCT's points, "
+            f"derivatives, normals and read-back, and the construction's own evaluator), over the budget of "
+            f"{settings.max_check_work:.3g} (about {work * CHECK_SECONDS_PER_PRODUCT:.0f} s); ask for fewer samples",
+            (field,),
+        )
     return n
+
+
+#: seconds per basis product of the cross-check (``check_work``). Measured: a degree-25 26 x 26 B-spline
+#: ((p+1)(q+1) = 676), 200 samples (40,000 points) with the STEP round trip: 4.5 s of work (OCCT's Value/D1,
+#: normals, operations and read-back, and the compiled native evaluator) for 40,000 x 2 x 676 products, i.e.
+#: 8.3e-8 s per product (loaded machine; 7.5-9 s for the same request at load 6.5). ``max_check_work`` (3e7) is
+#: about 2.5 s.
+CHECK_SECONDS_PER_PRODUCT = 8.3e-8
+#: the ``bezier`` kind's own evaluator is numpy de Casteljau on the point and both first-derivative nets:
+#: (p+1)(q+1)(p+q+2)/2 blends per net and point. Measured: the degree-25 26 x 26 Bezier net at 40,000 points
+#: took 58.5 s, i.e. 0.33 basis products per blend (58.5 s / 8.3e-8 s / (40,000 x 3 x 676 x 26)).
+DE_CASTELJAU_PRODUCTS_PER_BLEND = 0.33
+
+
+def check_work(surface: Surface, samples: int) -> float:
+    """The cross-check's work for ``samples`` points, in OCCT basis products (``CHECK_SECONDS_PER_PRODUCT``).
+
+    OCCT's side costs (p+1)(q+1) per point on the largest patch; the ``bezier`` kind's native de Casteljau
+    adds ``DE_CASTELJAU_PRODUCTS_PER_BLEND`` x 3 nets x (p+1)(q+1)(p+q+2)/2 per point. Other kinds' native
+    evaluators are counted as one more B-spline evaluation of their patches.
+    """
+    patches = _patches(surface)
+    per_point = 2.0 * _basis_size(patches)
+    if surface.kind == "bezier":
+        p, q = (int(d) for d in getattr(surface, "degrees", (patches[0].u_degree, patches[0].v_degree)))
+        per_point = _basis_size(patches) + DE_CASTELJAU_PRODUCTS_PER_BLEND * 3 * (p + 1) * (q + 1) * (p + q + 2) / 2
+    return float(samples) * per_point
 
 
 def check_poles(surface: Surface, settings: Settings, field: Sequence[str | int] = ("surface",)) -> int:
@@ -266,6 +375,57 @@ def check_mesh(surface: Surface, deflection: float, angle: float, relative: bool
         InvalidInput: ``triangle_budget`` naming ``mesh.linear_deflection``.
     """
     return check_mesh_patches(_patches(surface), surface.size(), deflection, angle, relative, settings)
+
+
+#: bytes per sub-cell Bezier coefficient the native mesher's chord bounds hold at once (the sub-cell arrays of
+#: the three second-difference nets and their copies). Measured as peak RSS over the 200 MB baseline:
+#: 300 MB for 3.3e6 (degree 25, 35 x 35 spans), 130 MB for 1.7e6 (degree 25, 25 x 25), 340 MB for 3.9e6
+#: (degree 10, 90 x 90): at most 100 bytes.
+MESH_BYTES_PER_SUBCELL_POLE = 100.0
+#: seconds per sub-cell coefficient: 2.4 s for 3.3e6, 5.0 s for 5.5e6 (degree 25, 45 x 45 spans), 3.8 s for
+#: 3.9e6 (degree 10, 90 x 90), loaded machine: about 1 us.
+MESH_SECONDS_PER_SUBCELL_POLE = 1e-6
+#: the native mesher's sub-cells per piece and direction by the piece count (``meshing.mesher._plan``:
+#: 8 up to 32 pieces, 4 up to 128, 2 beyond).
+_SUBCELL_STEPS = ((32, 8), (128, 4))
+
+
+def native_mesh_volume(patches: Sequence[BSplineSurface]) -> float:
+    """The sub-cell Bezier coefficients the native mesher's chord bounds compute for ``patches``.
+
+    Each knot span is a Bezier piece of (p+1)(q+1) coefficients, cut into k x k sub-cells (k = 8, 4 or 2 by
+    the patch's piece count); memory and time of the mesh's planning are proportional to this count
+    (``MESH_BYTES_PER_SUBCELL_POLE``, ``MESH_SECONDS_PER_SUBCELL_POLE``), whatever the deflection.
+    """
+    total = 0.0
+    for p in patches:
+        pieces = _spans(p.u_knots) * _spans(p.v_knots)
+        k = next((k for limit, k in _SUBCELL_STEPS if pieces <= limit), 2)
+        total += float(pieces) * k * k * (p.u_degree + 1) * (p.v_degree + 1)
+    return total
+
+
+def check_native_mesh(
+    patches: Sequence[BSplineSurface], settings: Settings, field: Sequence[str | int] = ("surface",)
+) -> float:
+    """Refuse a native mesh whose planning would hold more than ``max_mesh_subcell_poles`` sub-cell
+    coefficients (``native_mesh_volume``), before any of it is allocated; returns the volume.
+
+    Raises:
+        InvalidInput: ``too_expensive`` naming ``field`` with the memory and time estimates and the limit.
+    """
+    volume = native_mesh_volume(patches)
+    if volume > settings.max_mesh_subcell_poles:
+        pieces = sum(_spans(p.u_knots) * _spans(p.v_knots) for p in patches)
+        raise _too_expensive(
+            f"the native mesh would bound {pieces} Bezier pieces of degree up to "
+            f"{max(max(p.u_degree, p.v_degree) for p in patches)}: {volume:.3g} sub-cell coefficients, over the "
+            f"limit of {settings.max_mesh_subcell_poles:.3g} (about "
+            f"{volume * MESH_BYTES_PER_SUBCELL_POLE / 2**20:.0f} MiB and {volume * MESH_SECONDS_PER_SUBCELL_POLE:.0f} s"
+            "); use fewer poles or a lower degree",
+            field,
+        )
+    return volume
 
 
 def check_mesh_patches(

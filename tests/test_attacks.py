@@ -6,6 +6,7 @@ from __future__ import annotations
 import asyncio
 import http.client
 import json
+import math
 import os
 import signal
 import socket
@@ -400,6 +401,115 @@ def test_f8_stale_worker_temp_dirs_are_removed() -> None:
     (stale / "reader.tmp").write_bytes(b"x")
     assert clean_stale_temp_dirs(root) == [str(stale)]
     assert not stale.exists() and live.exists()
+
+
+# ---------------------------------------------------------------- F5: heavy requests refused up front
+
+
+def _bspline(n: int, degree: int) -> dict[str, Any]:
+    """A smooth n x n B-spline of ``degree`` (uniform clamped knots) as a surface object."""
+    t = [i / (n - 1) for i in range(n)]
+    poles = [[[x, y, 0.1 * math.sin(6 * x) * math.cos(5 * y)] for y in t] for x in t]
+    inner = n - degree - 1
+    knots = [0.0] + [(i + 1) / (inner + 1) for i in range(inner)] + [1.0]
+    mults = [degree + 1] + [1] * inner + [degree + 1]
+    return {"kind": "bspline", "u_degree": degree, "v_degree": degree, "poles": poles,
+            "u_knots": knots, "u_mults": mults, "v_knots": knots, "v_mults": mults}  # fmt: skip
+
+
+def _bezier(n: int) -> dict[str, Any]:
+    t = [i / (n - 1) for i in range(n)]
+    return {"kind": "bezier", "poles": [[[x, y, 0.1 * math.sin(6 * x) * math.cos(5 * y)] for y in t] for x in t]}
+
+
+def _skinning(sections: int, poles: int) -> dict[str, Any]:
+    """``sections`` cubic sections of ``poles`` poles each (``poles - 4`` distinct interior knots)."""
+    inner = poles - 4
+    knots = [0.0] + [(i + 1) / (inner + 1) for i in range(inner)] + [1.0]
+    curves = [
+        {
+            "kind": "bspline_curve",
+            "degree": 3,
+            "knots": knots,
+            "mults": [4] + [1] * inner + [4],
+            "poles": [[i / (poles - 1), k / (sections - 1), 0.05 * math.sin(8 * i / poles + k)] for i in range(poles)],
+        }
+        for k in range(sections)
+    ]
+    return {"kind": "tspline_skinning", "sections": curves}
+
+
+F5_ATTACKS = {
+    # was 422 out_of_memory after 35 s at the 8 GiB worker limit
+    "stl-degree-25-250x250": ("/v1/export/stl", {"surface": _bspline(250, 25)}, "surface", "sub-cell coefficients"),
+    # was 200 after 26 s (numpy de Casteljau on 40,000 points)
+    "crosscheck-bezier-26x26-200-step": (
+        "/v1/crosscheck",
+        {"surface": _bezier(26), "samples": 200, "step_roundtrip": True},
+        "samples",
+        "basis products",
+    ),
+    # was 422 too_many_knots after 44 s
+    "tspline-skinning-26x1000": ("/v1/convert", {"surface": _skinning(26, 1000)}, "surface.sections", "52104 vertices"),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(F5_ATTACKS))
+def test_f5_heavy_requests_are_refused_before_the_work(server: tuple[str, Any], name: str) -> None:
+    base, _ = server
+    path, body, field, estimate = F5_ATTACKS[name]
+    data = json.dumps(body).encode()
+    with HealthProbe(base) as probe:
+        r, took = _post(base, path, data)
+    assert r.status_code == 422, r.text[:300]
+    problem = r.json()
+    assert (problem["code"], problem["field"]) == ("too_expensive", field), problem
+    assert estimate in problem["detail"] and ("limit" in problem["detail"] or "budget" in problem["detail"])
+    assert took < 3.0, took  # target 1 s (measured 0.2-0.5 s in the worker; the body is up to 4 MB)
+    assert probe.worst < HEALTH_BOUND, probe.worst
+
+
+@pytest.mark.slow
+def test_f5_the_degree_25_crosscheck_within_its_budget_runs_in_seconds(server: tuple[str, Any]) -> None:
+    base, _ = server
+    body = json.dumps({"surface": _bspline(26, 25), "samples": 120, "step_roundtrip": True}).encode()
+    with HealthProbe(base) as probe:
+        r, took = _post(base, "/v1/crosscheck", body)
+    assert r.status_code == 200 and r.json()["passed"], r.text[:300]
+    assert took < 20.0, took  # about 1.5 s unloaded (budget estimate); the machine is shared
+    assert probe.worst < HEALTH_BOUND, probe.worst
+
+
+def test_f5_the_skinning_vertex_estimate_is_the_constructions_count() -> None:
+    from surfbridge.schema import TSplineSkinningModel
+    from surfbridge.service.budget import tspline_skinning_vertices
+
+    for layout in ("split", "full"):
+        spec = {**_skinning(3, 9), "layout": layout}
+        built = TSplineSkinningModel.model_validate(spec).build()
+        assert tspline_skinning_vertices(spec) == built._built["tspline"].st.shape[0], layout
+
+
+def test_f5_budgets_refuse_without_building() -> None:
+    from surfbridge.converters import InvalidInput
+    from surfbridge.service import budget, engine
+
+    settings = Settings()
+    with pytest.raises(InvalidInput, match="52104 vertices") as err:
+        budget.check_spec(_skinning(26, 1000), settings)
+    assert (err.value.code, err.value.field) == ("too_expensive", ("surface", "sections"))
+    big = engine.build_surface(_bspline(250, 25)).to_bspline().patches
+    assert budget.native_mesh_volume(big) == 225 * 225 * 4 * 26 * 26
+    with pytest.raises(InvalidInput, match="MiB") as err:
+        budget.check_native_mesh(big, settings)
+    assert err.value.field == ("surface",)
+    small = engine.build_surface(_bspline(40, 25)).to_bspline().patches
+    assert budget.check_native_mesh(small, settings) <= settings.max_mesh_subcell_poles
+    with pytest.raises(InvalidInput, match="basis products") as err:
+        budget.check_samples(engine.build_surface(_bezier(26)), 200, settings)
+    assert err.value.field == ("samples",)
+    assert budget.check_samples(engine.build_surface(_bezier(26)), 21, settings) == 441
 
 
 # ---------------------------------------------------------------- F5: memory limits fit the machine
