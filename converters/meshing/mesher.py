@@ -398,44 +398,118 @@ def _plan(
             code="bad_deflection",
             field=_FIELD,
         )
-    consts, fine, counts = [], [], []
-    for pc in pieces:
-        a, b = pc.nets.shape[:2]
-        kc = 8 if a * b * 64 <= SUBCELL_BUDGET else 4 if a * b * 16 <= SUBCELL_BUDGET else SUBCELLS
-        c = chord_constants(pc.nets.reshape(a * b, *pc.nets.shape[2:]), pc.rational, kc, per_subcell=True)
-        # each piece is cut into k x k sub-pieces with their own grids (the grids adapt inside knot spans);
-        # k (a divisor of kc) is the one with the fewest triangles (every sub-piece has at least 2 x 2 cells)
-        best = None
-        divisors = [m for m in (1, 2, 4, 8) if m <= kc and kc % m == 0]
-        cands = []
-        for ka in divisors:
-            for kb in divisors:
-                gu, gv = kc // ka, kc // kb
-                scale = np.array([gu * gu, gu * gv, gv * gv], dtype=np.float64)  # to sub-piece parameters
-                ck = c.reshape(a, b, ka, gu, kb, gv, 3).max(axis=(3, 5)) * scale
-                cands.append((ka, kb, ck.transpose(0, 2, 1, 3, 4).reshape(a * ka * b * kb, 3)))
-        allc = grid_counts(np.concatenate([x[2] for x in cands]), target)  # one call for every split
-        start = 0
-        for ka, kb, ck in cands:
-            cnt = allc[start : start + ck.shape[0]]
-            start += ck.shape[0]
-            est = float((cnt[:, 0] * cnt[:, 1]).sum())
-            if best is None or est < best[0]:
-                best = (est, ka, kb, ck, cnt)
-        assert best is not None
-        _, ka, kb, ck, cnt = best
-        p1, q1 = pc.nets.shape[2], pc.nets.shape[3]
-        mu = _subdivision(p1 - 1, ka).reshape(-1, p1)
-        mv = _subdivision(q1 - 1, kb).reshape(-1, q1)
-        nets = _apply(mv, _apply(mu, pc.nets, 2), 3).reshape(a, b, ka, p1, kb, q1, 4)
-        nets = nets.transpose(0, 2, 1, 4, 3, 5, 6).reshape(a * ka, b * kb, p1, q1, 4)
-        fu, fv = np.arange(ka) / ka, np.arange(kb) / kb
-        ub = np.append((pc.u_breaks[:-1, None] + np.diff(pc.u_breaks)[:, None] * fu).ravel(), pc.u_breaks[-1])
-        vb = np.append((pc.v_breaks[:-1, None] + np.diff(pc.v_breaks)[:, None] * fv).ravel(), pc.v_breaks[-1])
-        fine.append(Pieces(nets, ub, vb, pc.rational))
-        consts.append(ck)
-        counts.append(cnt)
+    fine, counts, consts = _plan_pieces(pieces, [target] * len(pieces))
     return fine, counts, consts, size
+
+
+def _subcell_count(pc: Pieces) -> int:
+    """Sub-cells per direction of each piece on which its bounds are taken (more when the patch has few pieces)."""
+    a, b = pc.nets.shape[:2]
+    return 8 if a * b * 64 <= SUBCELL_BUDGET else 4 if a * b * 16 <= SUBCELL_BUDGET else SUBCELLS
+
+
+def _batched_constants(pieces: Sequence[Pieces]) -> list[np.ndarray | InvalidInput]:
+    """``chord_constants(per_subcell=True)`` of every patch's pieces, one call per (degrees, rational,
+    sub-cells) group of patches (each piece's bound is its own: the same figures as one call per patch);
+    a group whose call fails is retried per patch, so the failure stays with its patch."""
+    out: list[np.ndarray | InvalidInput] = [InvalidInput("unplanned")] * len(pieces)
+    groups: dict[tuple[int, int, bool, int], list[int]] = {}
+    for i, pc in enumerate(pieces):
+        groups.setdefault((pc.nets.shape[2], pc.nets.shape[3], pc.rational, _subcell_count(pc)), []).append(i)
+    for (_, _, rational, kc), ids in groups.items():
+        nets = [pieces[i].nets.reshape(-1, *pieces[i].nets.shape[2:]) for i in ids]
+        try:
+            c = chord_constants(np.concatenate(nets), rational, kc, per_subcell=True)
+        except InvalidInput as exc:
+            if len(ids) == 1:
+                out[ids[0]] = exc
+                continue
+            for i, got in zip(ids, _batched_constants([pieces[i] for i in ids]), strict=True):
+                out[i] = got
+            continue
+        at = 0
+        for i, n in zip(ids, [x.shape[0] for x in nets], strict=True):
+            out[i] = c[at : at + n]
+            at += n
+    return out
+
+
+def _plan_pieces(
+    pieces: Sequence[Pieces], targets: Sequence[float]
+) -> tuple[list[Pieces], list[np.ndarray], list[np.ndarray]]:
+    """Per patch its fine pieces, their grid counts and constants at its target (``_plan``).
+
+    Raises:
+        InvalidInput: ``bad_weights`` (a rational patch's weights too close to zero to bound it).
+    """
+    consts, fine, counts = [], [], []
+    for pc, target, c in zip(pieces, targets, _batched_constants(pieces), strict=True):
+        if isinstance(c, InvalidInput):
+            raise c
+        f, cnt, ck = _split_patch(pc, c, _subcell_count(pc), target)
+        fine.append(f)
+        counts.append(cnt)
+        consts.append(ck)
+    return fine, counts, consts
+
+
+def plan_each(
+    patches: Sequence[BSplineSurface], deflection: float
+) -> list[tuple[Pieces, np.ndarray, np.ndarray] | str]:
+    """``_plan([patch], deflection)`` of every patch at once: its (fine pieces, grid counts, constants), each
+    patch with its own size's allowances, or the reason it cannot be planned. The derivative bounds are
+    taken per (degrees, rational) group of patches in one call."""
+    pieces = [bezier_pieces(s) for s in patches]
+    out: list[tuple[Pieces, np.ndarray, np.ndarray] | str] = []
+    for pc, c in zip(pieces, _batched_constants(pieces), strict=True):
+        size = _model_size([pc])
+        target = (deflection - _ABS_MARGIN * size - WELD_TOLERANCE * size * math.sqrt(3.0)) * (1.0 - 1e-11)
+        if target <= 0.0:
+            out.append(
+                f"linear_deflection {deflection:g} is below what floating point can certify for a model of size"
+                f" {size:.3g}"
+            )
+        elif isinstance(c, InvalidInput):
+            out.append(str(c))
+        else:
+            out.append(_split_patch(pc, c, _subcell_count(pc), target))
+    return out
+
+
+def _split_patch(pc: Pieces, c: np.ndarray, kc: int, target: float) -> tuple[Pieces, np.ndarray, np.ndarray]:
+    """A patch's pieces cut into the k x k sub-pieces (k a divisor of ``kc``) with the fewest triangles at
+    ``target``, from the pieces' per-sub-cell bounds ``c``; (fine pieces, counts, constants)."""
+    a, b = pc.nets.shape[:2]
+    # each piece is cut into k x k sub-pieces with their own grids (the grids adapt inside knot spans);
+    # k (a divisor of kc) is the one with the fewest triangles (every sub-piece has at least 2 x 2 cells)
+    best = None
+    divisors = [m for m in (1, 2, 4, 8) if m <= kc and kc % m == 0]
+    cands = []
+    for ka in divisors:
+        for kb in divisors:
+            gu, gv = kc // ka, kc // kb
+            scale = np.array([gu * gu, gu * gv, gv * gv], dtype=np.float64)  # to sub-piece parameters
+            ck = c.reshape(a, b, ka, gu, kb, gv, 3).max(axis=(3, 5)) * scale
+            cands.append((ka, kb, ck.transpose(0, 2, 1, 3, 4).reshape(a * ka * b * kb, 3)))
+    allc = grid_counts(np.concatenate([x[2] for x in cands]), target)  # one call for every split
+    start = 0
+    for ka, kb, ck in cands:
+        cnt = allc[start : start + ck.shape[0]]
+        start += ck.shape[0]
+        est = float((cnt[:, 0] * cnt[:, 1]).sum())
+        if best is None or est < best[0]:
+            best = (est, ka, kb, ck, cnt)
+    assert best is not None
+    _, ka, kb, ck, cnt = best
+    p1, q1 = pc.nets.shape[2], pc.nets.shape[3]
+    mu = _subdivision(p1 - 1, ka).reshape(-1, p1)
+    mv = _subdivision(q1 - 1, kb).reshape(-1, q1)
+    nets = _apply(mv, _apply(mu, pc.nets, 2), 3).reshape(a, b, ka, p1, kb, q1, 4)
+    nets = nets.transpose(0, 2, 1, 4, 3, 5, 6).reshape(a * ka, b * kb, p1, q1, 4)
+    fu, fv = np.arange(ka) / ka, np.arange(kb) / kb
+    ub = np.append((pc.u_breaks[:-1, None] + np.diff(pc.u_breaks)[:, None] * fu).ravel(), pc.u_breaks[-1])
+    vb = np.append((pc.v_breaks[:-1, None] + np.diff(pc.v_breaks)[:, None] * fv).ravel(), pc.v_breaks[-1])
+    return Pieces(nets, ub, vb, pc.rational), cnt, ck
 
 
 def estimate_triangles(patches: Sequence[BSplineSurface], linear_deflection: float) -> int:

@@ -52,7 +52,7 @@ from ..core.model import Face, Loop, Model, signed_area
 from ..core.surface import identity_map
 from ..core.validate import read_only
 from . import kernels
-from .mesher import _ABS_MARGIN, DEFAULT_MAX_TRIANGLES, _check_budget, _check_deflection, _plan, _subdivision
+from .mesher import _ABS_MARGIN, DEFAULT_MAX_TRIANGLES, _check_budget, _check_deflection, _subdivision, plan_each
 
 __all__ = [
     "FaceMesh",
@@ -540,26 +540,39 @@ def _mesh_body(
     regions: list[_Region] = []
     curves: list[_Curve] = []
     failed: set[int] = set()
+    pending: list[_Region] = []
+    pending_loops: list[list[list[BSplineCurve]]] = []
     for f, face in enumerate(body.faces):
         try:
-            start_r, start_c = len(regions), len(curves)
-            try:
-                for patch, flip, loops in _regions_of(face, b, f):
-                    r = _Region(b, f, patch, flip, [])
-                    _plan_region(r, target)
-                    made = _make_curves(r, len(regions), loops, target)
-                    for li in range(len(loops)):
-                        r.loops.append([len(curves) + k for k, c in enumerate(made) if c.loop == li])
-                    curves.extend(made)
-                    _split_lonely_loops(r, curves)
-                    regions.append(r)
-            except _Fallback:
-                del regions[start_r:], curves[start_c:]
-                raise
+            of_face = _regions_of(face, b, f)
         except (_Fallback, SurfbridgeError) as exc:
             fallback.append((b, f, str(exc)))
             failed.add(f)
-            del regions[start_r:], curves[start_c:]
+            continue
+        for patch, flip, loops in of_face:
+            pending.append(_Region(b, f, patch, flip, []))
+            pending_loops.append(loops)
+    reasons = _plan_regions(pending, target)
+    planned = [i for i, why in enumerate(reasons) if why is None]
+    made = _make_curves([pending[i] for i in planned], [pending_loops[i] for i in planned], target)
+    for i, mk in zip(planned, made, strict=True):
+        if isinstance(mk, str):
+            reasons[i] = mk
+    for r, why in zip(pending, reasons, strict=True):  # a face falls back with its first region's reason
+        if why is not None and r.face not in failed:
+            fallback.append((b, r.face, why))
+            failed.add(r.face)
+    for i, mk in zip(planned, made, strict=True):
+        r = pending[i]
+        if r.face in failed or isinstance(mk, str):
+            continue
+        for made_curve in mk:
+            made_curve.region = len(regions)
+        for li in range(len(pending_loops[i])):
+            r.loops.append([len(curves) + k for k, c in enumerate(mk) if c.loop == li])
+        curves.extend(mk)
+        regions.append(r)
+    _split_lonely_loops(regions, curves)
     if not regions:
         return [], 0.0, 0
     # ---------------------------------------------------------------- shared edges
@@ -678,40 +691,63 @@ def _union(n: int, a: np.ndarray, c: np.ndarray) -> np.ndarray:
 
 
 # ============================================================ planning
-def _plan_region(r: _Region, target: float) -> None:
-    """The region's fine pieces, their bounds and the tensor-product grid lines."""
-    try:
-        (fine,), (counts,), (consts,), _ = _plan([r.patch], target)
-    except InvalidInput as exc:
-        raise _Fallback(str(exc)) from None
-    na, nb = fine.nets.shape[:2]
-    r.nets = _kernels.c64(fine.nets.reshape(na * nb, *fine.nets.shape[2:]))
-    r.ub, r.vb = np.asarray(fine.u_breaks, float), np.asarray(fine.v_breaks, float)
-    r.consts = _kernels.c64(consts)
-    r.gconst = first_derivative_bounds(r.nets, fine.rational)
-    if not (np.all(np.isfinite(counts)) and np.all(np.isfinite(r.consts))):
-        raise _Fallback("the surface's derivative bounds are not finite")
-    k = counts.reshape(na, nb, 2)
-    ku = k[:, :, 0].max(axis=1).astype(np.int64)
-    kv = k[:, :, 1].max(axis=0).astype(np.int64)
-    r.U = _lines(r.ub, ku)
-    r.V = _lines(r.vb, kv)
+def _plan_regions(regions: list[_Region], target: float) -> list[str | None]:
+    """Every region's fine pieces, their bounds and the tensor-product grid lines (``mesher.plan_each``: the
+    second-derivative bounds per (degrees, rational) group of patches, the first-derivative bounds per
+    group of fine nets); per region None, or the reason it cannot be planned."""
+    out: list[str | None] = [None] * len(regions)
+    plans = plan_each([r.patch for r in regions], target)
+    groups: dict[tuple[int, ...], list[int]] = {}
+    for i, (r, plan) in enumerate(zip(regions, plans, strict=True)):
+        if isinstance(plan, str):
+            out[i] = plan
+            continue
+        fine, counts, consts = plan
+        na, nb = fine.nets.shape[:2]
+        r.nets = _kernels.c64(fine.nets.reshape(na * nb, *fine.nets.shape[2:]))
+        r.ub, r.vb = np.asarray(fine.u_breaks, float), np.asarray(fine.v_breaks, float)
+        r.consts = _kernels.c64(consts)
+        if not (np.all(np.isfinite(counts)) and np.all(np.isfinite(r.consts))):
+            out[i] = "the surface's derivative bounds are not finite"
+            continue
+        k = counts.reshape(na, nb, 2)
+        ku = k[:, :, 0].max(axis=1).astype(np.int64)
+        kv = k[:, :, 1].max(axis=0).astype(np.int64)
+        r.U = _lines(r.ub, ku)
+        r.V = _lines(r.vb, kv)
+        groups.setdefault((*r.nets.shape[1:3], int(fine.rational)), []).append(i)
+    for (_, _, rational), ids in groups.items():
+        try:
+            g = first_derivative_bounds(np.concatenate([regions[i].nets for i in ids]), bool(rational))
+        except _Fallback:
+            g = None
+        at = 0
+        for i in ids:
+            n = regions[i].nets.shape[0]
+            if g is None:
+                try:
+                    regions[i].gconst = first_derivative_bounds(regions[i].nets, bool(rational))
+                except _Fallback as exc:
+                    out[i] = str(exc)
+            else:
+                regions[i].gconst = g[at : at + n]
+            at += n
+    return out
 
-
-def _split_lonely_loops(r: _Region, curves: list[_Curve]) -> None:
+def _split_lonely_loops(regions: list[_Region], curves: list[_Curve]) -> None:
     """A grid line (along v, at the middle of its u range) through each loop whose u range holds no grid
     line: then every loop crosses a cell boundary, so it falls into chains from boundary to boundary and
-    each cell's part of the region has no hole."""
-    every = [c for ids in r.loops for c in ids]
+    each cell's part of the region has no hole. (Every region's loops evaluated at once.)"""
+    every = [c for r in regions for ids in r.loops for c in ids]
     pts = _curves_uv(curves, every, [curves[c].need for c in every])
     at = 0
-    for ids in r.loops:
-        uv = _clip_domain(r, np.concatenate(pts[at : at + len(ids)]))
-        at += len(ids)
-        lo, hi = float(uv[:, 0].min()), float(uv[:, 0].max())
-        if not np.any((r.U > lo) & (r.U < hi)) and hi > lo:
-            r.U = np.unique(np.append(r.U, 0.5 * (lo + hi)))
-
+    for r in regions:
+        for ids in r.loops:
+            uv = _clip_domain(r, np.concatenate(pts[at : at + len(ids)]))
+            at += len(ids)
+            lo, hi = float(uv[:, 0].min()), float(uv[:, 0].max())
+            if not np.any((r.U > lo) & (r.U < hi)) and hi > lo:
+                r.U = np.unique(np.append(r.U, 0.5 * (lo + hi)))
 
 def _lines(breaks: np.ndarray, counts: np.ndarray) -> np.ndarray:
     parts = [breaks[i] + (breaks[i + 1] - breaks[i]) * np.arange(counts[i]) / counts[i] for i in range(counts.size)]
@@ -733,48 +769,90 @@ def _segments(c: BSplineCurve) -> tuple[np.ndarray, np.ndarray]:
     return seg, breaks
 
 
-def _make_curves(r: _Region, ri: int, loops: list[list[BSplineCurve]], target: float) -> list[_Curve]:
-    """The region's loop curves with the fractions their chord bounds need (one batch per degree)."""
-    made = [(li, *_segments(c)) for li, loop in enumerate(loops) for c in loop]
-    need: list[np.ndarray] = [np.zeros(0)] * len(made)
-    chords = [0.0] * len(made)
-    for p in sorted({seg.shape[1] - 1 for _, seg, _ in made}):
-        ids = [k for k, (_, seg, _) in enumerate(made) if seg.shape[1] - 1 == p]
-        seg = np.concatenate([made[k][1] for k in ids])
-        owner = np.concatenate([np.full(made[k][1].shape[0], k) for k in ids])
-        lo_b = np.concatenate([made[k][2][:-1] for k in ids])
-        hi_b = np.concatenate([made[k][2][1:] for k in ids])
-        hull = seg[:, :, :2] / seg[:, :, 2:3]
-        ia = np.searchsorted(r.ub, np.stack([hull[..., 0].min(1), hull[..., 0].max(1)], 1), side="right")
-        ib = np.searchsorted(r.vb, np.stack([hull[..., 1].min(1), hull[..., 1].max(1)], 1), side="right")
-        # every segment cut into m parts (more where its hull meets more pieces), each with its own bounds
-        m = int(min(8, int(((ia[:, 1] - ia[:, 0]) + (ib[:, 1] - ib[:, 0])).max()) + 1))
-        sub = np.einsum("mij,sjc->smic", _subdivision(p, m), seg).reshape(-1, p + 1, 3)
-        b1, b2 = _curve_bounds(sub)
-        pts = sub[:, :, :2] / sub[:, :, 2:3]
-        n = np.empty(sub.shape[0], dtype=np.int64)
-        chord = np.empty(sub.shape[0])
-        kernels.loop_counts(
-            _kernels.c64(pts.min(axis=1)), _kernels.c64(pts.max(axis=1)), _kernels.c64(b1), _kernels.c64(b2),
-            r.ub, r.vb, r.consts, r.gconst, float(target), n, chord,
-        )  # fmt: skip
-        if np.any(n == 0):
-            raise _Fallback("a loop curve would need more than a million samples")
-        part_owner = np.repeat(owner, m)
-        j = np.tile(np.arange(m), seg.shape[0])
-        a = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * j / m
-        b = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * (j + 1) / m
-        q = np.repeat(np.arange(n.size), n)
-        local = np.arange(q.size) - (np.cumsum(n) - n)[q]
-        fr = a[q] + (b[q] - a[q]) * local / n[q]
-        for k in ids:
-            sel = part_owner[q] == k
-            need[k] = np.unique(np.append(fr[sel], 1.0))
-            chords[k] = float(chord[part_owner == k].max())
-    return [
-        _Curve(ri, li, _kernels.c64(seg), _kernels.c64(breaks), need[k], chords[k])
-        for k, (li, seg, breaks) in enumerate(made)
-    ]
+def _make_curves(
+    regions: list[_Region], loops: list[list[list[BSplineCurve]]], target: float
+) -> list[list[_Curve] | str]:
+    """Per region its loop curves with the fractions their chord bounds need, or the reason it has none.
+
+    Each (region, degree) cuts its segments into m parts (more where their hulls meet more pieces); the
+    parts' derivative bounds are taken in one batch per (degree, m) over every region, and their sample
+    counts per (region, degree) against the region's pieces."""
+    out: list[list[_Curve] | str] = [[] for _ in regions]
+    made: list[list[tuple[int, np.ndarray, np.ndarray]]] = []
+    for i, lps in enumerate(loops):
+        try:
+            made.append([(li, *_segments(c)) for li, loop in enumerate(lps) for c in loop])
+        except SurfbridgeError as exc:
+            made.append([])
+            out[i] = str(exc)
+    need: list[list[np.ndarray]] = [[np.zeros(0)] * len(m) for m in made]
+    chords: list[list[float]] = [[0.0] * len(m) for m in made]
+    # jobs: (region, degree, the region's curves of that degree, their segments, m)
+    jobs: dict[tuple[int, int], list[tuple[int, list[int], np.ndarray, int]]] = {}
+    for i, (r, mk) in enumerate(zip(regions, made, strict=True)):
+        if isinstance(out[i], str):
+            continue
+        for p in sorted({seg.shape[1] - 1 for _, seg, _ in mk}):
+            ids = [k for k, (_, seg, _) in enumerate(mk) if seg.shape[1] - 1 == p]
+            seg = np.concatenate([mk[k][1] for k in ids])
+            hull = seg[:, :, :2] / seg[:, :, 2:3]
+            ia = np.searchsorted(r.ub, np.stack([hull[..., 0].min(1), hull[..., 0].max(1)], 1), side="right")
+            ib = np.searchsorted(r.vb, np.stack([hull[..., 1].min(1), hull[..., 1].max(1)], 1), side="right")
+            m = int(min(8, int(((ia[:, 1] - ia[:, 0]) + (ib[:, 1] - ib[:, 0])).max()) + 1))
+            jobs.setdefault((p, m), []).append((i, ids, seg, m))
+    for (p, m), group in jobs.items():
+        mat = _subdivision(p, m)
+        subs = [np.einsum("mij,sjc->smic", mat, seg).reshape(-1, p + 1, 3) for _, _, seg, _ in group]
+        try:
+            bounds: list[tuple[np.ndarray, np.ndarray] | None] = []
+            b1, b2 = _curve_bounds(np.concatenate(subs))
+            at = 0
+            for sub in subs:
+                bounds.append((b1[at : at + sub.shape[0]], b2[at : at + sub.shape[0]]))
+                at += sub.shape[0]
+        except _Fallback:
+            bounds = []
+            for (i, _, _, _), sub in zip(group, subs, strict=True):
+                try:
+                    bounds.append(_curve_bounds(sub))
+                except _Fallback as exc:
+                    bounds.append(None)
+                    out[i] = str(exc)
+        for (i, ids, seg, _), sub, bb in zip(group, subs, bounds, strict=True):
+            if bb is None or isinstance(out[i], str):
+                continue
+            r, mk = regions[i], made[i]
+            owner = np.concatenate([np.full(mk[k][1].shape[0], k) for k in ids])
+            lo_b = np.concatenate([mk[k][2][:-1] for k in ids])
+            hi_b = np.concatenate([mk[k][2][1:] for k in ids])
+            pts = sub[:, :, :2] / sub[:, :, 2:3]
+            n = np.empty(sub.shape[0], dtype=np.int64)
+            chord = np.empty(sub.shape[0])
+            kernels.loop_counts(
+                _kernels.c64(pts.min(axis=1)), _kernels.c64(pts.max(axis=1)), _kernels.c64(bb[0]),
+                _kernels.c64(bb[1]), r.ub, r.vb, r.consts, r.gconst, float(target), n, chord,
+            )  # fmt: skip
+            if np.any(n == 0):
+                out[i] = "a loop curve would need more than a million samples"
+                continue
+            part_owner = np.repeat(owner, m)
+            j = np.tile(np.arange(m), seg.shape[0])
+            a = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * j / m
+            b = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * (j + 1) / m
+            q = np.repeat(np.arange(n.size), n)
+            local = np.arange(q.size) - (np.cumsum(n) - n)[q]
+            fr = a[q] + (b[q] - a[q]) * local / n[q]
+            for k in ids:
+                sel = part_owner[q] == k
+                need[i][k] = np.unique(np.append(fr[sel], 1.0))
+                chords[i][k] = float(chord[part_owner == k].max())
+    for i, mk in enumerate(made):
+        if not isinstance(out[i], str):
+            out[i] = [
+                _Curve(-1, li, _kernels.c64(seg), _kernels.c64(breaks), need[i][k], chords[i][k])
+                for k, (li, seg, breaks) in enumerate(mk)
+            ]
+    return out
 
 
 # ============================================================ shared edges
