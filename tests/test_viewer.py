@@ -342,7 +342,7 @@ def test_an_approximate_conversion_is_coloured_by_its_measured_deviation(
     page.uncheck("#show-iso")
     coloured = _pixels(page.locator("#view canvas").screenshot())
     page.screenshot(path=str(shots / "viewer-deviation.png"))
-    page.uncheck("#show-deviation")
+    page.check("#map-plain")
     plain = _pixels(page.locator("#view canvas").screenshot())
     page.check("#show-deviation")
     page.check("#show-net")
@@ -695,8 +695,11 @@ def test_an_uploaded_step_file_shows_every_body_and_face_of_its_model(
         model["bodies"][0].get("color") or [0xB8 / 255, 0xC4 / 255, 0xD6 / 255]
     )
     assert int(page.inner_text("#triangles")) == int(headers["x-surfbridge-triangles"])
-    area = float(page.inner_text("#model-figures [data-figure='area (OCCT)']"))
-    assert area == pytest.approx(float(headers["x-surfbridge-area"]), rel=6e-3)
+    if "x-surfbridge-area" in headers:  # BRepMesh exports state OCCT's area; the native mesher's do not
+        area = float(page.inner_text("#model-figures [data-figure='area (OCCT)']"))
+        assert area == pytest.approx(float(headers["x-surfbridge-area"]), rel=6e-3)
+    else:
+        assert page.locator("#model-figures [data-figure='area (OCCT)']").count() == 0
     assert page.locator("#face option").count() == len(faces) + 1  # the whole model, then each face alone
     face_meshes = int(page.get_attribute("#view", "data-face-meshes") or -1)
     if per_face:  # the GLB holds one mesh node per face

@@ -74,3 +74,10 @@ export async function postBytes(path, bytes) {
   if (!resp.ok) throw await failure(resp);
   return resp.json();
 }
+
+/** POST a multipart form (a file and its JSON request part), answer JSON. */
+export async function postForm(path, form) {
+  const resp = await fetch(url(path), { method: 'POST', headers: { Accept: 'application/json' }, body: form });
+  if (!resp.ok) throw await failure(resp);
+  return resp.json();
+}

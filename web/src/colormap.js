@@ -56,3 +56,45 @@ export function position(scale, d) {
   if (d <= scale.lo) return 0;
   return (Math.log10(d) - Math.log10(scale.lo)) / (Math.log10(scale.hi) - Math.log10(scale.lo));
 }
+
+// ---------------------------------------------------------------- curvature: a diverging scale about zero
+
+/** Blue (negative) through a neutral grey (zero) to red (positive): the cool-warm diverging map. */
+const NEGATIVE = [0.23, 0.299, 0.754];
+const ZERO = [0.865, 0.865, 0.865];
+const POSITIVE = [0.706, 0.016, 0.15];
+
+/** RGB in [0, 1] at s in [-1, 1]. */
+export function divergingAt(s) {
+  const x = Math.min(1, Math.max(-1, s));
+  const end = x < 0 ? NEGATIVE : POSITIVE;
+  const t = Math.abs(x);
+  return ZERO.map((a, j) => a + t * (end[j] - a));
+}
+
+export function cssDiverging() {
+  const css = (c) => `rgb(${c.map((a) => Math.round(a * 255)).join(',')})`;
+  return `linear-gradient(to right, ${css(NEGATIVE)} 0%, ${css(ZERO)} 50%, ${css(POSITIVE)} 100%)`;
+}
+
+/**
+ * The symmetric range of a curvature map: {lim, min, max, flat, count}. `lim` is the 98th percentile of |value|
+ * (so that a spike at a near-degenerate point does not wash the map out); `flat` when every |value| is rounding
+ * noise for a surface of this size (|K| size^2, |H| size under 1e-9): the map is then one neutral colour.
+ * `power` is 2 for the Gaussian curvature (1/length^2), 1 for the mean curvature. Null values are skipped.
+ */
+export function curvatureScale(values, size, power) {
+  const finite = values.filter((x) => typeof x === 'number' && Number.isFinite(x));
+  if (!finite.length) return { lim: 0, min: null, max: null, flat: true, count: 0 };
+  const abs = finite.map(Math.abs).sort((a, b) => a - b);
+  const top = abs[abs.length - 1];
+  const lim = abs[Math.min(abs.length - 1, Math.floor(0.98 * abs.length))] || top;
+  const flat = !(top * (size || 1) ** power > 1e-9);
+  return { lim: flat ? 0 : lim, min: Math.min(...finite), max: Math.max(...finite), flat, count: finite.length };
+}
+
+/** s in [-1, 1] of a curvature value on its scale (0 when flat). */
+export function curvaturePosition(scale, value) {
+  if (scale.flat || !(scale.lim > 0) || typeof value !== 'number') return 0;
+  return value / scale.lim;
+}

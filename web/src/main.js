@@ -1,11 +1,13 @@
 // The viewer page: pick / paste / upload a surface or a model, show it from the public /v1 API, report
-// errors by field, pick a model's faces.
+// errors by field, pick a model's faces and a surface's points, colour by deviation against the tolerance,
+// curvature or zebra stripes, and compare with another system's file.
 
-import { ApiError, getJSON, postBytes, postFile, postJSON } from './api.js';
-import { cssGradient, scaleOf } from './colormap.js';
+import { ApiError, getJSON, postBytes, postFile, postForm, postJSON } from './api.js';
+import { cssDiverging, curvaturePosition, curvatureScale, divergingAt, scaleOf } from './colormap.js';
 import { formatJSON, parseWithSpans, spanOf } from './jsonpos.js';
 import {
   SURFACE_RGB,
+  WITHIN_RGB,
   bodyName,
   bodyRGB,
   deviationGradient,
@@ -25,6 +27,8 @@ const BOUNDARY_GRID = 17;
 const MAX_BOUNDARY_PATCHES = 256;
 const MODEL_SAMPLES = 9; // cross-check samples per direction of each model face
 const MAX_FACE_ROWS = 60; // faces listed in the model's check table (worst first)
+const CURVATURE_GRID = 65; // evaluation grid of the curvature maps
+const NULL_RGB = [0.35, 0.35, 0.38]; // a curvature map's degenerate points (no value)
 
 const state = {
   surface: null, // the surface object last shown
@@ -39,9 +43,23 @@ const state = {
   generation: 0,
   deflection: null, // the linear deflection of the mesh shown (what STL / GLB downloads use)
   importedPatches: null,
+  map: 'deviation', // what colours the surface: deviation, gaussian, mean, zebra, compare, plain
+  check: null, // the cross-check's samples {points, deviation, u, v} and its tolerance
+  grid: null, // the iso-line evaluation grid {params, points}
+  curvature: null, // {key, promise} of the curvature grid of the surface shown
+  compare: null, // the last v1/compare answer for what is shown
+  picks: 0,
 };
 
 let view = null;
+
+/** More digits, for figures a reader may copy (parameters, coordinates, curvatures). */
+function fmtLong(x) {
+  if (typeof x !== 'number') return x === null || x === undefined ? '—' : String(x);
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  return a >= 1e-3 && a < 1e6 ? String(Number(x.toPrecision(10))) : x.toExponential(9);
+}
 
 function fmt(x) {
   if (typeof x !== 'number') return String(x);
@@ -215,19 +233,349 @@ function clearReport() {
   $('method').textContent = '';
   $('legend-min').textContent = '–';
   $('legend-max').textContent = '–';
+  $('legend-mid').textContent = '';
   $('legend-note').textContent = 'no cross-check for this input';
-  view.samples = null;
+  view.setSamples(null);
 }
 
-function showLegend(deviation) {
+/**
+ * The legend of deviations against a tolerance: within it, one calm colour and its figure; over it, amber to red
+ * by decades over (1 to 3+). Rounding noise (1e-17..1e-15 against a 1e-10 tolerance) is thus one colour, not a scale.
+ */
+function showToleranceLegend(deviation, tolerance, title, what) {
   const scale = scaleOf(deviation);
-  $('legend-bar').style.background = cssGradient();
+  const over = deviation.filter((d) => d > tolerance).length;
+  $('legend-title').textContent = title;
+  $('legend-bar').style.background = over ? deviationGradient() : hexOf(WITHIN_RGB);
   $('legend-min').textContent = fmt(scale.allZero ? 0 : scale.min);
+  $('legend-mid').textContent = `tol ${fmt(tolerance)}`;
   $('legend-max').textContent = fmt(scale.max);
-  $('legend-note').textContent = scale.allZero
-    ? `every one of ${deviation.length} samples agrees exactly (0)`
-    : `${deviation.length} samples; colours on a log scale from ${fmt(scale.lo)} to ${fmt(scale.hi)} (model units)`;
-  return scale;
+  $('legend').dataset.over = String(over);
+  $('legend').dataset.tolerance = String(tolerance);
+  $('legend').dataset.map = state.map;
+  $('legend-note').textContent = over
+    ? `${over} of ${deviation.length} ${what} over the tolerance ${fmt(tolerance)}: amber to red, 1 to 3+ decades over; the others in the calm colour (max ${fmt(scale.max)})`
+    : `all ${deviation.length} ${what} within the tolerance ${fmt(tolerance)}: one calm colour (max ${fmt(scale.max)})`;
+}
+
+function toleranceColours(deviation, tolerance) {
+  return deviation.map((d) => deviationRGB(d, tolerance));
+}
+
+// ---------------------------------------------------------------- maps: deviation, curvature, zebra, comparison
+
+function selectMap(name) {
+  state.map = name;
+  const radio = document.querySelector(`input[name="map"][value="${name}"]`);
+  if (radio) radio.checked = true;
+}
+
+function setMapState(name, note = '') {
+  const body = document.body;
+  body.dataset.map = state.map;
+  body.dataset.mapState = name;
+  body.dataset.mapGeneration = String(Number(body.dataset.mapGeneration || 0) + 1);
+  $('legend').dataset.map = state.map;
+  if (note) $('legend-note').textContent = note;
+}
+
+/** The curvature grid of the surface shown (v1/evaluate with "curvature": true), fetched once per surface. */
+function curvatureOf(surface) {
+  if (!state.curvature || state.curvature.surface !== surface) {
+    const promise = postJSON('v1/evaluate', {
+      surface,
+      grid: { nu: CURVATURE_GRID, nv: CURVATURE_GRID },
+      curvature: true,
+    });
+    state.curvature = { surface, promise };
+  }
+  return state.curvature.promise;
+}
+
+function legendPlain(title, note, background = '#ddd') {
+  $('legend-title').textContent = title;
+  $('legend-bar').style.background = background;
+  $('legend-min').textContent = '–';
+  $('legend-mid').textContent = '';
+  $('legend-max').textContent = '–';
+  $('legend').dataset.over = '';
+  $('legend-note').textContent = note;
+}
+
+/** Colour what is shown by the chosen map (and say so in the legend). */
+async function paint() {
+  const mode = state.map;
+  const model = state.kind === 'model';
+  view.setZebra(mode === 'zebra');
+  if (mode === 'zebra') {
+    view.setSamples(null);
+    legendPlain(
+      'Zebra stripes',
+      'the environment\'s black and white bands reflected by the normal: a kink in the bands is a break in tangency, a jump in their width a break in curvature',
+      'repeating-linear-gradient(to right, #111 0 12px, #f4f4f4 12px 24px)',
+    );
+    setMapState('ready');
+    return;
+  }
+  if (mode === 'compare') {
+    const cmp = state.compare;
+    if (!cmp || !cmp.deviation_map) {
+      view.setSamples(null);
+      setMapState('error', 'no comparison: upload a file under "Compare with a file"');
+      return;
+    }
+    const map = cmp.deviation_map;
+    view.setSamples(map.points, toleranceColours(map.deviation, cmp.tolerance));
+    showToleranceLegend(map.deviation, cmp.tolerance, 'Deviation from the compared file', 'points of the map');
+    setMapState('ready');
+    return;
+  }
+  if (model) {
+    // a model: faces by colour or by deviation against their tolerance (the model panel's choice)
+    view.setSamples(null);
+    colourModel();
+    if (state.reportRaw) showModelReport(state.reportRaw);
+    if (mode === 'gaussian' || mode === 'mean') {
+      setMapState('error', 'curvature maps are drawn for one surface: pick a face and "show this face\'s surface alone"');
+    } else setMapState('ready');
+    return;
+  }
+  if (mode === 'plain' || (mode === 'deviation' && !state.check)) {
+    view.setSamples(null);
+    if (mode === 'plain') legendPlain('Plain shading', 'no colour map');
+    setMapState(state.check || mode === 'plain' ? 'ready' : 'error');
+    return;
+  }
+  if (mode === 'deviation') {
+    const { points, deviation, tolerance } = state.check;
+    view.setSamples(points, toleranceColours(deviation, tolerance));
+    showToleranceLegend(deviation, tolerance, 'Deviation |native − OCCT|', 'cross-check samples');
+    setMapState('ready');
+    return;
+  }
+  // Gaussian or mean curvature on a diverging scale about zero
+  const surface = state.surface;
+  let out;
+  try {
+    out = await curvatureOf(surface);
+  } catch (err) {
+    if (surface !== state.surface || mode !== state.map) return;
+    view.setSamples(null);
+    legendPlain(mode === 'gaussian' ? 'Gaussian curvature K' : 'Mean curvature H', '');
+    setMapState('error', `no curvature map: ${failureText('v1/evaluate', err)}`);
+    return;
+  }
+  if (surface !== state.surface || mode !== state.map) return;
+  const values = out.curvature && out.curvature[mode];
+  if (!Array.isArray(values)) {
+    view.setSamples(null);
+    setMapState('error', 'no curvature map: v1/evaluate answered without curvature');
+    return;
+  }
+  const scale = curvatureScale(values, state.size, mode === 'gaussian' ? 2 : 1);
+  const colours = values.map((k) => (typeof k === 'number' ? divergingAt(curvaturePosition(scale, k)) : NULL_RGB));
+  view.setSamples(out.points, colours);
+  const name = mode === 'gaussian' ? 'Gaussian curvature K' : 'Mean curvature H';
+  $('legend-title').textContent = name;
+  $('legend-bar').style.background = cssDiverging();
+  $('legend-min').textContent = scale.flat ? '0' : fmt(-scale.lim);
+  $('legend-mid').textContent = '0';
+  $('legend-max').textContent = scale.flat ? '0' : fmt(scale.lim);
+  $('legend').dataset.over = '';
+  $('legend').dataset.min = String(scale.min);
+  $('legend').dataset.max = String(scale.max);
+  const nulls = values.length - scale.count;
+  const unit = mode === 'gaussian' ? '1/length²' : '1/length';
+  const range = `min ${fmt(scale.min)}, max ${fmt(scale.max)}`;
+  $('legend-note').textContent = scale.flat
+    ? `${name} is zero to rounding on all ${scale.count} samples (${range} ${unit}): one neutral colour`
+    : `${name} (${unit}) at ${values.length} samples, blue < 0 < red, saturated at ±${fmt(scale.lim)} (98th percentile of |${mode === 'gaussian' ? 'K' : 'H'}|); ${range}` +
+      `${nulls ? `; ${nulls} degenerate point(s) in dark grey` : ''}`;
+  setMapState('ready');
+}
+
+// ---------------------------------------------------------------- comparison with another system's file
+
+function clearCompare() {
+  figureRows($('compare-figures'), []);
+  $('compare-note').textContent = '';
+  $('compare-note').className = 'hint';
+}
+
+/** POST v1/compare: the surface or model shown against an uploaded file; its figures and its deviation map. */
+async function compareFile(file) {
+  const what = state.kind === 'model' ? { model: state.model } : { surface: state.surface };
+  if (!(state.kind === 'model' ? state.model : state.surface)) return;
+  clearCompare();
+  setState('loading');
+  setStatus(`comparing with ${file.name}…`);
+  const request = { ...what };
+  const tol = $('compare-tolerance').value.trim();
+  if (tol !== '') request.tolerance = Number(tol);
+  const form = new FormData();
+  form.append('request', new Blob([JSON.stringify(request)], { type: 'application/json' }), 'request.json');
+  form.append('file', file, file.name);
+  try {
+    const out = await postForm('v1/compare', form);
+    state.compare = out;
+    const a = out.artifact_to_definition || {};
+    const d = out.definition_to_artifact || {};
+    const rows = [
+      ['file', file.name],
+      ['passed', out.passed ? 'yes' : 'NO', out.passed ? 'ok' : 'bad'],
+      ['tolerance', fmt(out.tolerance)],
+      ['file → definition max', fmt(a.max), a.max <= out.tolerance ? 'ok' : 'bad'],
+      ['file → definition rms', fmt(a.rms)],
+      ['file → definition points', String(a.count)],
+      ['definition → file max', fmt(d.max), d.max <= out.tolerance ? 'ok' : 'bad'],
+      ['definition → file rms', fmt(d.rms)],
+      ['definition → file points', String(d.count)],
+    ];
+    const faces = out.faces || [];
+    if (faces.length > 1) {
+      const over = faces.filter((f) => f.max > out.tolerance);
+      rows.push(['faces compared', String(faces.length)], ['faces over tolerance', String(over.length), over.length ? 'bad' : 'ok']);
+      const worst = [...faces].sort((x, y) => y.max - x.max)[0];
+      rows.push(['worst face', `${worst.field.replace(/^model\./, '')} ${fmt(worst.max)}`]);
+    }
+    figureRows($('compare-figures'), rows);
+    $('compare-note').textContent = 'file → definition: each point of the file projected onto the definition; definition → file: the definition sampled, each sample\'s distance to the file';
+    $('map-compare').disabled = false;
+    selectMap('compare');
+    await paint();
+    setStatus(`${file.name}: ${out.passed ? 'within' : 'NOT within'} the tolerance ${fmt(out.tolerance)}`, out.passed ? 'ok' : 'bad');
+    setState('ready');
+  } catch (err) {
+    state.compare = null;
+    $('compare-note').textContent = failureText('v1/compare', err);
+    $('compare-note').className = 'bad';
+    $('map-compare').disabled = true;
+    if (state.map === 'compare') {
+      selectMap('deviation');
+      await paint();
+    }
+    setStatus('comparison failed', 'bad');
+    setState('ready');
+  }
+  document.body.dataset.compare = String(Number(document.body.dataset.compare || 0) + 1);
+}
+
+// ---------------------------------------------------------------- point picking on a surface
+
+/** The (u, v) of the evaluation grid's point nearest p (the fallback when no projection answers). */
+function nearestGridParams(p) {
+  const g = state.grid;
+  if (!g || !g.points || !g.params) return null;
+  let best = -1;
+  let bestD = Infinity;
+  g.points.forEach((q, k) => {
+    const d = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 + (q[2] - p[2]) ** 2;
+    if (d < bestD) {
+      bestD = d;
+      best = k;
+    }
+  });
+  return best >= 0 ? g.params[best] : null;
+}
+
+/** The cross-check sample nearest p: {deviation, u, v, point}. */
+function nearestSample(p) {
+  const c = state.check;
+  if (!c || !c.points) return null;
+  let best = -1;
+  let bestD = Infinity;
+  c.points.forEach((q, k) => {
+    const d = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 + (q[2] - p[2]) ** 2;
+    if (d < bestD) {
+      bestD = d;
+      best = k;
+    }
+  });
+  if (best < 0) return null;
+  return { deviation: c.deviation[best], u: c.u ? c.u[best] : null, v: c.v ? c.v[best] : null };
+}
+
+/** A point of the surface under the cursor: (u, v), xyz, the deviation and the curvatures. */
+async function pickPoint(hit) {
+  const token = ++state.picks;
+  const panel = $('pick');
+  panel.hidden = false;
+  panel.dataset.field = '';
+  $('pick-title').textContent = 'Picked point';
+  $('pick-open').hidden = true;
+  const done = () => {
+    document.body.dataset.pick = String(token);
+  };
+  if (!hit) {
+    view.setMarker(null);
+    $('pick-empty').hidden = false;
+    $('pick-empty').textContent = 'click the surface in the view';
+    figureRows($('pick-figures'), []);
+    $('pick-note').textContent = '';
+    done();
+    return;
+  }
+  $('pick-empty').hidden = true;
+  view.setMarker(hit.point);
+  const surface = state.surface;
+  const notes = [];
+  let uv = hit.uv;
+  let source = "the mesh's own (u, v)";
+  let distance = null;
+  if (!uv) {
+    try {
+      const out = await postJSON('v1/operations/project', { surface, points: [hit.point] });
+      uv = out.params[0];
+      distance = out.distances ? out.distances[0] : null;
+      source = 'projected (v1/operations/project)';
+    } catch (err) {
+      uv = nearestGridParams(hit.point);
+      source = `nearest of the ${ISO_GRID}×${ISO_GRID} grid`;
+      notes.push(`no projection: ${failureText('v1/operations/project', err)}`);
+    }
+  }
+  let ev = null;
+  if (uv) {
+    try {
+      ev = await postJSON('v1/evaluate', { surface, params: [uv], curvature: true });
+    } catch (err) {
+      notes.push(`no curvature: ${failureText('v1/evaluate', err)}`);
+      try {
+        ev = await postJSON('v1/evaluate', { surface, params: [uv] });
+      } catch (err2) {
+        notes.push(failureText('v1/evaluate', err2));
+      }
+    }
+  }
+  if (token !== state.picks || surface !== state.surface) return;
+  const rows = [];
+  if (uv) rows.push(['u', fmtLong(uv[0])], ['v', fmtLong(uv[1])], ['(u, v) from', source]);
+  const xyz = ev && ev.points ? ev.points[0] : null;
+  if (xyz) rows.push(['x', fmtLong(xyz[0])], ['y', fmtLong(xyz[1])], ['z', fmtLong(xyz[2])]);
+  if (distance !== null) rows.push(['mesh to surface', fmt(distance)]);
+  const sample = nearestSample(xyz || hit.point);
+  if (sample) {
+    const tol = state.check.tolerance;
+    const within = sample.deviation <= tol;
+    rows.push(['deviation', fmt(sample.deviation), within ? 'ok' : 'bad'], ['tolerance', fmt(tol)]);
+    if (sample.u !== null) rows.push(['deviation at sample', `(${fmt(sample.u)}, ${fmt(sample.v)})`]);
+  } else notes.push('no deviation: the cross-check did not answer');
+  const c = ev && ev.curvature;
+  if (c) {
+    rows.push(
+      ['Gaussian K', fmtLong(c.gaussian[0])],
+      ['mean H', fmtLong(c.mean[0])],
+      ['k1', fmtLong(c.k1[0])],
+      ['k2', fmtLong(c.k2[0])],
+      ['curvature status', String(c.status ? c.status[0] : '—')],
+    );
+    if (c.dir1 && c.dir1[0]) rows.push(['dir1', c.dir1[0].map(fmt).join(', ')]);
+    if (c.dir2 && c.dir2[0]) rows.push(['dir2', c.dir2[0].map(fmt).join(', ')]);
+    if (c.reason && c.reason[0]) notes.push(c.reason[0]);
+  }
+  figureRows($('pick-figures'), rows);
+  $('pick-note').textContent = notes.join(' · ');
+  done();
 }
 
 // ---------------------------------------------------------------- mesh
@@ -280,6 +628,8 @@ async function remesh(deflection) {
       colourModel();
       showPick(null);
     } else await fetchMesh(state.surface, deflection);
+    await paint();
+    view.setMarker(null);
     setStatus('ready', 'ok');
   } catch (err) {
     showErrors(errorItems(err));
@@ -333,11 +683,17 @@ async function show(surface, { fit = true } = {}) {
     postJSON('v1/evaluate', { surface, grid: { nu: ISO_GRID, nv: ISO_GRID } }),
   ]);
   const failures = [conv, check, iso].filter((r) => r.status === 'rejected').map((r) => r.reason);
+  state.check = null;
+  state.curvature = null;
+  state.compare = null;
+  $('map-compare').disabled = true;
+  if (state.map === 'compare') selectMap('deviation');
+  clearCompare();
+  view.setMarker(null);
   if (check.status === 'fulfilled') {
     state.size = check.value.size;
     showReport(check.value);
-    const map = check.value.deviation_map;
-    view.setDeviation(map.points, map.deviation, showLegend(map.deviation));
+    state.check = { ...check.value.deviation_map, tolerance: check.value.tolerance };
   }
   let mesh = null;
   if (!failures.length) {
@@ -356,6 +712,7 @@ async function show(surface, { fit = true } = {}) {
       failures.push(err);
     }
   }
+  state.grid = iso.status === 'fulfilled' ? iso.value : null;
   if (iso.status === 'fulfilled') {
     const g = iso.value.grid || { nu: ISO_GRID, nv: ISO_GRID };
     view.setPolylines('iso', gridLines(iso.value.points, g.nu, g.nv, ISO_STEP));
@@ -385,6 +742,7 @@ async function show(surface, { fit = true } = {}) {
     View.clear(view.groups.boundaries);
   }
   if (iso.status === 'rejected') View.clear(view.groups.iso);
+  if (mesh !== null) await paint();
   view.render();
   if (fit && mesh !== null) view.fit();
   state.generation += 1;
@@ -568,6 +926,8 @@ function showModelReport(report) {
     tr.title = [c.name, c.kind].filter(Boolean).join(', ');
     body.appendChild(tr);
   }
+  $('legend-title').textContent = 'Deviation |native − OCCT| per face';
+  $('legend-mid').textContent = '';
   $('legend-bar').style.background = deviationGradient();
   const devs = faces.map((f) => f.max_point_deviation);
   $('legend-min').textContent = devs.length ? fmt(Math.min(...devs)) : '–';
@@ -584,6 +944,8 @@ function showModelReport(report) {
 function showPick(ud) {
   const panel = $('pick');
   panel.hidden = false;
+  $('pick-title').textContent = 'Picked face';
+  $('pick-empty').textContent = 'click a face in the view';
   panel.dataset.field = ud && ud.face !== null ? ud.field : '';
   $('pick-open').hidden = !(ud && ud.face !== null);
   $('pick-empty').hidden = Boolean(ud);
@@ -683,9 +1045,15 @@ async function showModel(model, { fit = true } = {}) {
   state.modelPrefix = state.prefix;
   state.surface = null;
   state.report = null;
+  state.reportRaw = null;
   state.reportError = null;
   state.meshInfo = null;
   state.modelHeaders = null;
+  state.compare = null;
+  state.check = null;
+  clearCompare();
+  $('map-compare').disabled = true;
+  if (state.map === 'compare') selectMap('deviation');
   for (const g of ['net', 'iso', 'boundaries']) View.clear(view.groups[g]);
   clearReport();
   let failures = [];
@@ -699,6 +1067,7 @@ async function showModel(model, { fit = true } = {}) {
     ]);
     if (check.status === 'fulfilled' && Array.isArray(check.value.faces)) {
       state.report = indexReport(check.value);
+      state.reportRaw = check.value;
       showModelReport(check.value);
     } else {
       state.reportError = check.status === 'rejected'
@@ -719,7 +1088,7 @@ async function showModel(model, { fit = true } = {}) {
     showErrors(failures);
     setStatus(`${failures[0].code}: ${failures[0].message}`, 'bad');
   } else {
-    colourModel();
+    await paint();
     showModelPanel();
     showPick(null);
     const n = facesOf(model).length;
@@ -881,11 +1250,32 @@ async function main() {
     show(patch);
   });
   view.onPick = (hit) => {
-    if (state.kind !== 'model') return;
+    if (state.kind !== 'model') {
+      if (state.surface) pickPoint(hit);
+      return;
+    }
     view.highlight(hit ? hit.mesh : null);
     showPick(hit ? hit.mesh.userData : null);
   };
-  for (const id of ['colour-body', 'colour-deviation']) $(id).addEventListener('change', () => colourModel());
+  for (const id of ['colour-body', 'colour-deviation']) {
+    $(id).addEventListener('change', () => {
+      if (state.map === 'compare' || state.map === 'zebra') selectMap('deviation');
+      paint();
+    });
+  }
+  for (const radio of document.querySelectorAll('input[name="map"]')) {
+    radio.addEventListener('change', (e) => {
+      if (!e.target.checked) return;
+      state.map = e.target.value;
+      paint();
+    });
+  }
+  $('show-wire').addEventListener('change', (e) => view.setWireframe(e.target.checked));
+  $('upload-compare').addEventListener('change', async (e) => {
+    const file = e.target.files[0];
+    if (file) await compareFile(file);
+    e.target.value = '';
+  });
   $('pick-open').addEventListener('click', () => {
     const field = $('pick').dataset.field;
     if (!field) return;
@@ -925,7 +1315,6 @@ async function main() {
   for (const id of ['show-net', 'show-iso', 'show-boundaries']) {
     $(id).addEventListener('change', (e) => view.setVisible(id.slice(5), e.target.checked));
   }
-  $('show-deviation').addEventListener('change', (e) => view.setColourByDeviation(e.target.checked));
   for (const b of document.querySelectorAll('.downloads button')) {
     b.addEventListener('click', () => download(b.dataset.format));
   }

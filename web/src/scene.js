@@ -1,11 +1,10 @@
-// The 3-D view: the shaded GLB mesh (optionally coloured by deviation), the control net, the
-// isoparametric lines and the patch boundaries, in the model's own (Z-up) coordinates; a model's
-// meshes per body and face, with picking.
+// The 3-D view: the shaded GLB mesh (coloured by a map of samples: deviation, curvature; or zebra stripes),
+// its wireframe, the control net, the isoparametric lines and the patch boundaries, in the model's own (Z-up)
+// coordinates; a model's meshes per body and face; picking of meshes and points.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { colourAt, position } from './colormap.js';
 import { BODY_NODE, FACE_FIELD } from './model.js';
 
 export const BACKGROUND = 0x20242c;
@@ -14,6 +13,9 @@ const NET = 0xff8a3d;
 const ISO = 0x1b2a4a;
 const BOUNDARY = 0xe8414f;
 const PICKED = 0x4a3a00; // the emissive glow of the picked face (or body)
+const WIRE = 0x00b4d8; // the mesh's edges
+const MARKER = 0xffe14d; // the picked point
+const ZEBRA_STRIPES = 14; // stripes across the reflected half-sphere
 const CLICK_SLOP = 4; // pixels a click may move and still pick (more is an orbit)
 
 /** A mesh material of the shaded surface. */
@@ -65,6 +67,112 @@ function lineMaterial(colour, bias) {
   return material;
 }
 
+/** Zebra stripes: black and white bands of the environment reflected by the normal (view space), so that
+ * a kink in the bands shows a tangent discontinuity and a kink in their width a curvature one. */
+function zebraMaterial() {
+  return new THREE.ShaderMaterial({
+    side: THREE.DoubleSide,
+    polygonOffset: true,
+    polygonOffsetFactor: 1,
+    polygonOffsetUnits: 1,
+    uniforms: { stripes: { value: ZEBRA_STRIPES } },
+    vertexShader: `
+      varying vec3 vNormal;
+      varying vec3 vView;
+      void main() {
+        vec4 mv = modelViewMatrix * vec4(position, 1.0);
+        vNormal = normalize(normalMatrix * normal);
+        vView = -mv.xyz;
+        gl_Position = projectionMatrix * mv;
+      }`,
+    fragmentShader: `
+      uniform float stripes;
+      varying vec3 vNormal;
+      varying vec3 vView;
+      void main() {
+        vec3 n = normalize(vNormal);
+        if (!gl_FrontFacing) n = -n;
+        vec3 r = reflect(-normalize(vView), n);
+        float band = fract(stripes * (asin(clamp(r.y, -1.0, 1.0)) / 3.14159265 + 0.5));
+        float c = band < 0.5 ? 0.06 : 0.96;
+        gl_FragColor = vec4(vec3(c), 1.0);
+      }`,
+  });
+}
+
+/**
+ * The nearest of a set of points, by a uniform grid of buckets (about one point per cell): O(1) per query for
+ * samples spread over a surface, so that colouring a large mesh stays linear in its vertices.
+ */
+export class Nearest {
+  constructor(points) {
+    this.points = points;
+    const lo = [Infinity, Infinity, Infinity];
+    const hi = [-Infinity, -Infinity, -Infinity];
+    for (const p of points) for (let j = 0; j < 3; j += 1) {
+      lo[j] = Math.min(lo[j], p[j]);
+      hi[j] = Math.max(hi[j], p[j]);
+    }
+    const span = hi.map((h, j) => Math.max(h - lo[j], 0));
+    const diag = Math.hypot(...span) || 1;
+    // cells of about one point each on a surface (points ~ area / cell^2)
+    const cell = Math.max(diag / Math.max(1, Math.sqrt(points.length)), diag * 1e-6);
+    this.lo = lo;
+    this.cell = cell;
+    this.dims = span.map((x) => Math.max(1, Math.floor(x / cell) + 1));
+    this.buckets = new Map();
+    points.forEach((p, k) => {
+      const key = this.key(this.index(p[0], p[1], p[2]));
+      const b = this.buckets.get(key);
+      if (b) b.push(k);
+      else this.buckets.set(key, [k]);
+    });
+  }
+
+  index(x, y, z) {
+    return [x, y, z].map((c, j) => Math.min(this.dims[j] - 1, Math.max(0, Math.floor((c - this.lo[j]) / this.cell))));
+  }
+
+  key([i, j, k]) {
+    return (i * this.dims[1] + j) * this.dims[2] + k;
+  }
+
+  /** The index of the point nearest (x, y, z), or -1 when there are none. */
+  query(x, y, z) {
+    if (!this.points.length) return -1;
+    const c = this.index(x, y, z);
+    let best = -1;
+    let bestD = Infinity;
+    const maxR = Math.max(...this.dims);
+    for (let r = 0; r <= maxR; r += 1) {
+      for (let i = c[0] - r; i <= c[0] + r; i += 1) {
+        if (i < 0 || i >= this.dims[0]) continue;
+        for (let j = c[1] - r; j <= c[1] + r; j += 1) {
+          if (j < 0 || j >= this.dims[1]) continue;
+          for (let k = c[2] - r; k <= c[2] + r; k += 1) {
+            if (k < 0 || k >= this.dims[2]) continue;
+            // the shell of radius r only
+            if (Math.max(Math.abs(i - c[0]), Math.abs(j - c[1]), Math.abs(k - c[2])) !== r) continue;
+            const b = this.buckets.get(this.key([i, j, k]));
+            if (!b) continue;
+            for (const s of b) {
+              const p = this.points[s];
+              const d = (p[0] - x) ** 2 + (p[1] - y) ** 2 + (p[2] - z) ** 2;
+              if (d < bestD) {
+                bestD = d;
+                best = s;
+              }
+            }
+          }
+        }
+      }
+      // every point beyond shell r is at least r cells away
+      if (best >= 0 && Math.sqrt(bestD) <= r * this.cell) break;
+    }
+    return best;
+  }
+}
+
 export class View {
   constructor(container) {
     this.container = container;
@@ -88,10 +196,13 @@ export class View {
       net: new THREE.Group(),
       iso: new THREE.Group(),
       boundaries: new THREE.Group(),
+      wire: new THREE.Group(),
+      marker: new THREE.Group(),
     };
     for (const g of Object.values(this.groups)) this.scene.add(g);
-    this.samples = null;
-    this.colourByDeviation = true;
+    this.groups.wire.visible = false;
+    this.samples = null; // {points, colours}: each mesh vertex takes the colour of its nearest sample
+    this.zebra = false;
     this.mode = 'surface'; // or 'model': meshes carry {field, body, face} and are coloured by main
     this.picked = null;
     this.onPick = null;
@@ -147,8 +258,45 @@ export class View {
       triangles += View.triangles(geometry);
       this.groups.mesh.add(new THREE.Mesh(geometry, surfaceMaterial()));
     });
+    this.buildWire();
+    this.setMarker(null);
     this.applyColours();
     return triangles;
+  }
+
+  /** The edges of every shaded mesh (each once), drawn when the wireframe is on; returns the edge count. */
+  buildWire() {
+    View.clear(this.groups.wire);
+    let edges = 0;
+    for (const mesh of this.groups.mesh.children) {
+      const wire = new THREE.WireframeGeometry(mesh.geometry);
+      edges += wire.getAttribute('position').count / 2;
+      const lines = new THREE.LineSegments(wire, lineMaterial(WIRE, 0.00015));
+      lines.userData.of = mesh;
+      this.groups.wire.add(lines);
+    }
+    this.wireEdges = edges;
+    this.container.dataset.wireEdges = String(edges);
+    return edges;
+  }
+
+  setWireframe(on) {
+    this.groups.wire.visible = on;
+    this.render();
+  }
+
+  /** A marker at the picked point (or none). */
+  setMarker(point) {
+    View.clear(this.groups.marker);
+    if (point) {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.Float32BufferAttribute(point, 3));
+      const m = new THREE.PointsMaterial({ color: MARKER, size: 11, sizeAttenuation: false, depthTest: false });
+      const pts = new THREE.Points(g, m);
+      pts.renderOrder = 10;
+      this.groups.marker.add(pts);
+    }
+    this.render();
   }
 
   static worldGeometry(o) {
@@ -220,16 +368,20 @@ export class View {
         count += 1;
       }
     });
+    this.buildWire();
+    this.setMarker(null);
     return { triangles, meshes: count, faceMeshes, bodyMeshes };
   }
 
   /** Colour each model mesh by `rgbOf(userData)` (RGB in [0, 1], sRGB as CAD files give them). */
   colourModel(rgbOf) {
+    this.samples = null;
+    this.setZebra(false);
     for (const mesh of this.groups.mesh.children) {
       const material = mesh.material;
       material.vertexColors = false;
       material.color.setRGB(...rgbOf(mesh.userData), THREE.SRGBColorSpace);
-      material.emissive.set(mesh === this.picked ? PICKED : 0x000000);
+      if (material.emissive) material.emissive.set(mesh === this.picked ? PICKED : 0x000000);
       material.needsUpdate = true;
     }
     this.render();
@@ -242,14 +394,17 @@ export class View {
     this.raycaster.setFromCamera(ndc, this.camera);
     const visible = this.groups.mesh.children.filter((m) => m.visible);
     const hit = this.raycaster.intersectObjects(visible, false)[0];
-    return hit ? { mesh: hit.object, point: hit.point.toArray() } : null;
+    if (!hit) return null;
+    // the mesh's own surface parameters, when the GLB carries them (TEXCOORD_0): interpolated by three
+    const uv = hit.object.geometry.getAttribute('uv') && hit.uv ? [hit.uv.x, hit.uv.y] : null;
+    return { mesh: hit.object, point: hit.point.toArray(), uv };
   }
 
   /** Highlight one mesh (or none). */
   highlight(mesh) {
-    if (this.picked && this.picked.material) this.picked.material.emissive.set(0x000000);
+    if (this.picked && this.picked.material && this.picked.material.emissive) this.picked.material.emissive.set(0x000000);
     this.picked = mesh;
-    if (mesh) mesh.material.emissive.set(PICKED);
+    if (mesh && mesh.material.emissive) mesh.material.emissive.set(PICKED);
     this.render();
   }
 
@@ -259,57 +414,59 @@ export class View {
     return box.isEmpty() ? 0 : box.getSize(new THREE.Vector3()).length();
   }
 
-  /** Show or hide the meshes of body b. */
+  /** Show or hide the meshes of body b (and their edges). */
   setBodyVisible(b, on) {
     for (const mesh of this.groups.mesh.children) if (mesh.userData.body === b) mesh.visible = on;
+    for (const lines of this.groups.wire.children) lines.visible = lines.userData.of.visible;
     this.render();
   }
 
-  /** The cross-check's samples {points, deviation} and their log scale, used to colour the mesh. */
-  setDeviation(points, deviation, scale) {
-    this.samples = { points, deviation, scale };
+  /** Colour the mesh by samples: `points` [[x, y, z]..] and their `colours` [[r, g, b]..] (0..1, sRGB);
+   * null for the plain surface colour. */
+  setSamples(points, colours) {
+    // colours are given in sRGB (as CSS and CAD files give them); vertex colours are linear
+    const linear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+    this.samples = points && points.length
+      ? { points, colours: colours.map((c) => c.map(linear)), nearest: new Nearest(points) }
+      : null;
     this.applyColours();
   }
 
-  setColourByDeviation(on) {
-    this.colourByDeviation = on;
-    this.applyColours();
+  /** Zebra stripes in place of the shading (on), or back to the colours (off). */
+  setZebra(on) {
+    this.zebra = on;
+    for (const mesh of this.groups.mesh.children) {
+      const wanted = on ? 'ShaderMaterial' : 'MeshStandardMaterial';
+      if (mesh.material.type === wanted) continue;
+      mesh.material.dispose();
+      mesh.material = on ? zebraMaterial() : surfaceMaterial();
+    }
+    this.render();
   }
 
-  /** Per-vertex colour of the nearest deviation sample (brute force: meshes and maps are small). */
+  /** Per-vertex colour of the nearest sample (a bucket grid: linear in the vertices). */
   applyColours() {
-    if (this.mode === 'model') return;
     for (const mesh of this.groups.mesh.children) {
       const material = mesh.material;
-      if (!this.colourByDeviation || !this.samples) {
+      if (material.type !== 'MeshStandardMaterial') continue;
+      if (!this.samples) {
+        if (this.mode === 'model') continue; // main colours the model's meshes (colourModel)
         material.vertexColors = false;
         material.color.set(SURFACE);
         material.needsUpdate = true;
         continue;
       }
-      const { points, deviation, scale } = this.samples;
+      const { colours, nearest } = this.samples;
       const pos = mesh.geometry.getAttribute('position');
-      const colours = new Float32Array(pos.count * 3);
-      const sampleColours = deviation.map((d) => colourAt(position(scale, d)));
+      const out = new Float32Array(pos.count * 3);
       for (let k = 0; k < pos.count; k += 1) {
-        const x = pos.getX(k);
-        const y = pos.getY(k);
-        const z = pos.getZ(k);
-        let best = 0;
-        let bestD = Infinity;
-        for (let s = 0; s < points.length; s += 1) {
-          const p = points[s];
-          const d = (p[0] - x) ** 2 + (p[1] - y) ** 2 + (p[2] - z) ** 2;
-          if (d < bestD) {
-            bestD = d;
-            best = s;
-          }
-        }
-        colours.set(sampleColours[best], 3 * k);
+        const s = nearest.query(pos.getX(k), pos.getY(k), pos.getZ(k));
+        if (s >= 0) out.set(colours[s], 3 * k);
       }
-      mesh.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+      mesh.geometry.setAttribute('color', new THREE.BufferAttribute(out, 3));
       material.vertexColors = true;
       material.color.set(0xffffff);
+      material.emissive.set(mesh === this.picked ? PICKED : 0x000000);
       material.needsUpdate = true;
     }
     this.render();
@@ -359,6 +516,46 @@ export class View {
     this.render();
   }
 
+  /**
+   * The direction the camera looks from: oblique to the surface's mean normal (area-weighted; 40 degrees off it,
+   * toward the world's up and a fixed side) so that an open surface is never seen edge-on; closed shapes
+   * (no mean normal) from the fixed oblique direction.
+   */
+  viewDirection() {
+    const fixed = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
+    const sum = new THREE.Vector3();
+    let area = 0;
+    const a = new THREE.Vector3();
+    const b = new THREE.Vector3();
+    const c = new THREE.Vector3();
+    const n = new THREE.Vector3();
+    for (const mesh of this.groups.mesh.children) {
+      if (!mesh.visible) continue;
+      const pos = mesh.geometry.getAttribute('position');
+      const index = mesh.geometry.index;
+      const count = index ? index.count : pos.count;
+      const step = Math.max(1, Math.floor(count / 3 / 20000)) * 3; // at most ~20k triangles looked at
+      for (let t = 0; t + 2 < count; t += step) {
+        const [i, j, k] = index ? [index.getX(t), index.getX(t + 1), index.getX(t + 2)] : [t, t + 1, t + 2];
+        a.fromBufferAttribute(pos, i);
+        b.fromBufferAttribute(pos, j).sub(a);
+        c.fromBufferAttribute(pos, k).sub(a);
+        n.crossVectors(b, c);
+        area += n.length();
+        sum.add(n);
+      }
+    }
+    if (!(area > 0) || sum.length() < 0.3 * area) return fixed;
+    const normal = sum.normalize();
+    // the side the normal faces: the one a viewer of the fixed direction would see it from
+    if (normal.dot(fixed) < 0) normal.negate();
+    let side = fixed.clone().addScaledVector(normal, -fixed.dot(normal));
+    if (side.length() < 1e-6) side = new THREE.Vector3(1, 0, 0).addScaledVector(normal, -normal.x);
+    side.normalize();
+    const tilt = THREE.MathUtils.degToRad(40);
+    return normal.multiplyScalar(Math.cos(tilt)).addScaledVector(side, Math.sin(tilt)).normalize();
+  }
+
   /** Frame the shaded surface (the control net may reach beyond it), or with `withNet` the net as well. */
   fit(withNet = false) {
     const box = new THREE.Box3().setFromObject(this.groups.mesh);
@@ -368,7 +565,7 @@ export class View {
     const r = Math.max(sphere.radius, 1e-9);
     const half = Math.atan(Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) * Math.min(1, this.camera.aspect));
     const dist = (r / Math.sin(half)) * 1.05;
-    const dir = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
+    const dir = this.viewDirection();
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.near = dist / 100;
     this.camera.far = dist * 100;
