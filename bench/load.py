@@ -10,7 +10,8 @@ worker pool (``--workers``) and stops it at the end. Workloads (the performance 
 surface, a bicubic rational NURBS with 20 x 20 poles): ``evaluate`` (1,000 scattered parameters),
 ``convert``, ``export-step`` (the default export, with its cross-check). Each (workload, concurrency)
 sends ``--requests`` requests or runs ``--seconds``, whichever ends first, from asyncio + httpx clients
-(one connection per concurrent client). Every answer must be 200: errors are counted and reported.
+(one connection per concurrent client, connected before the clock starts). Every answer must be 200: errors
+are counted and reported.
 
 ``--soak`` sends ``--soak-requests`` mixed requests (the three workloads, STL export, cross-check, STEP
 import, and requests answered 422) at concurrency 8, samples the resident memory of the server process
@@ -174,12 +175,17 @@ async def _drive(
     latencies: list[float] = []
     errors: list[str] = []
     next_index = 0
+
+    limits = httpx.Limits(max_connections=1, max_keepalive_connections=1)
+    # every client and its connection exist before the clock starts: an httpx client costs 30-150 ms of CPU
+    # to create (its SSL context), which at concurrency 32 would be seconds of the benchmark's own work
+    clients = [httpx.AsyncClient(base_url=base, timeout=120.0, limits=limits) for _ in range(concurrency)]
+    await asyncio.gather(*(c.get("/healthz") for c in clients))
     end = time.monotonic() + seconds
 
-    async def client() -> None:
+    async def client(c: httpx.AsyncClient) -> None:
         nonlocal next_index
-        limits = httpx.Limits(max_connections=1, max_keepalive_connections=1)
-        async with httpx.AsyncClient(base_url=base, timeout=120.0, limits=limits) as c:
+        try:
             while next_index < count and time.monotonic() < end:
                 i = next_index
                 next_index += 1
@@ -197,9 +203,11 @@ async def _drive(
                     errors.append(f"{path}: {status} (expected {expect})")
                 if on_progress is not None:
                     await on_progress(len(latencies))
+        finally:
+            await c.aclose()
 
     t0 = time.perf_counter()
-    await asyncio.gather(*(client() for _ in range(concurrency)))
+    await asyncio.gather(*(client(c) for c in clients))
     wall = time.perf_counter() - t0
     lat = np.array(latencies) * 1e3
     return {
