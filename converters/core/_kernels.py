@@ -6,14 +6,17 @@ kernels and add the Python-side checks. The native mesher's loops live beside it
 (``converters/meshing/kernels.py``); this module knows nothing of them.
 
 Every kernel is compiled once per machine (``cache=True`` stores the machine code in ``__pycache__``
-beside this file) and releases the GIL. ``warm()`` compiles
-or loads all of them on a tiny input (call it when a worker process starts).
+beside this file, or where ``surfbridge._kernel_cache`` pointed ``NUMBA_CACHE_DIR``; with
+``SURFBRIDGE_KERNEL_CACHE=0``, no writable folder found, each process compiles anew) and releases
+the GIL. ``warm()`` compiles or loads all of them on a tiny input (call it when a worker process starts).
 
 Array arguments are C-contiguous, writeable float64 (spans int64); ``c64`` brings an argument to that
 form so that every call hits the one compiled signature.
 """
 
 from __future__ import annotations
+
+import os
 
 import numpy as np
 from numba import njit
@@ -31,14 +34,16 @@ __all__ = [
 ]
 
 #: every kernel: compiled once per machine (cached), GIL released, IEEE arithmetic (no fast-math).
-_JIT = njit(cache=True, nogil=True, fastmath=False)
+#: False when no writable cache folder exists (``surfbridge._kernel_cache``): numba would refuse to decorate.
+_CACHE = os.environ.get("SURFBRIDGE_KERNEL_CACHE") != "0"
+_JIT = njit(cache=_CACHE, nogil=True, fastmath=False)
 #: inlined by numba before compilation: the evaluation passes (one copy per constant ``mode``: a mode
 #: tested at run time inside the point loop costs 2-3x), the per-point stores and the tables the loops
 #: read (seen as local arrays, they stay out of the stores' way). Measured: 24 ms vs 36 ms for 1M points
 #: with first derivatives and normals.
-_INLINE = njit(cache=True, nogil=True, fastmath=False, inline="always")
+_INLINE = njit(cache=_CACHE, nogil=True, fastmath=False, inline="always")
 #: inlined by LLVM: as fast for these helpers and much cheaper to compile than numba's inlining.
-_FORCE = njit(cache=True, nogil=True, fastmath=False, forceinline=True)
+_FORCE = njit(cache=_CACHE, nogil=True, fastmath=False, forceinline=True)
 #: knot vectors with at most this many candidate spans are searched by counting, longer ones by bisection.
 _LINEAR_SPANS = 32
 

@@ -3,13 +3,16 @@ values and coefficient ratios, grid counts, the boundary and cell triangles, Bé
 and the per-triangle pass (``mesher`` explains the layout and calls them); for trimmed faces (``trimmed``)
 the loop curves' points, the even-odd rule and ear clipping.
 
-Compiled once per machine (``cache=True``, stored in ``__pycache__`` beside this file), GIL released,
+Compiled once per machine (``cache=True``, stored in ``__pycache__`` beside this file or in the folder
+``surfbridge._kernel_cache`` chose; uncached with ``SURFBRIDGE_KERNEL_CACHE=0``), GIL released,
 IEEE division (x / 0 is inf, as in numpy) instead of Python's ZeroDivisionError. Array arguments are
 C-contiguous, writeable float64 (indices int64): ``core._kernels.c64`` brings them to that form.
 ``mesher.warm_up`` compiles or loads them with the argument types the mesher passes.
 """
 
 from __future__ import annotations
+
+import os
 
 import numpy as np
 from numba import njit
@@ -29,10 +32,13 @@ __all__ = [
     "even_odd",
     "ear_clip",
     "clip_cells",
+    "loop_crossings",
 ]
 
-_MESH = njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
-_MESH_FORCE = njit(cache=True, nogil=True, fastmath=False, error_model="numpy", forceinline=True)
+#: False when no writable cache folder exists (``surfbridge._kernel_cache``).
+_CACHE = os.environ.get("SURFBRIDGE_KERNEL_CACHE") != "0"
+_MESH = njit(cache=_CACHE, nogil=True, fastmath=False, error_model="numpy")
+_MESH_FORCE = njit(cache=_CACHE, nogil=True, fastmath=False, error_model="numpy", forceinline=True)
 
 
 @_MESH
@@ -1023,3 +1029,73 @@ def clip_cells(
                 tri_cell[t] = c
                 t += 1
     return t
+
+
+@_MESH
+def loop_crossings(
+    seg: np.ndarray,
+    seg_at: np.ndarray,
+    breaks: np.ndarray,
+    brk_at: np.ndarray,
+    fr: np.ndarray,
+    uv: np.ndarray,
+    fr_at: np.ndarray,
+    region: np.ndarray,
+    lines: np.ndarray,
+    line_at: np.ndarray,
+    steps: int,
+    gap: float,
+    out: np.ndarray,
+    out_at: np.ndarray,
+    kept: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Every curve's crossings with its region's grid lines strictly between consecutive samples
+    (``trimmed._crossings`` per curve is the reference: the same brackets, the same bisection).
+
+    Curve m has the segments ``seg[seg_at[m]:seg_at[m+1]]`` with breaks ``breaks[brk_at[m]:brk_at[m+1]]``,
+    the sample fractions ``fr[fr_at[m]:fr_at[m+1]]`` and their points ``uv`` (same rows); its region r =
+    ``region[m]`` has the lines along u ``lines[line_at[2r]:line_at[2r+1]]`` and along v
+    ``lines[line_at[2r+1]:line_at[2r+2]]``. With ``out_at`` (M+1,) zero, only the counts of brackets are
+    written to ``kept`` (an upper bound per curve); otherwise curve m's crossings farther than ``gap`` from
+    every sample go to ``out[out_at[m]:]`` (axis u first, then v, in sample order), their number to ``kept[m]``.
+    """
+    d = seg.shape[1] - 1
+    cb = np.empty(d + 1)
+    cb[0] = 1.0
+    for i in range(1, d + 1):
+        cb[i] = cb[i - 1] * (d - i + 1) / i
+    count_only = out_at[out_at.shape[0] - 1] == 0
+    for m in range(fr_at.shape[0] - 1):
+        f0, f1 = fr_at[m], fr_at[m + 1]
+        sg = seg[seg_at[m] : seg_at[m + 1]]
+        bk = breaks[brk_at[m] : brk_at[m + 1]]
+        r = region[m]
+        n = 0
+        for k in range(2):
+            ln = lines[line_at[2 * r + k] : line_at[2 * r + k + 1]]
+            for q in range(f0, f1 - 1):
+                x0, x1 = uv[q, k], uv[q + 1, k]
+                lo, hi = min(x0, x1), max(x0, x1)
+                ia = np.searchsorted(ln, lo, side="right")
+                ib = np.searchsorted(ln, hi, side="left")
+                for li in range(ia, ib):
+                    if count_only:
+                        n += 1
+                        continue
+                    a, b = fr[q], fr[q + 1]
+                    sa = _curve_coord(sg, bk, a, k, cb) - ln[li] > 0.0
+                    for _ in range(steps):
+                        mid = 0.5 * (a + b)
+                        if (_curve_coord(sg, bk, mid, k, cb) - ln[li] > 0.0) == sa:
+                            a = mid
+                        else:
+                            b = mid
+                    x = 0.5 * (a + b)
+                    # dropped when within the gap of a sample (its neighbours in the sorted fractions)
+                    at = np.searchsorted(fr[f0:f1], x)
+                    at = min(max(at, 1), f1 - f0 - 1)
+                    if min(abs(x - fr[f0 + at - 1]), abs(fr[f0 + at] - x)) <= gap:
+                        continue
+                    out[out_at[m] + n] = x
+                    n += 1
+        kept[m] = n

@@ -10,6 +10,10 @@ The public API:
   ``OutOfDomain``, ``Unsupported``, ``KernelError``);
 - ``occt``: the door to OCCT (imported on first use: it loads OCP).
 
+The compiled kernels' cache folder is chosen on import, before numba loads (``surfbridge._kernel_cache``):
+``NUMBA_CACHE_DIR``, else ``SURFBRIDGE_CACHE_DIR``, else the package's ``__pycache__``, the user cache dir or a
+private temp dir, whichever is writable first; with none, the kernels compile uncached.
+
 Subpackages: ``surfbridge.converters`` (the geometry, pure numpy) and ``surfbridge.service`` (the
 HTTP service and the command line).
 """
@@ -19,7 +23,11 @@ from __future__ import annotations
 from importlib import metadata
 from typing import TYPE_CHECKING, Any
 
-from .converters import (
+from . import _kernel_cache
+
+_kernel_cache.configure()  # before numba is imported: a writable cache folder, or none (read-only installs)
+
+from .converters import (  # noqa: E402 - numba's cache location is chosen first
     EXAMPLES,
     BSplineSurface,
     CrosscheckReport,
@@ -33,7 +41,7 @@ from .converters import (
     example,
     example_names,
 )
-from .schema import KINDS, Kind, build
+from .schema import KINDS, Kind, build  # noqa: E402
 
 if TYPE_CHECKING:
     from .converters import occt
