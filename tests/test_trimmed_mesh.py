@@ -313,3 +313,55 @@ def test_the_compiled_cell_clipping_is_its_python_reference(seed: int) -> None:
     for k in range(3):
         p = all_uv[got_t[:, k]]
         assert np.all((p[:, 0] >= U[i]) & (p[:, 0] <= U[i + 1]) & (p[:, 1] >= V[j]) & (p[:, 1] <= V[j + 1]))
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_compiled_crossings_are_their_python_reference(seed: int) -> None:
+    from surfbridge.converters.core.curves import BSplineCurve
+    from surfbridge.converters.meshing.trimmed import (
+        _FRACTION_GAP,
+        _all_crossings,
+        _crossings,
+        _Curve,
+        _curve_uv,
+        _Region,
+        _region_lines,
+        _segments,
+    )
+
+    rng = np.random.default_rng(100 + seed)
+    regions, curves, sets = [], [], []
+    for ri in range(3):
+        r = _Region(0, ri, None, False, [])  # type: ignore[arg-type]
+        r.domain = (0.0, 1.0, 0.0, 1.0)
+        r.U = np.unique(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, rng.integers(1, 30))]))
+        r.V = np.unique(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, rng.integers(1, 30))]))
+        regions.append(r)
+    for k in range(9):
+        p = int(rng.integers(1, 5))
+        n = p + 1 + int(rng.integers(0, 4))
+        inner = np.sort(rng.uniform(0, 1, n - p - 1))
+        knots = np.concatenate([[0.0], inner, [1.0]])
+        mults = np.concatenate([[p + 1], np.ones(inner.size, dtype=int), [p + 1]])
+        poles = np.concatenate([rng.uniform(-0.1, 1.1, (n, 2)), np.zeros((n, 1))], axis=1)
+        weights = rng.uniform(0.5, 2.0, n) if k % 2 else None
+        seg, breaks = _segments(BSplineCurve(p, knots, mults, poles, weights))
+        curves.append(_Curve(k % 3, 0, seg, breaks, np.zeros(0)))
+        sets.append(np.unique(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, rng.integers(2, 40))])))
+    ids = list(range(len(curves)))
+    got = _all_crossings(curves, regions, _region_lines(regions), ids, sets)
+    total = 0
+    for i in ids:
+        ref = _crossings(curves[i], regions[curves[i].region], sets[i])
+        assert np.array_equal(got[i], ref), f"seed {seed}, curve {i}: {got[i]} != {ref}"
+        total += ref.size
+        # the oracle beyond the reference: each crossing is on a grid line and off the samples
+        if ref.size:
+            at = np.clip(np.searchsorted(sets[i], ref), 1, sets[i].size - 1)
+            assert np.all(np.minimum(ref - sets[i][at - 1], sets[i][at] - ref) > _FRACTION_GAP)
+            uv = _curve_uv(curves[i], ref)
+            r = regions[curves[i].region]
+            du = np.abs(uv[:, :1] - r.U[None, :]).min(axis=1)
+            dv = np.abs(uv[:, 1:] - r.V[None, :]).min(axis=1)
+            assert np.all(np.minimum(du, dv) <= 1e-9), f"seed {seed}, curve {i}"
+    assert total > 0

@@ -953,12 +953,13 @@ def _sample_sets(curves: list[_Curve], regions: list[_Region], pairs: list[tuple
             sets[i] = merged(sets[i], (1.0 - sets[j][::-1]) if rev else sets[j])
             mirror(i)
     todo = set(range(len(curves)))
+    lines = _region_lines(regions)
     for _ in range(50):
         if not todo:
             return sets
         nxt: set[int] = set()
-        for i in sorted(todo):
-            extra = _crossings(curves[i], regions[curves[i].region], sets[i])
+        ids = sorted(todo)
+        for i, extra in zip(ids, _all_crossings(curves, regions, lines, ids, sets), strict=True):
             if extra.size == 0:
                 continue
             sets[i] = merged(sets[i], extra)
@@ -970,8 +971,93 @@ def _sample_sets(curves: list[_Curve], regions: list[_Region], pairs: list[tuple
     raise _Fallback("the loop samples did not settle on the grid")
 
 
+def _region_lines(regions: list[_Region]) -> tuple[np.ndarray, np.ndarray]:
+    """Every region's grid lines (U then V) in one array and their offsets (2 R + 1,)."""
+    parts = [x for r in regions for x in (r.U, r.V)]
+    at = np.concatenate([[0], np.cumsum([x.size for x in parts])]).astype(np.int64)
+    return _kernels.c64(np.concatenate(parts) if parts else np.zeros(0)), at
+
+
+def _domains(regions: list[_Region]) -> np.ndarray:
+    """(R, 4) every region's patch domain (u0, u1, v0, v1)."""
+    for r in regions:
+        if r.domain is None:
+            r.domain = tuple(float(x) for pair in r.patch.domain() for x in pair)
+    return np.array([r.domain for r in regions], dtype=np.float64).reshape(-1, 4)
+
+
+def _clip_domains(uv: np.ndarray, dom: np.ndarray) -> np.ndarray:
+    """``_clip_domain`` of points each with its own region's domain ``dom`` (n, 4)."""
+    lo, hi = dom[:, [0, 2]], dom[:, [1, 3]]
+    out = np.minimum(np.maximum(uv, lo), hi)
+    e = _SNAP * (hi - lo)
+    out = np.where(np.abs(out - lo) <= e, lo, out)
+    return np.where(np.abs(out - hi) <= e, hi, out)
+
+
+def _curves_uv_clipped(
+    curves: list[_Curve], regions: list[_Region], ids: Sequence[int], fr: Sequence[np.ndarray]
+) -> np.ndarray:
+    """The points of curves ``ids`` at fractions ``fr`` (concatenated), on their regions' domains."""
+    pts = _curves_uv(curves, ids, fr)
+    dom = _domains(regions)[np.repeat([curves[i].region for i in ids], [f.size for f in fr])]
+    return _clip_domains(np.concatenate(pts) if pts else np.zeros((0, 2)), dom)
+
+
+def _offsets(sizes: Sequence[int]) -> np.ndarray:
+    """(n + 1,) int64 start offsets of consecutive parts of the given sizes."""
+    return np.concatenate([[0], np.cumsum(sizes, dtype=np.int64)]).astype(np.int64)
+
+
+def _all_crossings(
+    curves: list[_Curve],
+    regions: list[_Region],
+    lines: tuple[np.ndarray, np.ndarray],
+    ids: Sequence[int],
+    sets: list[np.ndarray],
+) -> list[np.ndarray]:
+    """``_crossings`` of the curves ``ids`` at their fractions ``sets[i]``: one count and one bisection
+    kernel call per degree (``kernels.loop_crossings``)."""
+    out: list[np.ndarray] = [np.zeros(0)] * len(ids)
+    by_degree: dict[int, list[int]] = {}
+    for k, i in enumerate(ids):
+        by_degree.setdefault(curves[i].seg.shape[1], []).append(k)
+    for group in by_degree.values():
+        gi = [ids[k] for k in group]
+        fr = [sets[i] for i in gi]
+        uv = _kernels.c64(_curves_uv_clipped(curves, regions, gi, fr))
+        i64 = np.int64
+        offsets = _offsets
+        args = (
+            _kernels.c64(np.concatenate([curves[i].seg for i in gi])),
+            offsets([curves[i].seg.shape[0] for i in gi]),
+            _kernels.c64(np.concatenate([curves[i].breaks for i in gi])),
+            offsets([curves[i].breaks.size for i in gi]),
+            _kernels.c64(np.concatenate(fr)),
+            uv,
+            offsets([f.size for f in fr]),
+            np.array([curves[i].region for i in gi], dtype=i64),
+            lines[0],
+            lines[1],
+            _BISECT,
+            _FRACTION_GAP,
+        )
+        kept = np.zeros(len(gi), dtype=i64)
+        kernels.loop_crossings(*args, np.zeros(0), np.zeros(len(gi) + 1, dtype=i64), kept)
+        if not kept.any():
+            continue
+        at = offsets(kept.tolist())
+        x = np.empty(int(at[-1]))
+        kernels.loop_crossings(*args, x, at, kept)
+        for k, a, n in zip(group, at[:-1].tolist(), kept.tolist(), strict=True):
+            out[k] = x[a : a + n]
+    return out
+
+
 def _crossings(c: _Curve, r: _Region, f: np.ndarray) -> np.ndarray:
-    """Fractions where the curve crosses a grid line strictly between consecutive samples ``f``."""
+    """Fractions where the curve crosses a grid line strictly between consecutive samples ``f``.
+
+    The reference of ``kernels.loop_crossings`` (the mesher calls the kernel; the tests compare the two)."""
     uv = _clip_domain(r, _curve_uv(c, f))
     out = []
     for k, lines in ((0, r.U), (1, r.V)):
