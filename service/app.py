@@ -21,6 +21,7 @@ import surfbridge.converters as converters
 from . import jobs
 from .errors import BodyTimeout, PayloadTooLarge, install_handlers, problem
 from .logs import log_request
+from .metrics import Metrics, record_request
 from .pool import JOB_INFO, InlinePool, Pool, PoolConfig, WorkerPool
 from .routes import ROUTERS
 from .routes._common import app_settings
@@ -163,6 +164,7 @@ class BodyLimit:
                     await tagged({"type": "http.response.body", "body": b"", "more_body": False})
         finally:
             JOB_INFO.reset(token)
+            record_request(scope, seen_status, started, problem_code)
             log_request(
                 rid, str(scope.get("method", "")), str(scope.get("path", "")), seen_status, started, problem_code, info
             )
@@ -207,6 +209,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ),
     )
     app.state.settings = settings
+    app.state.metrics = Metrics(app)  # /metrics (service.metrics): this app's own registry
     app.state.crashed_files = CrashMemory()  # fingerprints of uploads that crashed the reader
     app.dependency_overrides[get_settings] = app_settings
     install_handlers(app)

@@ -652,6 +652,20 @@ class WorkerPool:
         with self._lock:
             return [int(w.proc.pid or 0) for w in self._idle if w.lane == lane]
 
+    def snapshot(self) -> dict[str, Any]:
+        """The pool's state now, read under the lock and changing nothing (metrics, readiness): ``closed``
+        (0/1), ``idle`` workers, ``waiting`` jobs, ``workers`` configured in all, ``lanes`` (lane -> count),
+        ``jobs`` done so far."""
+        with self._lock:
+            return {
+                "closed": int(self._closed),
+                "idle": len(self._idle),
+                "waiting": len(self._waiters),
+                "workers": sum(self._lanes.values()),
+                "lanes": dict(self._lanes),
+                "jobs": self.stats["jobs"],
+            }
+
 
 class InlinePool:
     """The same interface without isolation: jobs run in the calling process (``workers = 0``)."""
@@ -672,6 +686,10 @@ class InlinePool:
 
     def wait_ready(self, timeout: float = 0.0) -> None:
         return None
+
+    def snapshot(self) -> dict[str, Any]:
+        """``WorkerPool.snapshot``'s figures: no workers, never waiting, always ready."""
+        return {"closed": 0, "idle": 0, "waiting": 0, "workers": 0, "lanes": {}, "jobs": self.stats["jobs"]}
 
     def close(self) -> None:
         return None

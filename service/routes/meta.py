@@ -1,4 +1,5 @@
-"""The service's own routes: liveness, versions and the built-in examples (the viewer is ``service.viewer``)."""
+"""The service's own routes: liveness, readiness, metrics, versions and the built-in examples (the viewer is
+``service.viewer``)."""
 
 from __future__ import annotations
 
@@ -8,11 +9,13 @@ from typing import Annotated, Any
 
 import numpy as np
 from fastapi import APIRouter, Path, Request
+from fastapi.responses import JSONResponse, Response
 
 import surfbridge
 from surfbridge.converters.examples import EXAMPLES, example
 
 from ..errors import NotFound
+from ..metrics import CONTENT_TYPE, Metrics, ready
 from ..pool import Pool
 from ..schemas import ExampleInfo, Problem, VersionResponse
 
@@ -29,6 +32,36 @@ def app_version() -> str:
 async def healthz() -> dict[str, str]:
     """Liveness: answered on the event loop, never waiting for a thread or a worker."""
     return {"status": "ok"}
+
+
+@router.get(
+    "/readyz",
+    tags=["meta"],
+    responses={
+        200: {"description": "ready: the kernels are loaded and the worker pool is up"},
+        503: {"description": "not ready yet (starting) or shutting down; retry"},
+    },
+)
+async def readyz(request: Request) -> JSONResponse:
+    """Readiness: 200 once the worker pool is up (the kernels compiled or loaded, every worker started), 503
+    before and while shutting down. Answered on the event loop from the pool's state: it never waits."""
+    if ready(request.app):
+        return JSONResponse({"status": "ready"})
+    return JSONResponse({"status": "starting"}, status_code=503, headers={"Retry-After": "1"})
+
+
+@router.get(
+    "/metrics",
+    tags=["meta"],
+    response_class=Response,
+    responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text exposition format"}},
+)
+async def metrics(request: Request) -> Response:
+    """Prometheus metrics: requests by route template and status, latency histograms, problem answers by code,
+    queue depth, workers (configured, idle, busy, ready) and pool jobs by outcome (done, timeout, crash,
+    recycled, retried, refused_busy). Never waits for a worker."""
+    registry: Metrics = request.app.state.metrics
+    return Response(registry.exposition(), media_type=CONTENT_TYPE)
 
 
 async def _occt_version(request: Request) -> str:
