@@ -414,11 +414,11 @@ def _regions_of(face: Face, b: int, f: int) -> list[tuple[BSplineSurface, bool, 
 def _piece_of(r: _Region, uv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(piece index, s, t) of patch parameters on the region's fine pieces (piece = a * B + b)."""
     na, nb = r.ub.size - 1, r.vb.size - 1
-    a = np.clip(np.searchsorted(r.ub, uv[:, 0], side="right") - 1, 0, na - 1)
-    b = np.clip(np.searchsorted(r.vb, uv[:, 1], side="right") - 1, 0, nb - 1)
+    a = np.minimum(np.maximum(np.searchsorted(r.ub, uv[:, 0], side="right") - 1, 0), na - 1)
+    b = np.minimum(np.maximum(np.searchsorted(r.vb, uv[:, 1], side="right") - 1, 0), nb - 1)
     s = (uv[:, 0] - r.ub[a]) / (r.ub[a + 1] - r.ub[a])
     t = (uv[:, 1] - r.vb[b]) / (r.vb[b + 1] - r.vb[b])
-    return a * nb + b, np.clip(s, 0.0, 1.0), np.clip(t, 0.0, 1.0)
+    return a * nb + b, np.minimum(np.maximum(s, 0.0), 1.0), np.minimum(np.maximum(t, 0.0), 1.0)
 
 
 def _surface_points(r: _Region, uv: np.ndarray, normals: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -441,7 +441,7 @@ def _curves_uv(curves: list[_Curve], ids: Sequence[int], fr: Sequence[np.ndarray
         base = 0
         for i in group:
             c, f = curves[ids[i]], fr[i]
-            k = np.clip(np.searchsorted(c.breaks, f, side="right") - 1, 0, c.seg.shape[0] - 1)
+            k = np.minimum(np.maximum(np.searchsorted(c.breaks, f, side="right") - 1, 0), c.seg.shape[0] - 1)
             t = (f - c.breaks[k]) / (c.breaks[k + 1] - c.breaks[k])
             segs.append(c.seg)
             ks.append(k + base)
@@ -584,11 +584,14 @@ def _mesh_body(
         return [], 0.0, 0
     # ---------------------------------------------------------------- each region
     out_regions: list[tuple[_Region, dict[str, Any], float]] = []
-    for ri, r in enumerate(regions):
+    every = list(range(len(curves)))
+    flat = _curves_uv_clipped(curves, regions, every, groups)
+    curve_uv = np.split(flat, np.cumsum([g.size for g in groups])[:-1])
+    for r in regions:
         if r.face in failed:
             continue
         try:
-            out_regions.append((r, *_mesh_region(r, ri, curves, groups, size)))
+            out_regions.append((r, *_mesh_region(r, curves, groups, curve_uv, size)))
         except _Fallback as exc:
             fallback.append((b, r.face, str(exc)))
             failed.add(r.face)
@@ -1093,9 +1096,10 @@ def _crossings(c: _Curve, r: _Region, f: np.ndarray) -> np.ndarray:
 
 # ============================================================ one region
 def _mesh_region(
-    r: _Region, ri: int, curves: list[_Curve], sets: list[np.ndarray], size: float
+    r: _Region, curves: list[_Curve], sets: list[np.ndarray], curve_uv: list[np.ndarray], size: float
 ) -> tuple[dict[str, Any], float]:
-    """The triangles of one region (cells inside, cells clipped) and its bound."""
+    """The triangles of one region (cells inside, cells clipped) and its bound; ``curve_uv[i]`` the points
+    of curve i at its fractions ``sets[i]`` (on the domain)."""
     U, V = r.U, r.V
     nu, nv = U.size - 1, V.size - 1
     # ---------------------------------------------------------------- loop polylines (samples snapped on lines)
@@ -1104,20 +1108,18 @@ def _mesh_region(
     loop_curve: list[list[tuple[int, int, int]]] = []  # per loop: (curve, start index in the loop, count)
     chord = 0.0
     for ids in r.loops:
-        pts, raw, spans = [], [], []
+        raw, spans = [], []
         at = 0
         for ci in ids:
             fr = sets[ci]
-            clipped = _clip_domain(r, _curve_uv(curves[ci], fr))
-            uv = _snap(clipped, U, V)
-            pts.append(uv[:-1])  # the end is the next curve's start
-            raw.append(clipped[:-1])
+            raw.append(curve_uv[ci][:-1])  # the end is the next curve's start
             spans.append((ci, at, fr.size))
             at += fr.size - 1
             chord = max(chord, curves[ci].chord)
-        loop_uv.append(np.concatenate(pts))
         loop_raw.append(np.concatenate(raw))
         loop_curve.append(spans)
+    snapped_all = _snap(np.concatenate(loop_raw), U, V)
+    loop_uv = np.split(snapped_all, np.cumsum([x.shape[0] for x in loop_raw])[:-1])
     nu, nv = U.size - 1, V.size - 1
     # ---------------------------------------------------------------- vertices: grid nodes, then loop samples
     gu, gv = np.meshgrid(U, V, indexing="ij")
