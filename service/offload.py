@@ -122,6 +122,19 @@ def _parse_error(exc: ValidationError, body: bytes) -> RequestInvalid | None:
     return RequestInvalid(f"the request body could not be parsed{where} ({msg})", code="invalid_body", field=("body",))
 
 
+def _as_library(base: type[BaseModel], body: bytes, exc: ValidationError) -> ValidationError:
+    """The errors of a body that is JSON but invalid, as the library reports them (``surfbridge.build`` and
+    the CLI validate Python objects, ``from_attributes`` as FastAPI does): JSON-mode validation names some
+    type errors differently (``dict_type`` for ``model_attributes_type``). Only on the error path."""
+    try:
+        base.model_validate(json.loads(body), from_attributes=True)
+    except ValidationError as again:
+        return again
+    except (ValueError, RecursionError):  # pragma: no cover - the JSON parsed once already
+        return exc
+    return exc  # pragma: no cover - the two modes disagree on validity: keep the JSON-mode errors
+
+
 def validation_problem(exc: ValidationError, prefix: tuple[str | int, ...] = ()) -> RequestInvalid:
     """A pydantic error as the 422 problem: the first ``MAX_ERRORS`` errors (field, code, message) and the count."""
     from surfbridge.schema import locate
@@ -189,7 +202,7 @@ def serve(
             try:
                 args[name] = base.model_validate_json(body)
             except ValidationError as exc:
-                raise _parse_error(exc, body) or validation_problem(exc) from None
+                raise _parse_error(exc, body) or validation_problem(_as_library(base, body, exc)) from None
         else:
             try:
                 args[name] = TypeAdapter(hints[name]).validate_python(path_params.get(name))

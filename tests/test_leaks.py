@@ -29,12 +29,7 @@ def _ours() -> set[str]:
 
 def _worker_roots(pool) -> set[str]:  # type: ignore[no-untyped-def]
     """Temp roots of the pool's idle workers (every worker is idle between requests)."""
-    items = []
-    while not pool._idle.empty():
-        items.append(pool._idle.get_nowait())
-    for w in items:
-        pool._idle.put(w)
-    return {os.path.basename(w.temp_root) for w in items}
+    return {os.path.basename(w.temp_root) for w in list(pool._idle)}
 
 
 @pytest.fixture(scope="module")
@@ -85,10 +80,10 @@ def test_descriptors_and_temp_files_stay_flat(client: TestClient) -> None:
     assert after[0] <= before[0] + 1, (before[0], after[0])
     assert after[1] == before[1]
     assert after[2] == before[2]
-    # the temp directory holds the two workers' private roots only, and they are empty (the IGES reader's
-    # files were removed)
+    # the temp directory holds the workers' private roots only (two general workers and the cheap lane's),
+    # and they are empty (the IGES reader's files were removed)
     roots = _worker_roots(pool)
-    assert roots == after[2] and len(roots) == 2
+    assert roots == after[2] and len(roots) == 2 + len(pool.worker_pids("cheap")) == 3
     for name in roots:
         assert list(Path(tempfile.gettempdir(), name).iterdir()) == []
 
@@ -103,7 +98,7 @@ def test_a_crashed_workers_temp_root_is_removed(client: TestClient) -> None:
         pool.run("_selftest", {"mode": "crash"})
     pool.wait_ready()
     roots = _worker_roots(pool)
-    assert len(roots) == 2 and len(roots - before) == 1
+    assert len(roots) == len(before) == 3 and len(roots - before) == 1
     (gone,) = before - roots
     (new,) = roots - before
     # the crashed worker's root was removed, the replacement's created; nothing else changed

@@ -143,6 +143,7 @@ def test_http_crosscheck_of_a_model(tmp_path: Path) -> None:
 
     spec = json.loads(_model_file(tmp_path).read_text())
     with TestClient(create_app()) as client:
+        client.app.state.pool.wait_ready()  # type: ignore[attr-defined]
         r = client.post("/v1/crosscheck", json={**spec, "samples": 7})
         assert r.status_code == 200, r.text
         out = r.json()

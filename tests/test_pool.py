@@ -58,6 +58,7 @@ def test_workers_are_recycled_after_max_jobs(pool: WorkerPool) -> None:
 def test_service_answers_a_timeout_as_504_and_keeps_serving() -> None:
     app = create_app(Settings(workers=1, job_timeout=0.05))
     with TestClient(app) as c:
+        app.state.pool.wait_ready()  # the deadline is the job's: a loaded machine may start workers slowly
         r = c.post("/v1/crosscheck", json={"surface": example("nurbs_wave"), "samples": 150, "step_roundtrip": True})
         assert r.status_code == 504, r.text
         assert r.json()["code"] == "job_timeout"
