@@ -1078,3 +1078,430 @@ def test_docs_render_the_operations_with_no_request_leaving_localhost(
         page.close()
     assert outside == [], outside
     assert any(u.endswith("/openapi.json") for u in asked)
+
+
+# ---------------------------------------------------------------- surfaces: maps, wireframe, picking, comparison
+
+WIRE = (0x00, 0xB4, 0xD8)  # the mesh edges' colour (web/src/scene.js WIRE)
+WITHIN = (0.435, 0.682, 0.612)  # the calm colour of "within tolerance" (web/src/model.js WITHIN_RGB)
+
+
+def _surface_only(page: Any) -> None:
+    """Hide the net and the iso lines (the surface alone in the view)."""
+    page.uncheck("#show-net")
+    page.uncheck("#show-iso")
+
+
+def _lines_back(page: Any) -> None:
+    page.check("#show-net")
+    page.check("#show-iso")
+
+
+def _map(page: Any, name: str) -> None:
+    """Choose a colour map and wait until the page has painted it."""
+    before = int(page.evaluate("Number(document.body.dataset.mapGeneration || 0)"))
+    page.check(f"#{'show-deviation' if name == 'deviation' else 'map-' + name}")
+    page.wait_for_function(f"Number(document.body.dataset.mapGeneration || 0) > {before}", timeout=60_000)
+
+
+def _figures(page: Any, dl: str) -> dict[str, str]:
+    names = page.locator(f"{dl} dd")
+    return {str(names.nth(k).get_attribute("data-figure")): names.nth(k).inner_text() for k in range(names.count())}
+
+
+def _crosscheck(server: str, name: str) -> dict[str, Any]:
+    status, _, body = _post(
+        server + "/v1/crosscheck", {"surface": example(name), "deviation_map": True, "operations": False}
+    )
+    assert status == 200
+    out: dict[str, Any] = json.loads(body)
+    return out
+
+
+def test_rounding_noise_is_one_calm_colour_and_only_real_deviations_get_the_scale(
+    browser: Session, server: str, shots: Path
+) -> None:
+    page = browser.page
+    _choose(page, "hemisphere_bezier")
+    report = _crosscheck(server, "hemisphere_bezier")
+    deviation = report["deviation_map"]["deviation"]
+    assert 0 < max(deviation) < 1e-14 < report["tolerance"]  # rounding noise, far under the tolerance
+    assert page.get_attribute("#legend", "data-over") == "0"
+    assert float(page.get_attribute("#legend", "data-tolerance") or 0) == report["tolerance"]
+    assert page.inner_text("#legend-note").startswith(f"all {len(deviation)} cross-check samples within the tolerance")
+    assert page.inner_text("#legend-mid") == f"tol {report['tolerance']:.2e}"
+    _surface_only(page)
+    px = _pixels(page.locator("#view canvas").screenshot()).astype(np.float64)
+    surface = ~_near(px.astype(np.uint8), BACKGROUND, 8)
+    rgb = px[surface]
+    # one hue (the calm sea green, shaded): the chromaticity of every surface pixel is the calm colour's
+    chroma = rgb / rgb.sum(axis=1, keepdims=True)
+    lit = rgb.sum(axis=1) > 120
+    calm = np.array(WITHIN) / sum(WITHIN)
+    assert np.abs(chroma[lit] - calm).max(axis=1).mean() < 0.03
+    page.screenshot(path=str(shots / "viewer-deviation-within.png"))
+    # real deviations over a tolerance get the scale: the same samples against a tolerance at their median,
+    # served as the cross-check's answer
+    real = _crosscheck(server, "curved_knot_tv_9_2")
+    devs = real["deviation_map"]["deviation"]
+    real["tolerance"] = float(np.median(devs))
+    over = sum(1 for d in devs if d > real["tolerance"])
+    assert 0 < over < len(devs)
+
+    def route(r: Any) -> None:
+        if '"deviation_map": true' in (r.request.post_data or "") or '"deviation_map":true' in (
+            r.request.post_data or ""
+        ):
+            r.fulfill(status=200, body=json.dumps(real), headers={"Content-Type": "application/json"})
+        else:
+            r.continue_()
+
+    page.route("**/v1/crosscheck", route)
+    try:
+        _choose(page, "curved_knot_tv_9_2")
+        assert page.get_attribute("#legend", "data-over") == str(over)
+        assert page.inner_text("#legend-note").startswith(f"{over} of {len(devs)} cross-check samples over")
+        assert float(page.inner_text("#legend-max")) == pytest.approx(max(devs), rel=5e-3)
+        px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+        r_, g_, b_ = px[..., 0], px[..., 1], px[..., 2]
+        warm = ((r_ > g_ + 30) & (r_ > b_ + 40)).sum()  # amber to red: the samples over the tolerance
+        green = ((g_ > r_ + 20) & (g_ >= b_)).sum()  # the calm colour: those within
+        assert warm > 500 and green > 500, (warm, green)
+        page.screenshot(path=str(shots / "viewer-deviation-over.png"))
+    finally:
+        page.unroute("**/v1/crosscheck", route)
+        _lines_back(page)
+    assert _script_errors(browser) == []
+
+
+def _evaluate(server: str, body: dict[str, Any]) -> dict[str, Any]:
+    status, _, out = _post(server + "/v1/evaluate", body)
+    assert status == 200, out[:300]
+    answer: dict[str, Any] = json.loads(out)
+    return answer
+
+
+def _curvature_of(answer: dict[str, Any]) -> dict[str, list[Any]]:
+    """Gaussian, mean and principal curvatures from the API's derivatives (first and second fundamental forms,
+    the normal from the API): the contract's answer where the service does not give curvature yet."""
+    du, dv = np.asarray(answer["du"]), np.asarray(answer["dv"])
+    duu, duv, dvv = np.asarray(answer["duu"]), np.asarray(answer["duv"]), np.asarray(answer["dvv"])
+    n = np.asarray(answer["normals"])
+    e_, f_, g_ = (du * du).sum(1), (du * dv).sum(1), (dv * dv).sum(1)
+    l_, m_, n_ = (duu * n).sum(1), (duv * n).sum(1), (dvv * n).sum(1)
+    det = e_ * g_ - f_**2
+    k = (l_ * n_ - m_**2) / det
+    h = (e_ * n_ - 2 * f_ * m_ + g_ * l_) / (2 * det)
+    root = np.sqrt(np.maximum(h * h - k, 0.0))
+    umbilic = root <= 1e-9 * np.maximum(1.0, np.abs(h))
+    return {
+        "gaussian": k.tolist(),
+        "mean": h.tolist(),
+        "k1": (h + root).tolist(),
+        "k2": (h - root).tolist(),
+        "dir1": [None] * len(k),
+        "dir2": [None] * len(k),
+        "status": ["umbilic" if u else "ok" for u in umbilic],
+        "reason": [None] * len(k),
+    }
+
+
+def _curvature_route(server: str) -> Any:
+    """A route answering v1/evaluate's "curvature": true from the API's own derivatives, when the service does not
+    answer it yet (else None: the page talks to the service)."""
+    status, _, _ = _post(
+        server + "/v1/evaluate", {"surface": example("hemisphere_bezier"), "params": [[0.5, 0.5]], "curvature": True}
+    )
+    if status == 200:
+        return None
+
+    def route(r: Any) -> None:
+        body = json.loads(r.request.post_data or "{}")
+        if not body.pop("curvature", False):
+            r.continue_()
+            return
+        answer = _evaluate(server, {**body, "derivatives": 2, "normals": True})
+        out = {"params": answer["params"], "points": answer["points"], "curvature": _curvature_of(answer)}
+        if "grid" in answer:
+            out["grid"] = answer["grid"]
+        r.fulfill(status=200, body=json.dumps(out), headers={"Content-Type": "application/json"})
+
+    return route
+
+
+def _foot(server: str, surface: dict[str, Any], p: list[float]) -> tuple[list[float], float]:
+    """The foot point's (u, v) on a [0, 1]^2 surface and the distance: the nearest of a dense 201x201 grid of the
+    API's points, then Newton on |S(u, v) - p|^2 with the API's derivatives."""
+    grid = _evaluate(server, {"surface": surface, "grid": {"nu": 201, "nv": 201}})
+    pts = np.asarray(grid["points"])
+    k = int(np.argmin(((pts - p) ** 2).sum(1)))
+    uv = np.asarray(grid["params"][k], dtype=float)
+    for _ in range(12):
+        d = _evaluate(server, {"surface": surface, "params": [uv.tolist()], "derivatives": 2})
+        r = np.asarray(d["points"][0]) - p
+        su, sv = np.asarray(d["du"][0]), np.asarray(d["dv"][0])
+        suu, suv, svv = np.asarray(d["duu"][0]), np.asarray(d["duv"][0]), np.asarray(d["dvv"][0])
+        grad = np.array([su @ r, sv @ r])
+        hess = np.array([[su @ su + suu @ r, su @ sv + suv @ r], [su @ sv + suv @ r, sv @ sv + svv @ r]])
+        step = np.linalg.solve(hess, -grad)
+        uv = np.clip(uv + step, 0.0, 1.0)
+        if np.abs(step).max() < 1e-14:
+            break
+    foot = _evaluate(server, {"surface": surface, "params": [uv.tolist()]})["points"][0]
+    return uv.tolist(), float(np.linalg.norm(np.asarray(foot) - p))
+
+
+def _pick_point(page: Any, x: float, y: float) -> dict[str, str]:
+    before = int(page.evaluate("Number(document.body.dataset.pick || 0)"))
+    page.mouse.click(x, y)
+    page.wait_for_function(f"Number(document.body.dataset.pick || 0) > {before}", timeout=60_000)
+    return _figures(page, "#pick-figures")
+
+
+def test_picking_a_surface_point_shows_its_parameters_point_deviation_and_curvatures(
+    browser: Session, server: str, shots: Path
+) -> None:
+    page = browser.page
+    spec = example("hemisphere_bezier")  # the unit hemisphere: K = 1, |H| = 1, k1 = k2 (umbilic) everywhere
+    report = _crosscheck(server, "hemisphere_bezier")
+    curvature = _curvature_route(server)
+    if curvature:
+        page.route("**/v1/evaluate", curvature)
+    project_status = _post(server + "/v1/operations/project", {"surface": spec, "points": [[0.0, 0.0, 1.0]]})[0]
+    hits: list[list[float]] = []
+
+    def project(r: Any) -> None:
+        body = json.loads(r.request.post_data or "{}")
+        feet = [_foot(server, body["surface"], p) for p in body["points"]]
+        hits.extend(body["points"])
+        params = [f[0] for f in feet]
+        points = _evaluate(server, {"surface": body["surface"], "params": params})["points"]
+        answer = {"params": params, "points": points, "distances": [f[1] for f in feet]}
+        r.fulfill(status=200, body=json.dumps(answer), headers={"Content-Type": "application/json"})
+
+    try:
+        _choose(page, "hemisphere_bezier")
+        _surface_only(page)
+        x, y = _view_point(page)
+        if project_status != 200:
+            # the projection is not served yet: the panel says so, and (u, v) is the nearest grid sample's
+            picked = _pick_point(page, x, y)
+            assert "v1/operations/project answered HTTP" in page.inner_text("#pick-note")
+            assert picked["(u, v) from"].startswith("nearest of the")
+            uv = [float(picked["u"]), float(picked["v"])]
+            grid = _evaluate(server, {"surface": spec, "grid": {"nu": 65, "nv": 65}})
+            assert uv in grid["params"]
+            page.route("**/v1/operations/project", project)
+        picked = _pick_point(page, x, y)
+        assert picked["(u, v) from"] == "projected (v1/operations/project)"
+        uv = [float(picked["u"]), float(picked["v"])]
+        xyz = np.array([float(picked[c]) for c in "xyz"])
+        # the point shown is the surface's at the (u, v) shown, on the unit sphere
+        ref = _evaluate(server, {"surface": spec, "params": [uv]})["points"][0]
+        assert np.abs(xyz - ref).max() < 1e-8
+        assert abs(np.linalg.norm(xyz) - 1.0) < 1e-8
+        if hits:  # the clicked mesh point is within the mesh's bound of the surface point shown
+            assert np.linalg.norm(np.asarray(hits[-1]) - xyz) <= float(page.inner_text("#bound")) * 1.01 + 1e-9
+            assert float(picked["mesh to surface"]) <= float(page.inner_text("#bound")) * 1.01
+        # the curvatures are the API's at that (u, v), and the sphere's closed form
+        api = _evaluate(server, {"surface": spec, "params": [uv], "curvature": True}) if not curvature else None
+        want = (
+            api["curvature"]
+            if api
+            else _curvature_of(_evaluate(server, {"surface": spec, "params": [uv], "derivatives": 2, "normals": True}))
+        )
+        for key, name in (("gaussian", "Gaussian K"), ("mean", "mean H"), ("k1", "k1"), ("k2", "k2")):
+            assert float(picked[name]) == pytest.approx(want[key][0], rel=1e-8)
+        assert float(picked["Gaussian K"]) == pytest.approx(1.0, abs=1e-9)
+        assert abs(float(picked["mean H"])) == pytest.approx(1.0, abs=1e-9)
+        assert float(picked["k1"]) == pytest.approx(float(picked["k2"]), abs=1e-6)
+        assert picked["curvature status"] == want["status"][0]
+        # the deviation is the nearest cross-check sample's, against the report's tolerance
+        samples = report["deviation_map"]
+        k = int(np.argmin(((np.asarray(samples["points"]) - xyz) ** 2).sum(1)))
+        assert float(picked["deviation"]) == pytest.approx(samples["deviation"][k], rel=6e-3, abs=1e-300)
+        assert float(picked["tolerance"]) == pytest.approx(report["tolerance"], rel=6e-3)
+        assert page.get_attribute("#pick-figures [data-figure='deviation']", "class") == "ok"
+        # the marker shows where: yellow pixels at the click
+        assert _near(_pixels(page.locator("#view canvas").screenshot()), (0xFF, 0xE1, 0x4D), 40).sum() > 20
+        page.screenshot(path=str(shots / "viewer-point-picking.png"))
+    finally:
+        page.unroute("**/v1/operations/project", project)
+        if curvature:
+            page.unroute("**/v1/evaluate", curvature)
+        _lines_back(page)
+    assert _script_errors(browser) == []
+
+
+def _view_direction(page: Any) -> np.ndarray:
+    """The camera's line of sight (from the target to the camera), read back from the page's projection of the
+    mean normal: the page states the normal it framed and the angle it chose."""
+    normal = np.array([float(c) for c in (page.get_attribute("#view", "data-mean-normal") or "0,0,0").split(",")])
+    return normal
+
+
+def test_curvature_maps_are_the_apis_values_on_a_diverging_scale(browser: Session, server: str, shots: Path) -> None:
+    page = browser.page
+    route = _curvature_route(server)
+    if route:
+        page.route("**/v1/evaluate", route)
+    try:
+        _choose(page, "nurbs_wave")
+        _surface_only(page)
+        _map(page, "gaussian")
+        assert page.get_attribute("body", "data-map-state") == "ready", page.inner_text("#legend-note")
+        body = {"surface": example("nurbs_wave"), "grid": {"nu": 65, "nv": 65}, "curvature": True}
+        if route:
+            plain = {k: v for k, v in body.items() if k != "curvature"}
+            answer = {"curvature": _curvature_of(_evaluate(server, {**plain, "derivatives": 2, "normals": True}))}
+        else:
+            answer = _evaluate(server, body)
+        for key in ("gaussian", "mean"):
+            if key == "mean":
+                _map(page, "mean")
+            values = [k for k in answer["curvature"][key] if k is not None]
+            assert min(values) < 0 < max(values)  # the wave bends both ways
+            assert float(page.get_attribute("#legend", "data-min") or 0) == pytest.approx(min(values), rel=1e-9)
+            assert float(page.get_attribute("#legend", "data-max") or 0) == pytest.approx(max(values), rel=1e-9)
+            lim = float(np.quantile(np.abs(values), 0.98, method="lower"))
+            assert float(page.inner_text("#legend-max")) == pytest.approx(lim, rel=5e-3)
+            assert float(page.inner_text("#legend-min")) == pytest.approx(-lim, rel=5e-3)
+            px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+            r, g, b = px[..., 0], px[..., 1], px[..., 2]
+            reddish = int(((r > b + 40) & (r > g + 40)).sum())
+            bluish = int(((b > r + 40) & (b > g + 20)).sum())
+            assert reddish > 300 and bluish > 300, (key, reddish, bluish)
+            page.screenshot(path=str(shots / f"viewer-curvature-{key}.png"))
+        # a sphere: K = 1 everywhere (one colour at the end of the scale); the legend's range is the closed form
+        _choose(page, "hemisphere_bezier")
+        _map(page, "gaussian")
+        assert float(page.get_attribute("#legend", "data-min") or 0) == pytest.approx(1.0, abs=1e-6)
+        assert float(page.get_attribute("#legend", "data-max") or 0) == pytest.approx(1.0, abs=1e-6)
+    finally:
+        if route:
+            page.unroute("**/v1/evaluate", route)
+        _map(page, "deviation")
+        _lines_back(page)
+    assert _script_errors(browser) == []
+
+
+def test_a_curvature_map_the_service_refuses_says_why_and_the_rest_keeps_working(browser: Session) -> None:
+    page = browser.page
+
+    def refuse(r: Any) -> None:
+        if '"curvature"' in (r.request.post_data or ""):
+            problem = {
+                "title": "Invalid input",
+                "status": 422,
+                "code": "schema_extra_forbidden",
+                "field": "curvature",
+                "detail": "Extra inputs are not permitted",
+            }
+            r.fulfill(status=422, body=json.dumps(problem), headers={"Content-Type": "application/problem+json"})
+        else:
+            r.continue_()
+
+    page.route("**/v1/evaluate", refuse)
+    try:
+        _choose(page, "twist_net")
+        _map(page, "mean")
+        assert page.get_attribute("body", "data-map-state") == "error"
+        assert "v1/evaluate answered HTTP 422, schema_extra_forbidden" in page.inner_text("#legend-note")
+        _map(page, "deviation")
+        assert page.get_attribute("body", "data-map-state") == "ready"
+        assert page.get_attribute("#legend", "data-over") == "0"
+    finally:
+        page.unroute("**/v1/evaluate", refuse)
+
+
+def test_zebra_stripes_are_black_and_white_bands(browser: Session, shots: Path) -> None:
+    page = browser.page
+    _choose(page, "nurbs_wave")
+    _surface_only(page)
+    try:
+        _map(page, "zebra")
+        px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+        surface = ~_near(px.astype(np.uint8), BACKGROUND, 8)
+        rgb = px[surface]
+        grey = (rgb.max(axis=1) - rgb.min(axis=1)) < 12
+        dark, light = grey & (rgb.max(axis=1) < 60), grey & (rgb.min(axis=1) > 200)
+        assert (dark | light).mean() > 0.85  # bands, not shading (antialiased edges between them aside)
+        assert dark.mean() > 0.15 and light.mean() > 0.15
+        page.screenshot(path=str(shots / "viewer-zebra.png"))
+        # the stripes follow the normal: orbiting moves them
+        box = page.locator("#view canvas").bounding_box()
+        assert box is not None
+        cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        page.mouse.move(cx, cy)
+        page.mouse.down()
+        page.mouse.move(cx + 60, cy + 10, steps=4)
+        page.mouse.up()
+        moved = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+        assert (np.abs(moved - px).max(axis=-1) > 100).mean() > 0.02
+    finally:
+        page.click("#fit-surface")
+        _map(page, "deviation")
+        _lines_back(page)
+
+
+def test_the_wireframe_shows_the_triangles_the_deflection_gives(browser: Session, server: str, shots: Path) -> None:
+    import trimesh
+
+    page = browser.page
+    _choose(page, "hemisphere_bezier")
+    _surface_only(page)
+    _map(page, "plain")
+    try:
+        assert _near(_pixels(page.locator("#view canvas").screenshot()), WIRE, 40).sum() < 20
+        page.check("#show-wire")
+        counts = []
+        d0 = float(page.input_value("#deflection"))
+        for d in (d0, 20 * d0):
+            if d != d0:
+                before = _generation(page)
+                page.fill("#deflection", repr(d))
+                page.press("#deflection", "Tab")
+                _after(page, before)
+            status, headers, glb = _post(
+                server + "/v1/export/glb",
+                {"surface": example("hemisphere_bezier"), "mesh": {"linear_deflection": d, "relative": False}},
+            )
+            assert status == 200
+            scene = trimesh.load(io.BytesIO(glb), file_type="glb", process=False)
+            edges = sum(len(g.edges_unique) for g in scene.geometry.values())
+            assert int(page.get_attribute("#view", "data-wire-edges") or 0) == edges
+            assert int(page.inner_text("#triangles")) == int(headers["x-surfbridge-triangles"])
+            counts.append(int(_near(_pixels(page.locator("#view canvas").screenshot()), WIRE, 40).sum()))
+            if d == d0:
+                page.screenshot(path=str(shots / "viewer-wireframe.png"))
+        fine, coarse = counts
+        assert coarse > 200 and fine > 1.5 * coarse, counts  # the deflection visibly matters
+        page.uncheck("#show-wire")
+        assert _near(_pixels(page.locator("#view canvas").screenshot()), WIRE, 40).sum() < 20
+    finally:
+        page.uncheck("#show-wire")
+        _map(page, "deviation")
+        _lines_back(page)
+
+
+def test_at_1024_px_the_view_keeps_the_width_and_frames_surfaces_obliquely(browser: Session, shots: Path) -> None:
+    page = browser.page
+    page.set_viewport_size({"width": 1024, "height": 768})
+    try:
+        for name in ("bicubic_matrix_form", "nurbs_wave", "bilinear_saddle", "revolution_half_bicubic"):
+            _choose(page, name)
+            box = page.locator("#view canvas").bounding_box()
+            assert box is not None and box["width"] >= 0.6 * 1024, box
+            angle = page.get_attribute("#view", "data-view-angle")
+            assert angle == "closed" or float(angle or 90) == pytest.approx(40.0, abs=0.5), (name, angle)
+            px = _pixels(page.locator("#view canvas").screenshot())
+            covered = (~_near(px, BACKGROUND, 8)).mean()
+            assert covered > 0.07, (name, covered)  # framed and seen from the side its normal faces, not edge-on
+            if name == "nurbs_wave":
+                page.screenshot(path=str(shots / "viewer-1024.png"))
+        # the report column sits under the controls, both in reach
+        assert page.locator("#report-figures dd").count() > 0
+        left, right = page.locator("#left").bounding_box(), page.locator("#right").bounding_box()
+        assert left is not None and right is not None and right["y"] >= left["y"] + left["height"] - 1
+    finally:
+        page.set_viewport_size({"width": 1400, "height": 860})

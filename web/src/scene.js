@@ -545,7 +545,10 @@ export class View {
         sum.add(n);
       }
     }
-    if (!(area > 0) || sum.length() < 0.3 * area) return fixed;
+    if (!(area > 0) || sum.length() < 0.3 * area) {
+      this.container.dataset.viewAngle = 'closed';
+      return fixed;
+    }
     const normal = sum.normalize();
     // the side the normal faces: the one a viewer of the fixed direction would see it from
     if (normal.dot(fixed) < 0) normal.negate();
@@ -553,7 +556,11 @@ export class View {
     if (side.length() < 1e-6) side = new THREE.Vector3(1, 0, 0).addScaledVector(normal, -normal.x);
     side.normalize();
     const tilt = THREE.MathUtils.degToRad(40);
-    return normal.multiplyScalar(Math.cos(tilt)).addScaledVector(side, Math.sin(tilt)).normalize();
+    const dir = normal.clone().multiplyScalar(Math.cos(tilt)).addScaledVector(side, Math.sin(tilt)).normalize();
+    // the angle between the line of sight and the mean normal, and the normal (for tests and the curious)
+    this.container.dataset.viewAngle = String(THREE.MathUtils.radToDeg(Math.acos(Math.min(1, dir.dot(normal)))));
+    this.container.dataset.meanNormal = normal.toArray().join(',');
+    return dir;
   }
 
   /** Frame the shaded surface (the control net may reach beyond it), or with `withNet` the net as well. */
@@ -563,9 +570,40 @@ export class View {
     if (box.isEmpty()) return;
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-9);
-    const half = Math.atan(Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2)) * Math.min(1, this.camera.aspect));
-    const dist = (r / Math.sin(half)) * 1.05;
     const dir = this.viewDirection();
+    // the distance at which every vertex fits the view both ways (tighter than the bounding sphere for long,
+    // thin surfaces), never nearer than the sphere's radius
+    this.camera.position.copy(sphere.center).addScaledVector(dir, r);
+    this.camera.lookAt(sphere.center);
+    this.camera.updateMatrixWorld();
+    const tanV = Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2));
+    const tanH = tanV * this.camera.aspect;
+    const right = new THREE.Vector3().setFromMatrixColumn(this.camera.matrixWorld, 0);
+    const up = new THREE.Vector3().setFromMatrixColumn(this.camera.matrixWorld, 1);
+    let dist = r * 0.5;
+    const corner = new THREE.Vector3();
+    const reach = (p) => {
+      p.sub(sphere.center);
+      const toward = p.dot(dir); // nearer the camera: needs more distance
+      dist = Math.max(dist, Math.abs(p.dot(right)) / tanH + toward, Math.abs(p.dot(up)) / tanV + toward);
+    };
+    const groups = withNet ? [this.groups.mesh, this.groups.net] : [this.groups.mesh];
+    let seen = 0;
+    for (const group of groups) {
+      group.traverse((o) => {
+        const pos = o.geometry && o.geometry.getAttribute('position');
+        if (!pos || !o.visible) return;
+        const step = Math.max(1, Math.floor(pos.count / 50000));
+        for (let k = 0; k < pos.count; k += step) reach(corner.fromBufferAttribute(pos, k).applyMatrix4(o.matrixWorld));
+        seen += pos.count;
+      });
+    }
+    if (!seen) {
+      for (let k = 0; k < 8; k += 1) {
+        reach(corner.set(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z));
+      }
+    }
+    dist = Math.max(dist * 1.08, r * 1.05);
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
     this.camera.near = dist / 100;
     this.camera.far = dist * 100;
