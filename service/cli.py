@@ -1,4 +1,4 @@
-"""The ``surfbridge`` command: serve | convert | check | examples | op | openapi.
+"""The ``surfbridge`` command: serve | convert | check | examples | op | import | batch | openapi.
 
 Every input goes through the HTTP API's own request model (``service.schemas``): the CLI accepts and
 refuses exactly what the API does, and names the refused field the way the API's problem ``field`` does.
@@ -510,6 +510,35 @@ def _cmd_op(args: argparse.Namespace) -> int:
     return EXIT_OK if passed else EXIT_CHECK_FAILED
 
 
+def _cmd_batch(args: argparse.Namespace) -> int:
+    """``batch IN -o OUT``: every input converted (and checked) in parallel; OUT/report.jsonl (service.batch)."""
+    from .batch import Options, collect, run_batch
+    from .engine import EXPORT_FORMATS
+
+    formats = tuple(_format_name(f) for f in args.formats.split(",") if f.strip())
+    for fmt in formats:
+        if fmt not in EXPORT_FORMATS:
+            raise InvalidInput(
+                f"unknown format {fmt!r} (known: {', '.join(EXPORT_FORMATS)})",
+                code="unknown_format",
+                field=("formats",),
+            )
+    mesh = _parse_object(args.mesh, "mesh", "--mesh") if args.mesh else None
+    if args.jobs < 1:
+        raise InvalidInput("-j must be at least 1", code="invalid_jobs", field=("jobs",))
+    items = collect(args.input)
+    code, _ = run_batch(
+        items,
+        Path(args.output),
+        Options(formats=formats or ("step",), check=args.check, mesh=mesh, schema=args.schema),
+        jobs=args.jobs,
+        scheduler=args.scheduler,
+        force=args.force,
+        progress=not args.no_progress,
+    )
+    return code
+
+
 def _cmd_openapi(args: argparse.Namespace) -> int:
     path = write_openapi(Path(args.output))
     print(f"wrote {path}")
@@ -656,6 +685,30 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("--format", choices=["step", "iges", "brep"], help="default: detected from the bytes")
     i.add_argument("--full", action="store_true", help="write the whole /v1/import answer, not the model alone")
     i.set_defaults(func=_cmd_import)
+
+    b = sub.add_parser(
+        "batch",
+        help="many inputs (a folder, a JSONL file or -) converted and checked in parallel, with OUT/report.jsonl",
+        description="Convert every input of IN (a folder of surface/model JSON, STEP or IGES files; a JSONL file; "
+        "- for JSONL on stdin) to every --formats format in OUT, in parallel (-j processes, or a Dask cluster "
+        "with --scheduler), with a progress bar, a closing summary and OUT/report.jsonl (one line per input: "
+        "status, error code and field, cross-check figures, timings, outputs). Items already done are skipped "
+        "unless --force.",
+        epilog=EXIT_HELP,
+    )
+    b.add_argument("input", metavar="IN", help="a folder, a .jsonl file, one .json/.step/.iges file, or -")
+    b.add_argument("-o", "--output", required=True, metavar="OUT", help="the output folder (report.jsonl in it)")
+    b.add_argument("--formats", default="step", help="comma-separated export formats (default step), e.g. step,stl")
+    b.add_argument("--check", action="store_true", help="cross-check every item (the figures go to the report)")
+    b.add_argument("--mesh", metavar="JSON", help='mesh options of the meshes, e.g. \'{"linear_deflection": 0.01}\'')
+    b.add_argument("--schema", default="AP214", choices=["AP214", "AP242"], help="STEP application protocol")
+    b.add_argument(
+        "-j", "--jobs", type=int, default=max(1, os.cpu_count() or 1), help="worker processes (default: the cores)"
+    )
+    b.add_argument("--scheduler", metavar="tcp://HOST:8786", help="run on this Dask scheduler instead (dask extra)")
+    b.add_argument("--force", action="store_true", help="run items the report lists as done again")
+    b.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    b.set_defaults(func=_cmd_batch)
 
     o = sub.add_parser("openapi", help="write openapi/openapi.json")
     o.add_argument("-o", "--output", default=str(OPENAPI_PATH))
