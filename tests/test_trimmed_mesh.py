@@ -365,3 +365,27 @@ def test_the_compiled_crossings_are_their_python_reference(seed: int) -> None:
             dv = np.abs(uv[:, 1:] - r.V[None, :]).min(axis=1)
             assert np.all(np.minimum(du, dv) <= 1e-9), f"seed {seed}, curve {i}"
     assert total > 0
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_compiled_curve_points_are_the_per_curve_evaluation(seed: int) -> None:
+    from surfbridge.converters.core.curves import BSplineCurve
+    from surfbridge.converters.meshing.trimmed import _Curve, _curve_uv, _curves_uv, _segments
+
+    rng = np.random.default_rng(200 + seed)
+    curves, fr = [], []
+    for k in range(8):
+        p = 1 + k % 4
+        n = p + 1 + int(rng.integers(0, 4))
+        inner = np.sort(rng.uniform(0, 1, n - p - 1))
+        mults = np.concatenate([[p + 1], np.ones(inner.size, dtype=int), [p + 1]])
+        poles = np.concatenate([rng.uniform(-1, 1, (n, 2)), np.zeros((n, 1))], axis=1)
+        c = BSplineCurve(p, np.concatenate([[0.0], inner, [1.0]]), mults, poles, rng.uniform(0.5, 2.0, n))
+        seg, breaks = _segments(c)
+        curves.append(_Curve(0, 0, seg, breaks, np.zeros(0)))
+        fr.append(np.concatenate([[0.0, 1.0], rng.uniform(0, 1, 20)]))
+        # the oracle: the curve's own evaluator at the same fractions
+        assert np.allclose(_curve_uv(curves[-1], fr[-1]), c(fr[-1])[:, :2], atol=1e-12), f"seed {seed}, curve {k}"
+    got = _curves_uv(curves, list(range(8)), fr)
+    for k in range(8):
+        assert np.array_equal(got[k], _curve_uv(curves[k], fr[k])), f"seed {seed}, curve {k}"

@@ -33,6 +33,7 @@ __all__ = [
     "ear_clip",
     "clip_cells",
     "loop_crossings",
+    "curves_points",
 ]
 
 #: False when no writable cache folder exists (``surfbridge._kernel_cache``).
@@ -1099,3 +1100,44 @@ def loop_crossings(
                     out[out_at[m] + n] = x
                     n += 1
         kept[m] = n
+
+
+@_MESH
+def curves_points(
+    seg: np.ndarray, seg_at: np.ndarray, breaks: np.ndarray, brk_at: np.ndarray, fr: np.ndarray, fr_at: np.ndarray,
+    out: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Points of several curves at fractions of their domains: curve m (segments ``seg[seg_at[m]:seg_at[m+1]]``,
+    breaks ``breaks[brk_at[m]:brk_at[m+1]]``) at ``fr[fr_at[m]:fr_at[m+1]]`` -> the same rows of out (n, 2).
+
+    The segment of f is the last whose break is <= f (clamped), its parameter (f - b_k) / (b_(k+1) - b_k)
+    clamped to [0, 1]; the evaluation is ``curve_points``'."""
+    d = seg.shape[1] - 1
+    cb = np.empty(d + 1)
+    cb[0] = 1.0
+    for i in range(1, d + 1):
+        cb[i] = cb[i - 1] * (d - i + 1) / i
+    lo, hi = np.empty(d + 1), np.empty(d + 1)
+    for m in range(fr_at.shape[0] - 1):
+        bk = breaks[brk_at[m] : brk_at[m + 1]]
+        ns = seg_at[m + 1] - seg_at[m]
+        for q in range(fr_at[m], fr_at[m + 1]):
+            f = fr[q]
+            k = min(max(np.searchsorted(bk, f, side="right") - 1, 0), ns - 1)
+            x = (f - bk[k]) / (bk[k + 1] - bk[k])
+            x = min(max(x, 0.0), 1.0)
+            y = 1.0 - x
+            lo[0] = 1.0
+            hi[d] = 1.0
+            for i in range(1, d + 1):
+                lo[i] = lo[i - 1] * x
+                hi[d - i] = hi[d - i + 1] * y
+            a = b = w = 0.0
+            g = seg_at[m] + k
+            for i in range(d + 1):
+                bi = cb[i] * lo[i] * hi[i]
+                a += bi * seg[g, i, 0]
+                b += bi * seg[g, i, 1]
+                w += bi * seg[g, i, 2]
+            out[q, 0] = a / w
+            out[q, 1] = b / w

@@ -430,29 +430,23 @@ def _surface_points(r: _Region, uv: np.ndarray, normals: bool) -> tuple[np.ndarr
 
 
 def _curves_uv(curves: list[_Curve], ids: Sequence[int], fr: Sequence[np.ndarray]) -> list[np.ndarray]:
-    """``_curve_uv`` of several curves at once (one kernel call per degree): the points of curve
-    ``ids[i]`` at its fractions ``fr[i]``."""
+    """``_curve_uv`` of several curves at once (one ``kernels.curves_points`` call per degree): the points
+    of curve ``ids[i]`` at its fractions ``fr[i]``."""
     out: list[np.ndarray] = [np.zeros((0, 2))] * len(ids)
     by_degree: dict[int, list[int]] = {}
     for i, ci in enumerate(ids):
         by_degree.setdefault(curves[ci].seg.shape[1], []).append(i)
     for group in by_degree.values():
-        segs, ks, ts, sizes = [], [], [], []
-        base = 0
-        for i in group:
-            c, f = curves[ids[i]], fr[i]
-            k = np.minimum(np.maximum(np.searchsorted(c.breaks, f, side="right") - 1, 0), c.seg.shape[0] - 1)
-            t = (f - c.breaks[k]) / (c.breaks[k + 1] - c.breaks[k])
-            segs.append(c.seg)
-            ks.append(k + base)
-            ts.append(np.minimum(np.maximum(t, 0.0), 1.0))
-            sizes.append(f.size)
-            base += c.seg.shape[0]
+        cs = [curves[ids[i]] for i in group]
+        sizes = [fr[i].size for i in group]
         pts = np.empty((sum(sizes), 2))
-        kernels.curve_points(
-            _kernels.c64(np.concatenate(segs)),
-            _kernels.c64(np.concatenate(ks), np.int64),
-            _kernels.c64(np.concatenate(ts)),
+        kernels.curves_points(
+            _kernels.c64(np.concatenate([c.seg for c in cs])),
+            _offsets([c.seg.shape[0] for c in cs]),
+            _kernels.c64(np.concatenate([c.breaks for c in cs])),
+            _offsets([c.breaks.size for c in cs]),
+            _kernels.c64(np.concatenate([fr[i] for i in group])),
+            _offsets(sizes),
             pts,
         )
         for i, part in zip(group, np.split(pts, np.cumsum(sizes)[:-1]), strict=True):
