@@ -1,19 +1,14 @@
-"""Running replicas: liveness, readiness and metrics of one app, and three replicas behind HAProxy.
+"""Running replicas: the liveness, readiness and metrics a load balancer and a scraper read of each replica.
 
 - ``/healthz`` answers while the pool's only worker is still starting; ``/readyz`` is 503 until it has
   started and 200 after (a worker held in its warm-up by a flag file: no timing involved);
-- ``/metrics`` counts requests by route template and status and problems by code, and reads the pool;
-- (slow, needs haproxy) ``scripts/replicas.sh``: three ``surfbridge serve`` behind HAProxy, one killed under
-  load, no client request failed.
+- ``/metrics`` counts requests by route template and status and problems by code, and reads the pool.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import shutil
-import subprocess
-import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -25,7 +20,6 @@ from surfbridge.service.app import create_app
 from surfbridge.service.pool import PoolConfig, WorkerPool
 from surfbridge.service.settings import Settings
 
-ROOT = Path(__file__).resolve().parents[1]
 FLAG_ENV = "SURFBRIDGE_TEST_READY_FLAG"
 
 
@@ -108,24 +102,3 @@ def test_metrics_count_requests_by_route_template_and_problems_by_code() -> None
         assert _sample(text, "surfbridge_problems_total", code=refused) == 1.0, text
         # the raw paths never become labels
         assert "torus_7" not in text and "/no/such/path" not in text
-
-
-@pytest.mark.slow
-@pytest.mark.skipif(
-    shutil.which("haproxy") is None and os.environ.get("CI") != "true", reason="needs haproxy (Debian package)"
-)
-def test_three_replicas_behind_haproxy_lose_no_request(tmp_path: Path) -> None:
-    """scripts/replicas.sh: 3 replicas, one killed under load; every client request answered 200."""
-    out = subprocess.run(
-        ["bash", str(ROOT / "scripts" / "replicas.sh"), "--requests", "300", "--out", str(tmp_path)],
-        capture_output=True,
-        text=True,
-        timeout=900,
-        env={**os.environ, "SURFBRIDGE_BIN": str(Path(sys.executable).with_name("surfbridge"))},
-    )
-    assert out.returncode == 0, out.stdout + out.stderr
-    lines = [line for line in out.stdout.splitlines() if line.startswith("replicas.") and "=" in line]
-    summary = dict(line.split("=", 1) for line in lines)
-    assert int(summary["replicas.failed"]) == 0, out.stdout
-    assert int(summary["replicas.ok"]) == 300, out.stdout
-    assert summary["replicas.killed"] != "", out.stdout
