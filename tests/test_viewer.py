@@ -1505,3 +1505,140 @@ def test_at_1024_px_the_view_keeps_the_width_and_frames_surfaces_obliquely(brows
         assert left is not None and right is not None and right["y"] >= left["y"] + left["height"] - 1
     finally:
         page.set_viewport_size({"width": 1400, "height": 860})
+
+
+def _multipart(request: dict[str, Any], name: str, data: bytes) -> tuple[bytes, str]:
+    """A multipart body with the `request` JSON part and the `file` part, as the page sends it."""
+    boundary = "surfbridge-test-boundary"
+    parts = [
+        ('form-data; name="request"; filename="request.json"', "application/json", json.dumps(request).encode()),
+        (f'form-data; name="file"; filename="{name}"', "application/octet-stream", data),
+    ]
+    body = b"".join(
+        f"--{boundary}\r\nContent-Disposition: {d}\r\nContent-Type: {t}\r\n\r\n".encode() + v + b"\r\n"
+        for d, t, v in parts
+    )
+    return body + f"--{boundary}--\r\n".encode(), f"multipart/form-data; boundary={boundary}"
+
+
+def _form_parts(content_type: str, body: bytes) -> dict[str, bytes]:
+    """The parts of a multipart/form-data body by name (split at the boundary: the parts may be binary)."""
+    boundary = re.search(r"boundary=\"?([^\";]+)", content_type)
+    assert boundary, content_type
+    out: dict[str, bytes] = {}
+    for chunk in body.split(b"--" + boundary[1].encode())[1:]:
+        if chunk.startswith(b"--"):
+            break
+        head, _, value = chunk[2:].partition(b"\r\n\r\n")
+        name = re.search(rb'name="([^"]+)"', head)
+        assert name, head
+        out[name[1].decode()] = value[:-2] if value.endswith(b"\r\n") else value
+    return out
+
+
+def test_comparing_with_an_uploaded_mesh_shows_its_deviation_both_ways(
+    browser: Session, server: str, shots: Path, tmp_path: Path
+) -> None:
+    """The unit hemisphere against its own STL meshed 20 times coarser than the default: file -> definition by the
+    sphere's closed form (1 - |p| at the triangles' vertices and centroids), definition -> file by the distance of
+    the API's 33x33 grid points to the mesh (trimesh), served as v1/compare's answer where the service lacks it."""
+    import trimesh
+
+    page = browser.page
+    spec = example("hemisphere_bezier")
+    _choose(page, "hemisphere_bezier")
+    d = 20 * float(page.input_value("#deflection"))
+    status, _, stl = _post(
+        server + "/v1/export/stl", {"surface": spec, "mesh": {"linear_deflection": d, "relative": False}}
+    )
+    assert status == 200
+    path = tmp_path / "hemisphere_coarse.stl"
+    path.write_bytes(stl)
+    mesh = trimesh.load_mesh(path)
+    grid = np.asarray(_evaluate(server, {"surface": spec, "grid": {"nu": 33, "nv": 33}})["points"])
+    tris = mesh.triangles  # every grid point against every triangle (a coarse mesh: a few hundred)
+    pairs = trimesh.triangles.closest_point(
+        np.repeat(tris[None], len(grid), 0).reshape(-1, 3, 3), np.repeat(grid, len(tris), 0)
+    )
+    d2a = np.linalg.norm(pairs - np.repeat(grid, len(tris), 0), axis=1).reshape(len(grid), len(tris)).min(axis=1)
+    probes = np.concatenate([mesh.vertices, mesh.triangles_center])
+    a2d = np.abs(1.0 - np.linalg.norm(probes, axis=1))
+    tolerance = float(np.median(d2a))
+    over = int((d2a > tolerance).sum())
+    assert 0 < over < len(d2a) and d2a.max() <= 1.01 * d
+
+    def stats(x: np.ndarray) -> dict[str, Any]:
+        return {"max": float(x.max()), "rms": float(np.sqrt((x**2).mean())), "count": int(x.size)}
+
+    answer = {
+        "passed": bool(max(a2d.max(), d2a.max()) <= tolerance),
+        "tolerance": tolerance,
+        "artifact_to_definition": stats(a2d),
+        "definition_to_artifact": stats(d2a),
+        "faces": [{"field": "surface", **stats(np.concatenate([a2d, d2a]))}],
+        "deviation_map": {"points": grid.tolist(), "deviation": d2a.tolist()},
+    }
+    seen: list[tuple[dict[str, bytes], bytes]] = []
+
+    def route(r: Any) -> None:
+        raw = r.request.post_data_buffer or b""
+        seen.append((_form_parts(r.request.headers["content-type"], raw), raw))
+        r.fulfill(status=200, body=json.dumps(answer), headers={"Content-Type": "application/json"})
+
+    body, ctype = _multipart({"surface": spec}, path.name, stl)
+    req = urllib.request.Request(server + "/v1/compare", data=body, headers={"Content-Type": ctype}, method="POST")
+    try:
+        with urllib.request.urlopen(req, timeout=120) as resp:
+            real_status = resp.status
+    except urllib.error.HTTPError as exc:
+        real_status = exc.code
+    _surface_only(page)
+    try:
+        before = int(page.evaluate("Number(document.body.dataset.compare || 0)"))
+        page.set_input_files("#upload-compare", str(path))
+        page.wait_for_function(f"Number(document.body.dataset.compare || 0) > {before}", timeout=120_000)
+        if real_status != 200:  # the service has no v1/compare yet: the panel says so, the rest keeps working
+            assert f"v1/compare answered HTTP {real_status}" in page.inner_text("#compare-note")
+            assert page.get_attribute("body", "data-state") == "ready"
+            assert page.is_checked("#show-deviation") and page.is_disabled("#map-compare")
+            assert page.get_attribute("#legend", "data-over") == "0"
+        else:
+            assert page.locator("#compare-figures [data-figure='passed']").count() == 1
+        page.route("**/v1/compare", route)
+        page.fill("#compare-tolerance", repr(tolerance))
+        before = int(page.evaluate("Number(document.body.dataset.compare || 0)"))
+        page.set_input_files("#upload-compare", str(path))
+        page.wait_for_function(f"Number(document.body.dataset.compare || 0) > {before}", timeout=120_000)
+        # what the page sent: the surface shown and the tolerance typed, and the file as the `file` part (chromium
+        # does not hand a file's bytes to the route, only the part's header)
+        sent, raw = seen[-1]
+        assert json.loads(sent["request"]) == {"surface": spec, "tolerance": tolerance}
+        assert f'name="file"; filename="{path.name}"'.encode() in raw
+        shown = _figures(page, "#compare-figures")
+        assert shown["passed"] == ("yes" if answer["passed"] else "NO")
+        assert float(shown["tolerance"]) == pytest.approx(tolerance, rel=6e-3)
+        for way, key in (
+            ("file → definition", "artifact_to_definition"),
+            ("definition → file", "definition_to_artifact"),
+        ):
+            figures = answer[key]
+            assert float(shown[f"{way} max"]) == pytest.approx(figures["max"], rel=6e-3)
+            assert float(shown[f"{way} rms"]) == pytest.approx(figures["rms"], rel=6e-3)
+            assert int(shown[f"{way} points"]) == figures["count"]
+        assert page.is_checked("#map-compare")
+        assert page.get_attribute("#legend", "data-over") == str(over)
+        assert page.inner_text("#legend-note").startswith(f"{over} of {len(d2a)} points of the map over the tolerance")
+        px = _pixels(page.locator("#view canvas").screenshot()).astype(np.int32)
+        r_, g_, b_ = px[..., 0], px[..., 1], px[..., 2]
+        assert ((r_ > g_ + 30) & (r_ > b_ + 40)).sum() > 300  # over the tolerance: amber to red
+        assert ((g_ > r_ + 20) & (g_ >= b_)).sum() > 300  # within: the calm colour
+        page.screenshot(path=str(shots / "viewer-compare.png"))
+        # back to the cross-check's map, and a new surface forgets the comparison
+        _map(page, "deviation")
+        _choose(page, "twist_net")
+        assert page.is_disabled("#map-compare") and page.locator("#compare-figures dd").count() == 0
+    finally:
+        page.unroute("**/v1/compare", route)
+        page.fill("#compare-tolerance", "")
+        _lines_back(page)
+    assert _script_errors(browser) == []
