@@ -26,6 +26,7 @@ from fastapi import Request
 from fastapi.responses import Response
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
+from pydantic_core import from_json
 
 from .errors import MAX_ERRORS, RequestInvalid
 from .pool import JOB_INFO, Pool
@@ -122,12 +123,20 @@ def _parse_error(exc: ValidationError, body: bytes) -> RequestInvalid | None:
     return RequestInvalid(f"the request body could not be parsed{where} ({msg})", code="invalid_body", field=("body",))
 
 
+#: bodies up to this size get their validation errors in the library's terms (``_as_library``).
+_LIBRARY_ERRORS_BYTES = 256 * 1024
+
+
 def _as_library(base: type[BaseModel], body: bytes, exc: ValidationError) -> ValidationError:
     """The errors of a body that is JSON but invalid, as the library reports them (``surfbridge.build`` and
     the CLI validate Python objects, ``from_attributes`` as FastAPI does): JSON-mode validation names some
-    type errors differently (``dict_type`` for ``model_attributes_type``). Only on the error path."""
+    type errors differently (``dict_type`` for ``model_attributes_type``). Only on the error path, and only
+    for bodies up to ``_LIBRARY_ERRORS_BYTES``: re-reading a large body (10⁶ parameter pairs: about 1.5 s)
+    would cost more than the refusal is allowed to (F1); those keep the JSON-mode errors."""
+    if len(body) > _LIBRARY_ERRORS_BYTES:
+        return exc
     try:
-        base.model_validate(json.loads(body), from_attributes=True)
+        base.model_validate(from_json(body), from_attributes=True)
     except ValidationError as again:
         return again
     except (ValueError, RecursionError):  # pragma: no cover - the JSON parsed once already
