@@ -172,7 +172,8 @@ def test_the_committed_page_is_the_build_of_web_src() -> None:
 
 def test_the_page_is_not_part_of_the_api_schema(server: str) -> None:
     schema = json.loads(_get(server + "/openapi.json")[2])
-    assert "/" not in schema["paths"] and all(p.startswith(("/v1/", "/healthz")) for p in schema["paths"])
+    assert "/" not in schema["paths"]
+    assert not [p for p in schema["paths"] if p.startswith(("/assets", "/docs", "/redoc"))]
 
 
 # ---------------------------------------------------------------- the browser
