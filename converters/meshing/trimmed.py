@@ -819,7 +819,6 @@ def _make_curves(
             if bb is None or isinstance(out[i], str):
                 continue
             r, mk = regions[i], made[i]
-            owner = np.concatenate([np.full(mk[k][1].shape[0], k) for k in ids])
             lo_b = np.concatenate([mk[k][2][:-1] for k in ids])
             hi_b = np.concatenate([mk[k][2][1:] for k in ids])
             pts = sub[:, :, :2] / sub[:, :, 2:3]
@@ -832,17 +831,19 @@ def _make_curves(
             if np.any(n == 0):
                 out[i] = "a loop curve would need more than a million samples"
                 continue
-            part_owner = np.repeat(owner, m)
             j = np.tile(np.arange(m), seg.shape[0])
             a = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * j / m
             b = np.repeat(lo_b, m) + np.repeat(hi_b - lo_b, m) * (j + 1) / m
             q = np.repeat(np.arange(n.size), n)
             local = np.arange(q.size) - (np.cumsum(n) - n)[q]
             fr = a[q] + (b[q] - a[q]) * local / n[q]
-            for k in ids:
-                sel = part_owner[q] == k
-                need[i][k] = np.unique(np.append(fr[sel], 1.0))
-                chords[i][k] = float(chord[part_owner == k].max())
+            # each curve's parts are consecutive, and so are their fractions
+            starts = _offsets([mk[k][1].shape[0] * m for k in ids])[:-1]
+            per_curve = np.add.reduceat(n, starts)
+            worst = np.maximum.reduceat(chord, starts)
+            for k, part, ch in zip(ids, np.split(fr, np.cumsum(per_curve)[:-1]), worst.tolist(), strict=True):
+                need[i][k] = np.unique(np.append(part, 1.0))
+                chords[i][k] = float(ch)
     for i, mk in enumerate(made):
         if not isinstance(out[i], str):
             out[i] = [
@@ -1259,11 +1260,11 @@ def _loop_segments(
     ci = np.clip(np.searchsorted(U, mid[:, 0], side="right") - 1, 0, nu - 1)
     cj = np.clip(np.searchsorted(V, mid[:, 1], side="right") - 1, 0, nv - 1)
     # on a vertical line: the cell on the segment's left; on a horizontal line likewise
-    vert = (pa[:, 0] == pb[:, 0]) & np.isin(pa[:, 0], U)
     i_line = np.searchsorted(U, pa[:, 0])
+    vert = (pa[:, 0] == pb[:, 0]) & (U[np.minimum(i_line, nu)] == pa[:, 0])  # on a line: its index
     ci = np.where(vert, np.where(pb[:, 1] > pa[:, 1], i_line - 1, i_line), ci)
-    hor = (pa[:, 1] == pb[:, 1]) & np.isin(pa[:, 1], V)
     j_line = np.searchsorted(V, pa[:, 1])
+    hor = (pa[:, 1] == pb[:, 1]) & (V[np.minimum(j_line, nv)] == pa[:, 1])
     cj = np.where(hor, np.where(pb[:, 0] > pa[:, 0], j_line, j_line - 1), cj)
     if np.any((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv)):
         k = int(np.flatnonzero((ci < 0) | (ci >= nu) | (cj < 0) | (cj >= nv))[0])
