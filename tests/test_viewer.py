@@ -1643,3 +1643,62 @@ def test_comparing_with_an_uploaded_mesh_shows_its_deviation_both_ways(
         page.fill("#compare-tolerance", "")
         _lines_back(page)
     assert _script_errors(browser) == []
+
+
+def test_a_model_of_many_faces_loads_colours_and_picks(browser: Session, shots: Path) -> None:
+    """400 faces (a 20 x 20 sheet of bilinear tiles, every fourth tile raised): the per-face GLB and the per-face
+    cross-check as announced, from OCCT's meshes and the library's check (as for the real file above)."""
+    page = browser.page
+    n = 20
+    faces = []
+    for i in range(n):
+        for j in range(n):
+            lift = 0.4 if (i + j) % 4 == 0 else 0.0
+            poles = [[[i, j, 0.0], [i, j + 1, 0.0]], [[i + 1, j, 0.0], [i + 1, j + 1, lift]]]
+            faces.append({"surface": {"kind": "bezier", "poles": poles}, "name": f"tile {i},{j}"})
+    spec = {"name": "sheet", "bodies": [{"kind": "faces", "name": "sheet", "faces": faces}]}
+    glb, areas, triangles = _per_face_glb(spec)
+    report = _contract_report(spec, areas)
+
+    def glb_route(route: Any) -> None:
+        if '"model"' in (route.request.post_data or ""):
+            headers = {"Content-Type": "model/gltf-binary", "X-Surfbridge-Triangles": str(triangles)}
+            route.fulfill(status=200, body=glb, headers=headers)
+        else:
+            route.continue_()
+
+    def crosscheck_route(route: Any) -> None:
+        if '"model"' in (route.request.post_data or ""):
+            route.fulfill(status=200, body=json.dumps(report), headers={"Content-Type": "application/json"})
+        else:
+            route.continue_()
+
+    page.route("**/v1/export/glb", glb_route)
+    page.route("**/v1/crosscheck", crosscheck_route)
+    try:
+        page.check("#colour-body")
+        _load_json(page, "sheet.json", {"model": spec})
+        assert page.get_attribute("body", "data-state") == "ready", page.inner_text("#errors")
+        assert page.inner_text("#model-figures [data-figure='faces']") == str(n * n)
+        assert int(page.get_attribute("#view", "data-face-meshes") or 0) == n * n
+        assert int(page.inner_text("#triangles")) == triangles
+        assert page.locator("#face option").count() == n * n + 1
+        assert page.locator("#checks tbody tr").count() == 60  # the table shows the worst 60, not 400 rows
+        assert page.inner_text("#report-figures [data-figure='faces checked']") == str(n * n)
+        # an open sheet is framed from the side its normal faces
+        assert float(page.get_attribute("#view", "data-view-angle") or 90) == pytest.approx(40.0, abs=0.5)
+        x, y = _view_point(page)
+        picked = _pick(page, x, y)
+        entry = next(e for e in report["faces"] if e["field"] == picked["field"])
+        assert picked["name"] == entry["name"] and float(picked["area"]) == pytest.approx(entry["area"], rel=6e-3)
+        page.check("#colour-deviation")
+        assert page.get_attribute("#legend", "data-over") == "0"
+        page.check("#show-wire")
+        assert int(page.get_attribute("#view", "data-wire-edges") or 0) > triangles  # every face's edges
+        page.screenshot(path=str(shots / "viewer-model-many-faces.png"))
+        page.uncheck("#show-wire")
+        page.check("#colour-body")
+    finally:
+        page.unroute("**/v1/export/glb", glb_route)
+        page.unroute("**/v1/crosscheck", crosscheck_route)
+    assert _script_errors(browser) == []
