@@ -1,7 +1,9 @@
 """The native mesher's compiled loops (numba): Bézier extraction, the rational chord bound's sample
 values and coefficient ratios, grid counts, the boundary and cell triangles, Bézier piece evaluation
 and the per-triangle pass (``mesher`` explains the layout and calls them); for trimmed faces (``trimmed``)
-the loop curves' points, the even-odd rule and ear clipping.
+the loop curves' points (several curves per call), their grid-line crossings, the even-odd rule, and
+the crossed cells' clipping with ear clipping (each kernel over every curve or cell of a call, checked
+in the tests against its Python reference in ``trimmed``).
 
 Compiled once per machine (``cache=True``, stored in ``__pycache__`` beside this file or in the folder
 ``surfbridge._kernel_cache`` chose; uncached with ``SURFBRIDGE_KERNEL_CACHE=0``), GIL released,

@@ -865,10 +865,10 @@ def _match_curves(curves: list[_Curve], regions: list[_Region], tol: float, size
     by_region: dict[int, list[int]] = {}
     for i, c in enumerate(curves):
         by_region.setdefault(c.region, []).append(i)
+    uv_all = _curves_uv_clipped(curves, regions, range(len(curves)), [f] * len(curves)).reshape(-1, 5, 2)
     for ri, ids in by_region.items():
-        r = regions[ri]
-        uv = _clip_domain(r, np.concatenate(_curves_uv(curves, ids, [f] * len(ids))))
-        pts[ids] = _surface_points(r, uv, False)[0].reshape(len(ids), 5, 3)
+        uv = uv_all[ids].reshape(-1, 2)
+        pts[ids] = _surface_points(regions[ri], uv, False)[0].reshape(len(ids), 5, 3)
     for i, c in enumerate(curves):
         c.ends3 = pts[i]
     live = np.flatnonzero(np.abs(pts - pts[:, :1]).max(axis=(1, 2)) > _DEGENERATE * size)
