@@ -13,10 +13,18 @@ Guarantees of the scheduling:
   general workers' queue.
 - *Bounded waits.* At most ``max_queue`` jobs wait for a worker; one more is refused at once with
   ``PoolBusy`` (503 with ``Retry-After``), and so is a job that found no worker within ``queue_timeout``
-  seconds. ``arun`` waits on the event loop and holds no thread while it waits.
+  seconds while every worker it may use is up (busy). While a worker it may use is starting (a fresh
+  pool, a replacement after a crash or a recycle, on a loaded machine), a job waits for it up to its own
+  deadline (``job_timeout`` or the caller's ``timeout``) instead, if that is longer: a pool that is coming
+  up is not a busy one. ``arun`` waits on the event loop and holds no thread while it waits.
 - *Only ready workers.* A new or replacement worker joins the pool once it has started (imports and
-  warm-up done); one that does not start within ``startup_timeout`` is killed and started again. A job's
-  deadline therefore counts the job alone, never a worker's start-up.
+  warm-up done). A starting worker is never killed for being slow: every ``startup_timeout`` without
+  "ready" its deadline is extended while the process is alive and used CPU time in that window. It is
+  killed and started again only when it is dead (exited, broken pipe) or clearly hung (alive, no CPU
+  time through a whole ``startup_timeout``). A job's deadline counts the job alone, never a worker's
+  start-up. A recycled worker serves on until its replacement has joined, then is stopped.
+- *Lanes apart.* The cheap lane's workers never run a job not marked cheap, so uploads that crash the
+  reader (never cheap) or recycle workers never take a cheap worker down or make it restart.
 - *Deaths outside a job.* A worker is checked alive before it is handed a job, and it acknowledges every
   job it receives. A worker found dead, or dead before its acknowledgement, was not running the job: the
   job runs again on another worker (every dead worker found is replaced) instead of being answered 500.
@@ -129,7 +137,8 @@ class PoolConfig:
     max_queue: int = 64
     #: longest wait for a worker, seconds (PoolBusy beyond).
     queue_timeout: float = 30.0
-    #: longest start of a worker (imports and warm-up), seconds; it is killed and started again beyond.
+    #: the start-up window of a worker (imports and warm-up), seconds: extended while the worker is alive and
+    #: uses CPU time; a worker that used none through a whole window is killed and started again.
     startup_timeout: float = 60.0
     #: the Retry-After of a PoolBusy answer, seconds.
     retry_after: int = 2
@@ -316,6 +325,11 @@ class _Worker:
         self.jobs = 0
         self.rss_mb = 0.0
         self.ready = False
+        #: the start failed for good: the process ended, or its pipe broke or sent something else than "ready".
+        self.failed = False
+        #: a replacement is starting: this worker keeps serving until it is ready, then is stopped (``retired``).
+        self.replacing = False
+        self.retired = False
 
     def wait_ready(self, timeout: float) -> bool:
         if self.ready:
@@ -324,10 +338,23 @@ class _Worker:
             if self.conn.poll(timeout):
                 tag, _, rss = self.conn.recv()
                 self.ready = tag == "ready"
+                self.failed = not self.ready
                 self.rss_mb = rss
         except (EOFError, OSError):
+            self.failed = True
             return False
+        if not self.ready and not self.proc.is_alive():
+            self.failed = True
         return self.ready
+
+    def cpu_seconds(self) -> float | None:
+        """CPU time the process has used so far (user + system, from ``/proc``); ``None`` where unknown."""
+        try:
+            with open(f"/proc/{self.proc.pid}/stat", encoding="ascii") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+            return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+        except (OSError, ValueError, IndexError):  # pragma: no cover - non-Linux, or the process is gone
+            return None
 
     def alive(self) -> bool:
         """The process runs and has sent nothing unasked (an idle worker's pipe is silent)."""
@@ -402,6 +429,8 @@ class WorkerPool:
         self._seq = 0
         self._closed = False
         self._lanes = {"any": max(1, self.config.workers), "cheap": max(0, self.config.cheap_workers)}
+        #: workers of each lane started and not yet ready (or given up)
+        self._starting = dict.fromkeys(self._lanes, 0)
         # the threads that carry jobs to workers (one per worker at most is busy) and start workers
         self._executor = ThreadPoolExecutor(max_workers=sum(self._lanes.values()) + 2, thread_name_prefix="pool")
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0, "retries": 0, "busy": 0}
@@ -412,8 +441,9 @@ class WorkerPool:
 
     # ------------------------------------------------------------------ workers joining and leaving
 
-    def _spawn(self, lane: str, delay: float = 0.0) -> None:
-        """Start a worker in the background; it joins the pool once ready (retried until it is)."""
+    def _spawn(self, lane: str, delay: float = 0.0, retire: _Worker | None = None) -> None:
+        """Start a worker in the background; it joins the pool once ready (retried until it is). ``retire``
+        (a worker being recycled) serves on until then and is stopped once the new worker has joined."""
 
         def start() -> None:
             wait = delay
@@ -426,24 +456,69 @@ class WorkerPool:
                     log.exception("could not start a %s worker", lane)
                     wait = min(30.0, max(1.0, 2 * wait))
                     continue
-                if w.wait_ready(self.config.startup_timeout) and not self._closed:
+                if self._await_start(w):
+                    with self._lock:
+                        self._starting[lane] -= 1
+                        idle_old = retire if retire is not None and retire in self._idle else None
+                        if idle_old is not None:
+                            self._idle.remove(idle_old)
+                        if retire is not None:
+                            retire.retired = True  # a busy one is stopped when its job ends (``_release``)
                     self._release(w)
+                    if idle_old is not None:
+                        idle_old.stop()
                     return
-                log.error("a %s worker did not start within %g s; starting another", lane, self.config.startup_timeout)
                 w.kill()
                 wait = min(30.0, max(1.0, 2 * wait))
+            with self._lock:
+                self._starting[lane] -= 1
 
+        with self._lock:
+            self._starting[lane] += 1
         threading.Thread(target=start, daemon=True, name=f"pool-start-{lane}").start()
 
+    def _await_start(self, w: _Worker) -> bool:
+        """Wait for a starting worker; True once it is ready, False when it failed or hung (then it is killed).
+
+        The rule: a starting worker is never killed for being slow. Each ``startup_timeout`` without its
+        "ready" its deadline is extended, as long as the process is alive and used CPU time during that
+        window (imports and warm-up on a loaded machine are slow, not stuck). It is given up only when it is
+        dead (the process ended, its pipe broke) or has clearly hung: alive but without a tick of CPU time
+        through a whole ``startup_timeout``.
+        """
+        step = self.config.startup_timeout
+        cpu = w.cpu_seconds()
+        waited = 0.0
+        while not self._closed:
+            if w.wait_ready(step):
+                return not self._closed
+            if w.failed:
+                log.error("a %s worker died while starting (exit code %s); starting another", w.lane, w.proc.exitcode)
+                return False
+            waited += step
+            now = w.cpu_seconds()
+            if cpu is not None and now is not None and now <= cpu:
+                log.error("a %s worker used no CPU time in %g s of its start (hung); starting another", w.lane, step)
+                return False
+            log.warning("a %s worker is still starting after %g s (%s s of CPU); waiting", w.lane, waited, now)
+            cpu = now
+        return False
+
     def _replace(self, old: _Worker, *, kill: bool) -> None:
-        (old.kill if kill else old.stop)()
-        if not self._closed:
+        """Retire ``old`` and start its replacement (started first when ``old`` is stopped gracefully; none when
+        one is already starting for it, a recycle)."""
+        if kill:
+            old.kill()
+        if not self._closed and not old.replacing:
             self._spawn(old.lane)
+        if not kill:
+            old.stop()
 
     def _release(self, w: _Worker) -> None:
-        """Give a ready worker to the first waiter that may use it (cheap jobs first), else keep it idle."""
+        """Give a ready worker to the first waiter that may use it (cheap jobs first), else keep it idle; a
+        retired one (its replacement has joined) is stopped instead."""
         with self._lock:
-            if not self._closed:
+            if not self._closed and not w.retired:
                 for waiter in sorted(self._waiters, key=lambda x: (not x.cheap, x.seq)):
                     if w.lane == "cheap" and not waiter.cheap:
                         continue
@@ -494,28 +569,43 @@ class WorkerPool:
                 return None
         return waiter.worker
 
-    def _timed_out(self) -> PoolBusy:
+    def _timed_out(self, waited: float) -> PoolBusy:
         self.stats["busy"] += 1
-        busy = PoolBusy(f"no worker became free within {self.config.queue_timeout:g} s; retry later")
+        busy = PoolBusy(f"no worker became free within {waited:.3g} s; retry later")
         busy.retry_after = self.config.retry_after
         return busy
 
-    def _acquire(self, cheap: bool) -> _Worker:
+    def _wait_left(self, cheap: bool, waited: float, deadline: float) -> float:
+        """Seconds more a job may wait for a worker after ``waited``: up to ``queue_timeout``, or up to the job's
+        own ``deadline`` while a worker it may use is starting (see the module's *Bounded waits*)."""
+        limit = self.config.queue_timeout
+        with self._lock:
+            starting = self._starting["any"] + (self._starting["cheap"] if cheap else 0)
+        if starting:
+            limit = max(limit, deadline)
+        return limit - waited
+
+    def _acquire(self, cheap: bool, deadline: float) -> _Worker:
         got = self._enqueue(cheap, None)
         if isinstance(got, _Worker):
             return got
-        got.wait_sync(self.config.queue_timeout)
+        t0 = time.monotonic()
+        while (left := self._wait_left(cheap, time.monotonic() - t0, deadline)) > 0 and not got.wait_sync(left):
+            pass
         w = self._give_up(got)
         if w is None:
-            raise self._timed_out()
+            raise self._timed_out(time.monotonic() - t0)
         return w
 
-    async def _aacquire(self, cheap: bool) -> _Worker:
+    async def _aacquire(self, cheap: bool, deadline: float) -> _Worker:
         got = self._enqueue(cheap, asyncio.get_running_loop())
         if isinstance(got, _Worker):
             return got
+        t0 = time.monotonic()
         try:
-            await got.wait_async(self.config.queue_timeout)
+            while (left := self._wait_left(cheap, time.monotonic() - t0, deadline)) > 0:
+                if await got.wait_async(left):
+                    break
         except BaseException:  # cancelled (the client went away): hand a worker given meanwhile back
             w = self._give_up(got)
             if w is not None:
@@ -523,7 +613,7 @@ class WorkerPool:
             raise
         w = self._give_up(got)
         if w is None:
-            raise self._timed_out()
+            raise self._timed_out(time.monotonic() - t0)
         return w
 
     # ------------------------------------------------------------------ one job on one worker
@@ -580,11 +670,13 @@ class WorkerPool:
         w.jobs += 1
         w.rss_mb = rss
         log.debug("job %s took %.1f ms", name, 1e3 * (time.monotonic() - start))
-        if w.jobs >= self.config.max_jobs or rss > self.config.max_rss_mb:
+        if not w.replacing and (w.jobs >= self.config.max_jobs or rss > self.config.max_rss_mb):
+            # recycled: the replacement starts now and ``w`` serves on until it has joined
             self.stats["recycled"] += 1
-            self._replace(w, kill=False)
-        else:
-            self._release(w)
+            w.replacing = True
+            if not self._closed:
+                self._spawn(w.lane, retire=w)
+        self._release(w)
         if tag == "err":
             raise payload
         return payload
@@ -595,13 +687,14 @@ class WorkerPool:
         Raises:
             JobTimeout: the deadline passed (the worker was killed).
             WorkerCrashed: the worker died during the job.
-            PoolBusy: the queue is full, or no worker became free within ``queue_timeout``.
+            PoolBusy: the queue is full, or no worker became free within ``queue_timeout`` (within the
+                deadline while a worker the job may use was starting).
             PoolClosed: the pool is closed.
             SurfbridgeError: whatever the job raised on purpose (e.g. InvalidInput).
         """
         deadline = self.config.job_timeout if timeout is None else timeout
         for attempt in range(sum(self._lanes.values()) + 1):  # each dead worker found is replaced
-            out = self._execute(self._acquire(cheap), name, kwargs, deadline)
+            out = self._execute(self._acquire(cheap, deadline), name, kwargs, deadline)
             if out is not _RETRY:
                 return out
             self.stats["retries"] += attempt == 0
@@ -617,7 +710,7 @@ class WorkerPool:
         deadline = self.config.job_timeout if timeout is None else timeout
         loop = asyncio.get_running_loop()
         for attempt in range(sum(self._lanes.values()) + 1):  # each dead worker found is replaced
-            w = await self._aacquire(cheap)
+            w = await self._aacquire(cheap, deadline)
             ctx = contextvars.copy_context()
             out = await loop.run_in_executor(self._executor, ctx.run, self._execute, w, name, kwargs, deadline)
             if out is not _RETRY:

@@ -66,6 +66,9 @@ class Settings:
     max_queue: int = 64
     #: longest wait for a worker, seconds (503 service_busy with Retry-After beyond).
     queue_timeout: float = 30.0
+    #: a worker's start-up window, seconds: extended while the starting worker is alive and uses CPU time; one
+    #: that used none through a whole window (hung) is killed and started again.
+    startup_timeout: float = 60.0
     #: a request's headers must arrive within this many seconds (the connection is closed beyond).
     header_timeout: float = 10.0
     #: a request's body must arrive within this many seconds (408 body_timeout beyond).
@@ -193,7 +196,16 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
         "-",
     ),
     "max_queue": ("jobs waiting for a worker", "503 service_busy (Retry-After)"),
-    "queue_timeout": ("longest wait for a worker, seconds", "503 service_busy (Retry-After)"),
+    "queue_timeout": (
+        "longest wait for a worker, seconds, while every worker the request may use is up; while one is "
+        "starting the request waits up to `job_timeout` instead",
+        "503 service_busy (Retry-After)",
+    ),
+    "startup_timeout": (
+        "a worker's start-up window, seconds: extended while the starting worker is alive and uses CPU time "
+        "(slow, not stuck); one that used no CPU time through a whole window is killed and started again",
+        "-",
+    ),
     "header_timeout": ("seconds for a request's headers to arrive; the connection is closed beyond", "-"),
     "body_timeout": ("seconds for a request's body to arrive", "408 body_timeout"),
     "job_timeout": ("hard deadline of one job, seconds; the worker is killed and replaced", "504 job_timeout"),
@@ -306,7 +318,8 @@ def limits_markdown(settings: Settings | None = None) -> str:
         "| 422 | unreadable_file | a worker died of a fault signal while reading an uploaded file that passed "
         "the layout checks: the file is what crashed the reader |",
         "| 503 | service_busy | every worker is busy and `max_queue` jobs wait, or no worker became free within "
-        "`queue_timeout`; the answer carries Retry-After |",
+        "`queue_timeout` (within `job_timeout` while a worker the request may use is starting); the answer "
+        "carries Retry-After |",
         "| 503 | service_unavailable | the pool is shutting down, or every worker tried was gone before the "
         "job started; retry |",
         "| 504 | job_timeout | the job outlived `job_timeout`; the worker was killed and replaced |",

@@ -522,3 +522,78 @@ def test_f5_worker_memory_limits_fit_the_machine_together() -> None:
         total = (workers + s.cheap_workers) * worker_memory_limit_mb(s, machine)
         assert total <= 0.75 * machine + 1e-6, (workers, total)
     assert worker_memory_limit_mb(Settings(), machine) == Settings().worker_memory_limit_mb  # 3 x 6 GiB fit
+
+
+# ---------------------------------------------------------------- F9: a flood of uploads that crash the reader
+
+
+def _crashing_iges(base: str, count: int) -> list[bytes]:
+    """``count`` distinct IGES files that crash OCCT's reader (SIGSEGV): the service's own IGES export of the wave
+    with 40 bits flipped (seed 6), each then tagged in its free-text start section so that every file is new to
+    the crash memory (a file that crashed once is refused without a worker)."""
+    import random
+
+    r = _post_json(base, "/v1/export/iges", {"surface": example("nurbs_wave")})
+    assert r.status_code == 200, r.text[:300]
+    rng, data = random.Random(6), bytearray(r.content)
+    for _ in range(40):
+        data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
+    out = []
+    for k in range(count):
+        one = bytearray(data)
+        one[20:26] = b"%06d" % k
+        out.append(bytes(one))
+    return out
+
+
+@pytest.mark.slow
+def test_f9_a_flood_of_crashing_uploads_leaves_the_cheap_lane_and_liveness_answering(server: tuple[str, Any]) -> None:
+    """60 uploads that crash the reader, 4 at a time, while a small evaluation runs again and again: every
+    evaluation answers 200 within bounds and /healthz stays fast. Before: replacements slow to start on the
+    loaded machine were killed at the start-up deadline and started again (a small evaluation got 503 after
+    30 s), and a recycled cheap worker (500 jobs) left the cheap lane empty while its replacement started
+    (measured here: p50 0.040 s, max 23.9 s, /healthz max 0.42 s; 503 answers among the uploads)."""
+    base, _ = server
+    files = _crashing_iges(base, 60)
+    small = json.dumps({"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}}).encode()
+    uploads: list[Answer] = []
+    evaluations: list[tuple[int, float]] = []
+    done = threading.Event()
+
+    def upload(part: list[bytes]) -> None:
+        for data in part:
+            uploads.append(_post(base, "/v1/import", data, timeout=300)[0])
+
+    def evaluate() -> None:
+        while not done.is_set():
+            r, took = _post(base, "/v1/evaluate", small, timeout=300)
+            evaluations.append((r.status_code, took))
+            time.sleep(0.2)
+
+    flood = [threading.Thread(target=upload, args=(files[i::4],)) for i in range(4)]
+    watcher = threading.Thread(target=evaluate)
+    t0 = time.monotonic()
+    with HealthProbe(base) as probe:
+        watcher.start()
+        for t in flood:
+            t.start()
+        for t in flood:
+            t.join(timeout=900)
+        done.set()
+        watcher.join(timeout=300)
+    flood_s = time.monotonic() - t0
+    times = sorted(took for _, took in evaluations)
+    p50, worst = times[len(times) // 2], times[-1]
+    busy = sum(u.status_code == 503 for u in uploads)
+    print(f"\nF9: flood {flood_s:.1f} s, {len(times)} evaluations p50 {p50:.3f} s max {worst:.3f} s, "
+          f"healthz max {probe.worst:.3f} s, uploads answered 503: {busy}")  # fmt: skip
+    assert len(uploads) == 60
+    crashed = [u for u in uploads if u.status_code == 422 and u.json()["code"] == "unreadable_file"]
+    assert len(crashed) >= 30, [(u.status_code, u.text[:120]) for u in uploads[:5]]  # the files do crash the reader
+    assert {u.status_code for u in uploads} <= {422, 503}, sorted({u.status_code for u in uploads})
+    assert evaluations and all(code == 200 for code, _ in evaluations), evaluations
+    assert p50 < 2.0 and worst < 10.0, (p50, worst)  # was a 503 after 30 s, then a 23.9 s wait
+    assert probe.worst < HEALTH_BOUND and probe.failures == 0, probe.worst
+    end = time.monotonic() + 300  # the general workers are back before the next test
+    while _post(base, "/v1/export/step", json.dumps({"surface": example("nurbs_wave")}).encode())[0].status_code != 200:
+        assert time.monotonic() < end

@@ -15,13 +15,41 @@ from surfbridge.converters import InvalidInput, example
 from surfbridge.converters.core.errors import OutOfDomain
 from surfbridge.service import jobs
 from surfbridge.service.app import create_app
-from surfbridge.service.pool import JobTimeout, PoolConfig, WorkerCrashed, WorkerPool
+from surfbridge.service.pool import JobTimeout, PoolBusy, PoolConfig, WorkerCrashed, WorkerPool
 from surfbridge.service.settings import Settings
+
+
+def _slow_warm_up() -> None:
+    """A worker's start made slow, not stuck: CPU-bound for ``SURFBRIDGE_TEST_SLOW_START`` seconds, after
+    appending the worker's pid to ``SURFBRIDGE_TEST_STARTS``."""
+    import os
+    import time
+
+    with open(os.environ["SURFBRIDGE_TEST_STARTS"], "a", encoding="ascii") as fh:
+        fh.write(f"{os.getpid()}\n")
+    end = time.monotonic() + float(os.environ["SURFBRIDGE_TEST_SLOW_START"])
+    while time.monotonic() < end:
+        sum(range(10_000))
+
+
+def _hung_once_warm_up() -> None:
+    """The first worker's start hangs (sleeps, using no CPU time); later starts are immediate. Each start
+    appends its pid to ``SURFBRIDGE_TEST_STARTS``."""
+    import os
+    import time
+
+    path = os.environ["SURFBRIDGE_TEST_STARTS"]
+    first = not os.path.exists(path)
+    with open(path, "a", encoding="ascii") as fh:
+        fh.write(f"{os.getpid()}\n")
+    if first:
+        time.sleep(3600)
 
 
 @pytest.fixture(scope="module")
 def pool() -> Iterator[WorkerPool]:
-    p = WorkerPool(jobs.run, PoolConfig(workers=1, job_timeout=20.0, max_jobs=4), jobs.warm_up)
+    # a long deadline: a job also waits that long for a replacement worker that is starting (a loaded machine)
+    p = WorkerPool(jobs.run, PoolConfig(workers=1, job_timeout=120.0, max_jobs=4), jobs.warm_up)
     p.wait_ready()
     yield p
     p.close()
@@ -49,10 +77,23 @@ def test_crash_and_hang_are_survived(pool: WorkerPool) -> None:
     assert pool.stats["crashes"] >= 1 and pool.stats["timeouts"] >= 1
 
 
-def test_workers_are_recycled_after_max_jobs(pool: WorkerPool) -> None:
-    pids = {pool.run("_selftest", {"mode": "pid"})["pid"] for _ in range(9)}
-    assert len(pids) >= 2
+def test_workers_are_recycled_after_max_jobs_and_serve_until_replaced(pool: WorkerPool) -> None:
+    """max_jobs = 4: the worker is due after 4 jobs; it serves on while its replacement starts, then is stopped."""
+    import os
+    import time
+
+    first = pool.run("_selftest", {"mode": "pid"})["pid"]
+    served = [pool.run("_selftest", {"mode": "pid"})["pid"] for _ in range(4)]
     assert pool.stats["recycled"] >= 1
+    end = time.monotonic() + 180
+    while (pid := pool.run("_selftest", {"mode": "pid"})["pid"]) == first:
+        assert time.monotonic() < end, "the replacement never joined"
+        time.sleep(0.1)
+    assert served.count(first) >= 3  # no job waited for the replacement's start
+    while os.path.exists(f"/proc/{first}"):  # the recycled worker is stopped once the replacement has joined
+        assert time.monotonic() < end
+        time.sleep(0.1)
+    assert pool.worker_pids() == [pid]
 
 
 def test_service_answers_a_timeout_as_504_and_keeps_serving() -> None:
@@ -133,3 +174,68 @@ def test_workers_keep_freed_memory_mapped() -> None:
     }
     assert faults["default"] >= 16  # 64 MiB of fresh pages: at least 32 huge pages, or 16k small ones
     assert faults["keep"] * 8 <= faults["default"]
+
+
+def _starts(path: object) -> list[int]:
+    with open(str(path), encoding="ascii") as fh:
+        return [int(x) for x in fh.read().split()]
+
+
+def test_a_slow_start_is_waited_for_and_a_request_waits_for_it_beyond_queue_timeout(
+    tmp_path: object, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A worker whose start takes 4 s of CPU, with a 1 s start-up window and a 0.3 s queue timeout: it is not
+    killed (one start only), and a request sent at once waits for it under its own deadline instead of 503.
+    Once the worker is up and busy, the queue timeout applies again."""
+    import threading
+    import time
+
+    starts = f"{tmp_path}/starts"
+    monkeypatch.setenv("SURFBRIDGE_TEST_STARTS", starts)
+    monkeypatch.setenv("SURFBRIDGE_TEST_SLOW_START", "4")
+    config = PoolConfig(workers=1, cheap_workers=0, startup_timeout=1.0, queue_timeout=0.3, job_timeout=60.0)
+    p = WorkerPool(jobs.run, config, _slow_warm_up)
+    try:
+        t0 = time.monotonic()
+        pid = p.run("_selftest", {"mode": "pid"})["pid"]
+        assert time.monotonic() - t0 >= 4.0  # it did wait for the start, past queue_timeout
+        assert _starts(starts) == [pid]  # the slow worker was never killed and started again
+        busy = threading.Thread(target=p.run, args=("_selftest", {"mode": "sleep", "seconds": 3.0}))
+        busy.start()
+        time.sleep(0.5)
+        t0 = time.monotonic()
+        with pytest.raises(PoolBusy, match="no worker became free"):
+            p.run("_selftest", {"mode": "pid"})
+        assert time.monotonic() - t0 < 2.5  # the worker is up and busy: queue_timeout, not the deadline
+        busy.join(timeout=30)
+    finally:
+        p.close()
+
+
+def test_a_start_without_cpu_time_is_killed_as_hung_and_started_again(
+    tmp_path: object, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A start that sleeps (alive, no CPU time through a whole 1 s window) is the one kind of slow start that is
+    given up: that worker is killed, another started, and the waiting request is answered by the second."""
+    starts = f"{tmp_path}/starts"
+    monkeypatch.setenv("SURFBRIDGE_TEST_STARTS", starts)
+    config = PoolConfig(workers=1, cheap_workers=0, startup_timeout=1.0, queue_timeout=0.3, job_timeout=120.0)
+    p = WorkerPool(jobs.run, config, _hung_once_warm_up)
+    try:
+        pid = p.run("_selftest", {"mode": "pid"})["pid"]
+        first, *rest = _starts(starts)
+        assert rest and pid == rest[-1] and pid != first
+        import os
+
+        assert not os.path.exists(f"/proc/{first}")  # the hung worker was killed (and reaped)
+    finally:
+        p.close()
+
+
+def test_crashing_jobs_never_restart_the_cheap_lane_worker(pool: WorkerPool) -> None:
+    cheap = pool.run("_selftest", {"mode": "pid"}, cheap=True)["pid"]
+    assert cheap in pool.worker_pids("cheap")  # it ran on the cheap lane
+    for _ in range(2):
+        with pytest.raises(WorkerCrashed):
+            pool.run("_selftest", {"mode": "crash"})
+    assert pool.run("_selftest", {"mode": "pid"}, cheap=True)["pid"] == cheap
