@@ -484,7 +484,7 @@ class WorkerPool:
         "ready" its deadline is extended, as long as the process is alive and used CPU time during that
         window (imports and warm-up on a loaded machine are slow, not stuck). It is given up only when it is
         dead (the process ended, its pipe broke) or has clearly hung: alive but without a tick of CPU time
-        through a whole ``startup_timeout``.
+        through a whole ``startup_timeout`` (where CPU time cannot be read, only a dead start is given up).
         """
         step = self.config.startup_timeout
         cpu = w.cpu_seconds()
