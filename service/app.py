@@ -75,6 +75,7 @@ def make_pool(settings: Settings) -> Pool:
         cheap_workers=settings.cheap_workers,
         max_queue=settings.max_queue,
         queue_timeout=settings.queue_timeout,
+        startup_timeout=settings.startup_timeout,
     )
     return WorkerPool(jobs.run, config, jobs.warm_up)
 

@@ -546,15 +546,20 @@ def _crashing_iges(base: str, count: int) -> list[bytes]:
     return out
 
 
+#: crashing uploads of the flood (the finding: 24, 4 at a time; each crash costs a worker start)
+FLOOD_FILES = 24
+
+
 @pytest.mark.slow
 def test_f9_a_flood_of_crashing_uploads_leaves_the_cheap_lane_and_liveness_answering(server: tuple[str, Any]) -> None:
-    """60 uploads that crash the reader, 4 at a time, while a small evaluation runs again and again: every
-    evaluation answers 200 within bounds and /healthz stays fast. Before: replacements slow to start on the
-    loaded machine were killed at the start-up deadline and started again (a small evaluation got 503 after
-    30 s), and a recycled cheap worker (500 jobs) left the cheap lane empty while its replacement started
-    (measured here: p50 0.040 s, max 23.9 s, /healthz max 0.42 s; 503 answers among the uploads)."""
+    """24 uploads that crash the reader (the finding's count), 4 at a time, while a small evaluation runs
+    again and again: every evaluation answers 200 within bounds and /healthz stays fast. Before:
+    replacements slow to start on the loaded machine were killed at the start-up deadline and started
+    again (a small evaluation got 503 after 30 s), and a recycled cheap worker (500 jobs) left the cheap
+    lane empty while its replacement started (measured here: p50 0.040 s, max 23.9 s, /healthz max
+    0.42 s; 503 answers among the uploads)."""
     base, _ = server
-    files = _crashing_iges(base, 60)
+    files = _crashing_iges(base, FLOOD_FILES)
     small = json.dumps({"surface": example("nurbs_wave"), "grid": {"nu": 2, "nv": 2}}).encode()
     uploads: list[Answer] = []
     evaluations: list[tuple[int, float]] = []
@@ -587,9 +592,10 @@ def test_f9_a_flood_of_crashing_uploads_leaves_the_cheap_lane_and_liveness_answe
     busy = sum(u.status_code == 503 for u in uploads)
     print(f"\nF9: flood {flood_s:.1f} s, {len(times)} evaluations p50 {p50:.3f} s max {worst:.3f} s, "
           f"healthz max {probe.worst:.3f} s, uploads answered 503: {busy}")  # fmt: skip
-    assert len(uploads) == 60
+    assert len(uploads) == FLOOD_FILES
     crashed = [u for u in uploads if u.status_code == 422 and u.json()["code"] == "unreadable_file"]
-    assert len(crashed) >= 30, [(u.status_code, u.text[:120]) for u in uploads[:5]]  # the files do crash the reader
+    # the files do crash the reader
+    assert len(crashed) >= FLOOD_FILES // 2, [(u.status_code, u.text[:120]) for u in uploads[:5]]
     assert {u.status_code for u in uploads} <= {422, 503}, sorted({u.status_code for u in uploads})
     assert evaluations and all(code == 200 for code, _ in evaluations), evaluations
     assert p50 < 2.0 and worst < 10.0, (p50, worst)  # was a 503 after 30 s, then a 23.9 s wait
