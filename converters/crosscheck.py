@@ -49,10 +49,10 @@ EXACT_RELATIVE_TOLERANCE = 1e-11
 DERIVATIVE_RELATIVE_TOLERANCE = 1e-9
 #: normal angle tolerance in degrees.
 NORMAL_ANGLE_TOLERANCE_DEG = 1e-6
-#: relative tolerance of a body's area and volume, native against OCCT's ``BRepGProp``. Measured on the 14 real
-#: files: native and OCCT agree within 1e-9 on 9 of them and 4e-8 on 12; the worst, a file of 133 faces whose faces carry cubic
-#: pcurves of 46 spans, within 1.9e-6 in area (2e-5 on single faces, where a dense sampling sides with the
-#: native figure) and 4.7e-5 in volume (a divergence-theorem volume carries the file's own gaps between faces).
+#: relative tolerance of a body's area and volume, native against OCCT's ``BRepGProp``. Measured on the 14
+#: real files: native and OCCT areas agree within 1e-9 on 9 of them and 4e-8 on 12; the worst, a file of 133
+#: faces whose faces carry cubic pcurves of 46 spans, within 1.9e-6 (2e-5 on single faces) and 4.7e-5 in
+#: volume (a divergence-theorem volume carries the file's own gaps between faces).
 FIGURE_RTOL = 1e-4
 
 

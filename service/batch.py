@@ -173,21 +173,16 @@ def _figures_of_model(report: dict[str, Any]) -> dict[str, Any]:
 
 def _spec(item: Item) -> Any:
     """The item's surface object, or ``{"model": ...}`` (the rules of ``surfbridge convert``'s SPEC.json)."""
-    from . import cli
+    from .inputs import parse_object, unwrap_spec
 
-    raw = cli._parse_object(item.data, "spec", item.source)
+    raw = parse_object(item.data, "spec", item.source)
     raw.pop("id", None)  # a JSONL line's own id names the item; it is no field of the surface
-    if "surface" in raw and "kind" not in raw:
-        return raw["surface"]
-    if "model" in raw and "kind" not in raw and "bodies" not in raw:
-        return {"model": raw["model"]}
-    if "bodies" in raw and "kind" not in raw:
-        return {"model": raw}
-    return raw
+    return unwrap_spec(raw)
 
 
 def _run(item: Item, options: Options) -> tuple[dict[str, Any], dict[str, bytes]]:
-    from . import cli, engine
+    from . import engine
+    from .inputs import validate_request
     from .schemas import CrosscheckRequest, ExportRequest
     from .settings import Settings
 
@@ -205,7 +200,7 @@ def _run(item: Item, options: Options) -> tuple[dict[str, Any], dict[str, bytes]
     else:
         spec = _spec(item)
     if isinstance(spec, dict) and set(spec) == {"model"}:
-        req = cli._validate(ExportRequest, {"model": spec["model"], "schema": options.schema, **mesh})
+        req = validate_request(ExportRequest, {"model": spec["model"], "schema": options.schema, **mesh})
         model = engine.build_model(req.model)
         for fmt in options.formats:
             res = engine.export_model(
@@ -218,10 +213,10 @@ def _run(item: Item, options: Options) -> tuple[dict[str, Any], dict[str, bytes]
             )
             files[f"{item.id}.{fmt}"] = res.data
         if options.check:
-            creq = cli._validate(CrosscheckRequest, {"model": spec["model"]})
+            creq = validate_request(CrosscheckRequest, {"model": spec["model"]})
             record["check"] = _figures_of_model(engine.check_model(model, creq.samples, creq.tolerance))
         return record, files
-    req = cli._validate(ExportRequest, {"surface": spec, "schema": options.schema, **mesh})
+    req = validate_request(ExportRequest, {"surface": spec, "schema": options.schema, **mesh})
     assert req.surface is not None  # given above
     surface = engine.build_surface(req.surface)
     for fmt in options.formats:

@@ -14,17 +14,18 @@ import json
 import os
 import sys
 import textwrap
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NoReturn, TypeVar
 
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel
 
 from surfbridge import __version__
 from surfbridge.converters.core.errors import InvalidInput, SurfbridgeError
-from surfbridge.schema import locate
 
+from .inputs import parse_object as _parse_object
+from .inputs import unwrap_spec
+from .inputs import validate_request as _validate
 from .schemas import (
     AnalyzeRequest,
     CrosscheckRequest,
@@ -114,29 +115,6 @@ def write_openapi(path: Path = OPENAPI_PATH) -> Path:
 # --------------------------------------------------------------------------- input
 
 
-def _json_type(value: Any) -> str:
-    names = {list: "array", str: "string", bool: "boolean", int: "number", float: "number", type(None): "null"}
-    return names.get(type(value), type(value).__name__)
-
-
-def _parse_object(text: str | bytes, field: str, where: str) -> dict[str, Any]:
-    """``text`` as a JSON object.
-
-    Raises:
-        InvalidInput: ``invalid_json`` (not JSON, not UTF-8, nested too deeply) or ``not_an_object``, naming ``field``.
-    """
-    try:
-        value = json.loads(text)
-    except (ValueError, RecursionError) as exc:  # JSONDecodeError and UnicodeDecodeError are ValueErrors
-        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
-        raise InvalidInput(f"{where} is not JSON ({reason})", code="invalid_json", field=(field,)) from None
-    if not isinstance(value, dict):
-        raise InvalidInput(
-            f"{where} holds a JSON {_json_type(value)}, not an object", code="not_an_object", field=(field,)
-        )
-    return value
-
-
 def _read_spec(path: str) -> Any:
     """SPEC.json (``-``: stdin) as the surface object: the file's object, or its ``surface`` field when the
     file is a request body (an object with ``surface`` and no ``kind``); validated later, with the request.
@@ -155,32 +133,7 @@ def _read_spec(path: str) -> Any:
                 f"cannot read {path}: {exc.strerror or exc}", code="unreadable_file", field=("spec",)
             ) from None
         where = path
-    raw = _parse_object(data, "spec", where)
-    if "surface" in raw and "kind" not in raw:
-        return raw["surface"]
-    if "model" in raw and "kind" not in raw and "bodies" not in raw:
-        return {"model": raw["model"]}
-    if "bodies" in raw and "kind" not in raw:  # a model object (what `surfbridge import` writes)
-        return {"model": raw}
-    return raw
-
-
-def _validate(model: type[Model], body: Mapping[str, Any]) -> Model:
-    """``body`` validated by the API's request ``model``.
-
-    Raises:
-        InvalidInput: the first schema error, coded like the API's (``schema_<pydantic type>``) and naming
-        the field like the API's ``field`` (e.g. ``surface.u_mults``, ``u_increse``).
-    """
-    try:
-        return model.model_validate(body)
-    except ValidationError as exc:
-        errors = exc.errors()
-        first = errors[0]
-        more = f" (and {len(errors) - 1} more error{'s' if len(errors) > 2 else ''})" if len(errors) > 1 else ""
-        raise InvalidInput(
-            f"{first['msg']}{more}", code=f"schema_{first['type']}", field=locate(first["loc"]) or ("body",)
-        ) from None
+    return unwrap_spec(_parse_object(data, "spec", where))
 
 
 def _build(model: BaseModel) -> Any:
