@@ -185,6 +185,23 @@ def _operation(kw: dict[str, Any]) -> dict[str, Any]:
     return engine.operation(kw["op"], s, body)
 
 
+def _project(kw: dict[str, Any]) -> dict[str, Any]:
+    """Global closest points (``converters.ops.project``), after the point-count limit."""
+    from surfbridge.converters.ops.project import project
+
+    s = _surface(kw)
+    settings = _settings(kw)
+    budget.check_poles(s, settings)
+    points = kw["points"]
+    if len(points) > settings.max_project_points:
+        raise InvalidInput(
+            f"at most {settings.max_project_points} points per projection, got {len(points)}",
+            code="too_many_points",
+            field=("points",),
+        )
+    return project(s, points).to_dict()
+
+
 def _selftest(kw: dict[str, Any]) -> dict[str, Any]:
     """Fault injection for the pool's own tests: crash, hang, or echo."""
     mode = kw.get("mode")
@@ -212,6 +229,7 @@ JOBS: dict[str, Callable[[dict[str, Any]], Any]] = {
     "ffd_mesh": _ffd_mesh,
     "isocurve_file": _isocurve_file,
     "operation": _operation,
+    "project": _project,
     "route": _route,
     "version": _version,
     "_selftest": _selftest,

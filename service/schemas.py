@@ -41,6 +41,8 @@ __all__ = [
     "IsocurveRequest",
     "IsocurveResponse",
     "TSplineRefineRequest",
+    "ProjectRequest",
+    "ProjectResponse",
     "TSplineRefineResponse",
     "AnalyzeResponse",
     "OperationResponse",
@@ -384,6 +386,23 @@ class AnalyzeResponse(BaseModel):
         None,
         description="triangular_bezier only: {functional, degree, triangle, coefficients, positivity (Thms "
         "7.3.2-7.3.3), convexity (7.3.32-34, 7.3.36, Thms 7.3.4-7.3.5)} with a brute-force comparison",
+    )
+
+
+class ProjectRequest(_Model):
+    surface: SurfaceModel
+    points: list[Point] = Field(
+        min_length=1, fail_fast=True, description="[[x, y, z], ...] (at most max_project_points, see docs/limits.md)"
+    )
+
+
+class ProjectResponse(BaseModel):
+    params: list[list[float]] = Field(description="foot parameters [u, v] in the construction's own parameters")
+    points: list[list[float]] = Field(description="foot points on the surface")
+    distances: list[float] = Field(description="|point - foot|, the global minimum over the domain")
+    method: Literal["bezier_bounds", "sampled"] = Field(
+        description='"bezier_bounds": pruned by the hull bounds of the exact Bézier pieces; "sampled": searched '
+        "from a dense grid of the construction's parameters (kinds without an affine exact conversion)"
     )
 
 

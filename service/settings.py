@@ -40,6 +40,9 @@ class Settings:
     max_response_values: int = 3_000_000
     #: evaluation work of one request: points x (p+1)(q+1) x derivative terms -> 422 too_expensive.
     max_eval_work: int = 500_000_000
+    #: points of one /v1/operations/project request (measured: about 0.2-0.8 ms a point on this 2-core
+    #: machine under load, so 20,000 points stay well inside the job deadline).
+    max_project_points: int = 20_000
     #: cross-check samples (the grid merged with the knot lines) OCCT evaluates in one request.
     max_check_points: int = 40_000
     #: cross-check work: samples x basis products of OCCT's and the native evaluator (service.budget.check_work).
@@ -162,6 +165,7 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
         "analysis, isocurve and refinement checks",
         "422 too_expensive",
     ),
+    "max_project_points": ("points of one /v1/operations/project request", "422 too_many_points"),
     "max_check_points": ("cross-check samples (the grid merged with the knot lines)", "422 too_expensive"),
     "max_check_work": (
         "cross-check work, estimated before it starts: samples x (OCCT's (p+1)(q+1) + the native evaluator's; "

@@ -4,6 +4,7 @@
 - ``evaluation``: ``/v1/evaluate``;
 - ``conversion``: ``/v1/convert``, ``/v1/crosscheck``;
 - ``exchange``: ``/v1/export/{format}``, ``/v1/import``, ``/v1/ffd/mesh``;
+- ``analysis``: ``/v1/operations/project``;
 - ``operations``: ``/v1/operations/*``.
 
 Their dependencies (the settings, the pool) come through ``_common``'s ``Depends``; a request's surface
@@ -14,9 +15,16 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from . import conversion, evaluation, exchange, meta, operations
+from . import analysis, conversion, evaluation, exchange, meta, operations
 
 __all__ = ["ROUTERS"]
 
 #: the routes are matched, and listed in the OpenAPI document, in this order.
-ROUTERS: tuple[APIRouter, ...] = (meta.router, evaluation.router, conversion.router, exchange.router, operations.router)
+ROUTERS: tuple[APIRouter, ...] = (
+    meta.router,
+    evaluation.router,
+    conversion.router,
+    exchange.router,
+    analysis.router,  # before operations: its /v1/operations/{op} catch-all would answer 404 for project
+    operations.router,
+)

@@ -1,0 +1,210 @@
+"""Global closest points (``converters.ops.project``, ``/v1/operations/project``) against closed forms and dense search.
+
+The dense oracle is independent of the search: the construction's own evaluator on a 240 x 240 grid of its
+parameters, the three nearest grid points per query refined by Gauss-Newton clamped to the domain. The answer
+must never be farther than that minimum (1e-9 relative), and must be a point of the surface at its distance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+
+from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.examples import example
+from surfbridge.converters.ops.project import project
+from surfbridge.schema import build
+from surfbridge.service.app import create_app
+from surfbridge.service.settings import Settings
+
+RTOL = 1e-9
+
+
+def _random_nurbs(seed: int) -> dict[str, Any]:
+    """A bicubic-by-quadratic NURBS with interior knots and random poles and weights."""
+    rng = np.random.default_rng(seed)
+    nu, nv = 6, 5
+    ii, jj = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    poles = np.stack([ii, jj, rng.normal(scale=1.2, size=(nu, nv))], axis=-1).astype(float)
+    return {
+        "kind": "bspline",
+        "u_degree": 3,
+        "v_degree": 2,
+        "u_knots": [0.0, 0.35, 0.7, 1.0],
+        "u_mults": [4, 1, 1, 4],
+        "v_knots": [0.0, 0.4, 0.6, 1.0],
+        "v_mults": [3, 1, 1, 3],
+        "poles": poles.tolist(),
+        "weights": rng.uniform(0.5, 2.0, (nu, nv)).tolist(),
+    }
+
+
+SPECS: dict[str, dict[str, Any]] = {
+    "sphere": {"kind": "sphere", "radius": 2.0},
+    "torus": {"kind": "torus", "major_radius": 3.0, "minor_radius": 1.0},
+    "nurbs_wave": example("nurbs_wave"),
+    "random_nurbs_1": _random_nurbs(1),
+    "random_nurbs_2": _random_nurbs(2),
+}
+
+
+@pytest.fixture(scope="module")
+def client() -> Iterator[TestClient]:
+    with TestClient(create_app(Settings(workers=0))) as c:
+        c.app.state.pool.wait_ready()  # type: ignore[attr-defined]
+        yield c
+
+
+def _dense(surface: Any, pts: np.ndarray, n: int = 240) -> np.ndarray:
+    """The dense-search minimum distance per point (see the module's docstring)."""
+    gu, gv = surface.grid(n, n)
+    gu, gv = surface.check_params(gu, gv, clamp=True)
+    grid = surface.evaluate(gu, gv, 0)["points"]
+    gn = np.einsum("ij,ij->i", grid, grid)
+    starts = []
+    for c0 in range(0, pts.shape[0], 256):
+        q = pts[c0 : c0 + 256]
+        d2 = np.einsum("ij,ij->i", q, q)[:, None] - 2.0 * q @ grid.T + gn[None]
+        starts.append(np.argpartition(d2, 2, axis=1)[:, :3])
+    idx = np.concatenate(starts).ravel()
+    gi = np.repeat(np.arange(pts.shape[0]), 3)
+    u, v = gu[idx], gv[idx]
+    best = np.full(pts.shape[0], np.inf)
+    for _ in range(40):
+        r = surface.evaluate(u, v, 1)
+        diff = r["points"] - pts[gi]
+        np.minimum.at(best, gi, np.linalg.norm(diff, axis=1))
+        a, b = np.einsum("ij,ij->i", diff, r["du"]), np.einsum("ij,ij->i", diff, r["dv"])
+        e, f, g = (np.einsum("ij,ij->i", x, y) for x, y in ((r["du"], r["du"]), (r["du"], r["dv"]), (r["dv"], r["dv"])))
+        det = np.maximum(e * g - f * f, 1e-300)
+        u, v = surface.check_params(u - (g * a - f * b) / det, v - (e * b - f * a) / det, clamp=True)
+    return best
+
+
+def _queries(surface: Any, n: int, seed: int, spread: float) -> np.ndarray:
+    """Points in the control box grown by ``spread`` times its size on each side."""
+    cp = surface.control_points().reshape(-1, 3)
+    lo, hi = cp.min(axis=0), cp.max(axis=0)
+    rng = np.random.default_rng(seed)
+    return rng.uniform(lo - spread * (hi - lo), hi + spread * (hi - lo), (n, 3))
+
+
+def _consistent(surface: Any, pts: np.ndarray, r: Any) -> None:
+    """The answer is the surface at the answered parameters, at the answered distance."""
+    at = surface.evaluate(r.params[:, 0], r.params[:, 1], 0)["points"]
+    assert np.abs(at - r.points).max() < 1e-9 * surface.size()
+    assert np.allclose(np.linalg.norm(r.points - pts, axis=1), r.distances, rtol=0, atol=1e-12 * surface.size())
+
+
+@pytest.mark.parametrize("spread", [0.3, 2.0])
+@pytest.mark.parametrize("name", list(SPECS))
+def test_never_farther_than_dense_search(name: str, spread: float) -> None:
+    s = build(SPECS[name])
+    pts = _queries(s, 300, 4, spread)
+    r = project(s, pts)
+    assert r.method == "bezier_bounds"
+    dense = _dense(s, pts)
+    worst = int(np.argmax(r.distances - dense))
+    assert r.distances[worst] <= dense[worst] * (1 + RTOL) + 1e-12, (pts[worst], r.distances[worst], dense[worst])
+    _consistent(s, pts, r)
+
+
+def test_sphere_closed_form() -> None:
+    radius, centre = 2.0, np.array([0.5, -1.0, 2.0])
+    s = build({"kind": "sphere", "radius": radius, "center": centre.tolist()})
+    rng = np.random.default_rng(9)
+    direction = rng.normal(size=(2000, 3))
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    rho = rng.uniform(0.1, 6.0, (2000, 1)) * radius
+    pts = centre + direction * rho
+    r = project(s, pts)
+    assert np.abs(r.distances - np.abs(rho[:, 0] - radius)).max() < 1e-9 * radius
+    assert np.abs(r.points - (centre + radius * direction)).max() < 1e-7
+    _consistent(s, pts, r)
+
+
+def test_torus_closed_form() -> None:
+    big, small = 3.0, 1.0
+    s = build({"kind": "torus", "major_radius": big, "minor_radius": small})
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(-5.0, 5.0, (2000, 3))
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    pts = pts[rho > 0.2]  # away from the axis, where every point of the inner circle is a foot
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    expect = np.abs(np.hypot(rho - big, pts[:, 2]) - small)
+    r = project(s, pts)
+    assert np.abs(r.distances - expect).max() < 1e-9 * big, np.abs(r.distances - expect).max()
+    _consistent(s, pts, r)
+
+
+@pytest.mark.parametrize("name", ["nurbs_wave", "random_nurbs_1", "torus"])
+def test_points_on_the_surface(name: str) -> None:
+    s = build(SPECS[name])
+    rng = np.random.default_rng(7)
+    (u0, u1), (v0, v1) = s.domain()
+    u = rng.uniform(u0 + 0.05 * (u1 - u0), u1 - 0.05 * (u1 - u0), 500)
+    v = rng.uniform(v0 + 0.05 * (v1 - v0), v1 - 0.05 * (v1 - v0), 500)
+    pts = s.evaluate(u, v, 0)["points"]
+    r = project(s, pts)
+    assert r.distances.max() < 1e-9 * s.size(), r.distances.max()
+    if name != "torus":  # a torus's parameters are periodic: compare the points only
+        assert np.abs(r.params - np.stack([u, v], axis=1)).max() < 1e-6
+    _consistent(s, pts, r)
+
+
+def test_far_points_reach_the_boundary() -> None:
+    """Far above a flat-ish patch's corner, the foot is a corner or an edge point of the domain."""
+    s = build(SPECS["nurbs_wave"])
+    cp = s.control_points().reshape(-1, 3)
+    far = cp.mean(axis=0) + 50.0 * (cp.max(axis=0) - cp.mean(axis=0)) * np.array([1.0, 1.0, 0.0])
+    r = project(s, far[None])
+    (u0, u1), (v0, v1) = s.domain()
+    on_edge = np.isclose(r.params[0], [u0, v0]).any() or np.isclose(r.params[0], [u1, v1]).any()
+    assert on_edge, r.params
+    assert r.distances[0] <= _dense(s, far[None])[0] * (1 + RTOL)
+
+
+def test_sampled_kinds_and_bad_input() -> None:
+    s = build(example("triangular_cubic"))
+    pts = _queries(s, 100, 2, 0.5)
+    r = project(s, pts)
+    assert r.method == "sampled"
+    _consistent(s, pts, r)
+    with pytest.raises(InvalidInput, match="points must be a list of"):
+        project(s, np.zeros((3, 2)))
+    with pytest.raises(InvalidInput, match="finite"):
+        project(s, np.array([[0.0, np.nan, 0.0]]))
+
+
+@pytest.mark.xfail(strict=True, reason="kinds without an affine exact conversion are searched from a grid, not bounded")
+def test_sampled_kinds_are_global() -> None:
+    s = build(example("triangular_cubic"))
+    pts = _queries(s, 100, 2, 0.5)
+    assert np.all(project(s, pts).distances <= _dense(s, pts) * (1 + RTOL) + 1e-12)
+
+
+def test_over_http(client: TestClient) -> None:
+    body = {"surface": {"kind": "sphere", "radius": 1.0}, "points": [[0.0, 0.0, 3.0], [2.0, 0.0, 0.0]]}
+    r = client.post("/v1/operations/project", json=body)
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert np.allclose(out["distances"], [2.0, 1.0], atol=1e-12)
+    assert np.allclose(out["points"], [[0, 0, 1], [1, 0, 0]], atol=1e-9)
+    assert len(out["params"]) == 2 and out["method"] == "bezier_bounds"
+
+
+def test_bad_input_over_http(client: TestClient) -> None:
+    sphere = {"kind": "sphere", "radius": 1.0}
+    r = client.post("/v1/operations/project", json={"surface": sphere, "points": []})
+    assert r.status_code == 422 and "points" in str(r.json()["field"]), r.text
+    r = client.post("/v1/operations/project", json={"surface": sphere, "points": [[0.0, 1.0]]})
+    assert r.status_code == 422 and "points" in str(r.json()["field"]), r.text
+    with TestClient(create_app(Settings(workers=0, max_project_points=3))) as small:
+        small.app.state.pool.wait_ready()  # type: ignore[attr-defined]
+        r = small.post("/v1/operations/project", json={"surface": sphere, "points": [[0.0, 0.0, 2.0]] * 4})
+        assert r.status_code == 422 and r.json()["code"] == "too_many_points", r.text
+        assert "points" in str(r.json()["field"]), r.text
