@@ -21,6 +21,7 @@ from surfbridge.converters.meshing.trimmed import ModelMesh, mesh_model
 from surfbridge.schema import build_model
 
 from .test_model import SQUARE, circle
+from .test_models_service import box
 
 REALWORLD = Path(__file__).resolve().parents[2] / "shared" / "realworld"
 R = 0.25
@@ -44,35 +45,6 @@ def holed(surface: dict[str, Any], holes: list[tuple[float, float, float]]) -> d
         "holes": [{"curves": [circle(cx, cy, r)]} for cx, cy, r in holes],
     }
     return {"bodies": [{"kind": "faces", "faces": [face]}]}
-
-
-def box() -> dict[str, Any]:
-    """The unit cube as six bilinear Coons patches, one solid."""
-
-    def line(a: tuple[float, ...], b: tuple[float, ...]) -> dict[str, Any]:
-        return {"kind": "bezier_curve", "poles": [list(a), list(b)]}
-
-    def quad(p00: tuple, p10: tuple, p01: tuple, p11: tuple) -> dict[str, Any]:
-        return {
-            "surface": {
-                "kind": "coons_bilinear",
-                "at_u0": line(p00, p01),
-                "at_u1": line(p10, p11),
-                "at_v0": line(p00, p10),
-                "at_v1": line(p01, p11),
-            }
-        }
-
-    i = {4 * x + 2 * y + z: (float(x), float(y), float(z)) for x in (0, 1) for y in (0, 1) for z in (0, 1)}
-    faces = [
-        quad(i[0], i[2], i[4], i[6]),
-        quad(i[1], i[5], i[3], i[7]),
-        quad(i[0], i[4], i[1], i[5]),
-        quad(i[2], i[3], i[6], i[7]),
-        quad(i[0], i[1], i[2], i[3]),
-        quad(i[4], i[6], i[5], i[7]),
-    ]
-    return {"name": "cube", "bodies": [{"kind": "solid", "name": "cube", "color": [0.8, 0.1, 0.1], "faces": faces}]}
 
 
 def area(v: np.ndarray, t: np.ndarray) -> float:

@@ -220,12 +220,7 @@ def face_figures(face: Face, center: np.ndarray | None = None, scale: float | No
 def model_figures(model: Model) -> ModelFigures:
     """Per-face and per-body area, and the volume of each solid body (native; compare with OCCT's
     ``BRepGProp`` in the model cross-check)."""
-    lo = np.full(3, np.inf)
-    hi = np.full(3, -np.inf)
-    for _, _, face in model.faces():
-        for p in face.surface.to_bspline().patches:
-            pts = p.poles.reshape(-1, 3)
-            lo, hi = np.minimum(lo, pts.min(axis=0)), np.maximum(hi, pts.max(axis=0))
+    lo, hi = model.bounds()
     center = 0.5 * (lo + hi)
     size = float(np.linalg.norm(hi - lo)) or 1.0
     faces: list[FaceFigures] = []

@@ -373,12 +373,17 @@ class Model:
         """(body index, face index, face) of every face."""
         return [(b, f, face) for b, body in enumerate(self.bodies) for f, face in enumerate(body.faces)]
 
-    def size(self) -> float:
-        """The bounding-box diagonal of every face surface's control points."""
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) corners of the bounding box of every face surface's control points."""
         lo = np.full(3, np.inf)
         hi = np.full(3, -np.inf)
         for _, _, face in self.faces():
             for p in face.surface.to_bspline().patches:
                 pts = p.poles.reshape(-1, 3)
                 lo, hi = np.minimum(lo, pts.min(axis=0)), np.maximum(hi, pts.max(axis=0))
+        return lo, hi
+
+    def size(self) -> float:
+        """The bounding-box diagonal of every face surface's control points."""
+        lo, hi = self.bounds()
         return float(np.linalg.norm(hi - lo))
