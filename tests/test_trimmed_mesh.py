@@ -8,7 +8,6 @@ import io
 import json
 import math
 from collections.abc import Iterator
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -22,8 +21,8 @@ from surfbridge.schema import build_model
 
 from .test_model import SQUARE, circle
 from .test_models_service import box
+from .test_realworld import REALWORLD, _require_corpus
 
-REALWORLD = Path(__file__).resolve().parents[2] / "shared" / "realworld"
 R = 0.25
 #: a curved Bézier patch over [0, 1]² (a saddle with a bump), degree 3 x 2.
 BUMP = {
@@ -149,9 +148,8 @@ def test_the_triangle_budget_is_refused() -> None:
 def _read(name: str) -> Any:
     from surfbridge import occt
 
+    _require_corpus()  # skipped without the corpus, failed under CI=true
     path = REALWORLD / name
-    if not path.exists():
-        pytest.skip(f"{path} is not here")
     return occt.read_model(path.read_bytes(), "step" if path.suffix.lower() in (".stp", ".step") else "iges")
 
 
