@@ -391,7 +391,7 @@ class AnalyzeResponse(BaseModel):
 
 class ProjectRequest(_Model):
     surface: SurfaceModel
-    points: list[Point] = Field(
+    points: list[Annotated[list[Real], Field(min_length=3, max_length=3, description="[x, y, z]")]] = Field(
         min_length=1, fail_fast=True, description="[[x, y, z], ...] (at most max_project_points, see docs/limits.md)"
     )
 

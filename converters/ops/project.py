@@ -31,9 +31,9 @@ from typing import Any
 import numpy as np
 
 from ..core.bspline import BSplineSurface
-from ..core.errors import InvalidInput
 from ..core.operations import extract_bezier
 from ..core.surface import Conversion, Surface
+from ..core.validate import check_points
 
 __all__ = [
     "Projection",
@@ -407,13 +407,13 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
         hierarchy: a precomputed ``hierarchy_of(conversion patches)`` for repeated queries on one surface.
 
     Raises:
-        InvalidInput: ``bad_shape`` or ``not_finite`` naming ``points``.
+        InvalidInput: ``bad_shape``, ``ragged_array``, ``not_finite`` or ``coordinate_too_large`` naming
+            ``points`` (``validate.check_points``).
     """
-    pts = np.asarray(points, dtype=np.float64)
-    if pts.ndim != 2 or pts.shape[1] != 3:
-        raise InvalidInput("points must be a list of [x, y, z]", code="bad_shape", field=("points",))
-    if not np.all(np.isfinite(pts)):
-        raise InvalidInput("points must be finite", code="not_finite", field=("points",))
+    if isinstance(points, np.ndarray) and points.ndim == 2 and points.shape[0] == 0:
+        return Projection(np.zeros((0, 2)), np.zeros((0, 3)), np.zeros(0), "bezier_bounds")
+    # [x, y, z] each, finite, within the coordinate limit (ragged lists and 1e140 refused, naming the point)
+    pts = check_points(points, ("points",), ndim=1)
     if pts.shape[0] == 0:
         return Projection(np.zeros((0, 2)), np.zeros((0, 3)), np.zeros(0), "bezier_bounds")
     conv = surface.to_bspline() if surface.tensor_domain else None
