@@ -174,10 +174,18 @@ def test_sampled_kinds_and_bad_input() -> None:
     r = project(s, pts)
     assert r.method == "sampled"
     _consistent(s, pts, r)
-    with pytest.raises(InvalidInput, match="points must be a list of"):
+    with pytest.raises(InvalidInput, match="points must have 3 coordinates") as err:
         project(s, np.zeros((3, 2)))
-    with pytest.raises(InvalidInput, match="finite"):
+    assert err.value.code == "bad_shape"
+    with pytest.raises(InvalidInput) as err:
         project(s, np.array([[0.0, np.nan, 0.0]]))
+    assert err.value.code == "not_finite"
+    with pytest.raises(InvalidInput) as err:  # found by fuzzing: a ragged list, and 1e140
+        project(s, [[0.0, 0.0, 0.0], [1.0, 2.0]])
+    assert err.value.field[0] == "points"
+    with pytest.raises(InvalidInput) as err:
+        project(s, [[1e140, 0.0, 0.0]])
+    assert (err.value.code, err.value.field) == ("coordinate_too_large", ("points", 0))
 
 
 @pytest.mark.xfail(strict=True, reason="kinds without an affine exact conversion are searched from a grid, not bounded")
