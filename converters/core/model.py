@@ -29,9 +29,11 @@ import numpy as np
 from . import _kernels
 from .curves import BSplineCurve
 from .errors import InvalidInput
-from .surface import Surface
+from .surface import Conversion, Surface, identity_map
 
-__all__ = ["Loop", "Face", "Body", "Model", "BODY_KINDS", "LOOP_CLOSURE", "loop_polyline", "signed_area"]
+__all__ = [
+    "Loop", "Face", "Body", "Model", "affine_patch_map", "BODY_KINDS", "LOOP_CLOSURE", "loop_polyline", "signed_area",
+]  # fmt: skip
 
 #: a loop's curves must meet within this x the face's parameter extent (the domain's diagonal).
 LOOP_CLOSURE = 1e-7
@@ -387,3 +389,43 @@ class Model:
         """The bounding-box diagonal of every face surface's control points."""
         lo, hi = self.bounds()
         return float(np.linalg.norm(hi - lo))
+
+
+#: the affine test of a face's conversion map: a grid of AFFINE_GRID x AFFINE_GRID construction parameters,
+#: residual within AFFINE_RTOL x the patch's parameter diagonal (the OCCT builder and the mesher use this one rule).
+AFFINE_GRID = 5
+AFFINE_RTOL = 1e-12
+
+
+def affine_patch_map(
+    face: Face, conv: Conversion, where: tuple[str | int, ...] = ()
+) -> tuple[np.ndarray, np.ndarray]:
+    """(A, b) with patch (s, t) = A (u, v) + b on the construction's domain, checked on a grid.
+
+    Raises:
+        InvalidInput: ``loops_need_affine_map`` when the conversion's map is not affine (or leaves patch 0).
+    """
+    if conv.param_map is identity_map:
+        return np.eye(2), np.zeros(2)
+    (u0, u1), (v0, v1) = face.surface.domain()
+    uu, vv = np.meshgrid(np.linspace(u0, u1, AFFINE_GRID), np.linspace(v0, v1, AFFINE_GRID), indexing="ij")
+    u, v = uu.ravel(), vv.ravel()
+    idx, s, t = (np.asarray(a, dtype=np.float64).ravel() for a in conv.param_map(u, v))
+    (s0, s1), (t0, t1) = conv.patches[0].domain()
+    scale = max(float(np.hypot(s1 - s0, t1 - t0)), 1e-300)
+    design = np.stack([u, v, np.ones_like(u)], axis=1)
+    coef, *_ = np.linalg.lstsq(design, np.stack([s, t], axis=1), rcond=None)
+    residual = float(np.abs(design @ coef - np.stack([s, t], axis=1)).max())
+    if np.any(idx != 0) or residual > AFFINE_RTOL * scale:
+        raise InvalidInput(
+            f"the loops are in the {face.surface.kind} construction's parameters, but its conversion "
+            f"({conv.method}) maps them onto its patch non-affinely (deviation {residual:.3g}): give the face "
+            "a bspline surface with loops in its own parameters",
+            code="loops_need_affine_map",
+            field=(*where, "surface"),
+        )
+    a = coef[:2].T
+    b = coef[2]
+    if abs(float(np.linalg.det(a))) <= 1e-300:
+        raise InvalidInput("the conversion's map is singular", code="loops_need_affine_map", field=(*where, "surface"))
+    return a, b

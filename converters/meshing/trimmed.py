@@ -48,7 +48,7 @@ from ..core import _kernels
 from ..core.bspline import BSplineSurface
 from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput, SurfbridgeError
-from ..core.model import Face, Loop, Model, signed_area
+from ..core.model import Face, Loop, Model, affine_patch_map, signed_area
 from ..core.surface import identity_map
 from ..core.validate import read_only
 from . import kernels
@@ -65,8 +65,6 @@ __all__ = [
 
 #: shared edges are matched within the model's tolerance, or this x the model's size when it has none.
 MATCH_TOLERANCE = 1e-6
-#: a face's affine map (construction -> patch parameters) is accepted within this x the patch extent.
-AFFINE_RTOL = 1e-10
 #: loop points this close to the patch domain's edge (x its extent) are put on it.
 _SNAP = 1e-9
 #: loop samples this close to a grid line (x the lines' extent) are put on it (the move is in the bound).
@@ -297,22 +295,8 @@ def face_patch_map(face: Face) -> tuple[BSplineSurface, np.ndarray, np.ndarray]:
             f"a face with loops needs a surface converted to one patch; {face.surface.kind} gives {len(conv.patches)}",
             code="multi_patch_trimmed_face",
         )
-    if conv.param_map is identity_map:
-        return conv.patches[0], np.eye(2), np.zeros(2)
-    (u0, u1), (v0, v1) = face.surface.domain()
-    uu, vv = np.meshgrid(np.linspace(u0, u1, 7), np.linspace(v0, v1, 7), indexing="ij")
-    u, v = uu.ravel(), vv.ravel()
-    idx, s, t = (np.asarray(a, dtype=np.float64).ravel() for a in conv.param_map(u, v))
-    (s0, s1), (t0, t1) = conv.patches[0].domain()
-    design = np.stack([u, v, np.ones_like(u)], axis=1)
-    coef, *_ = np.linalg.lstsq(design, np.stack([s, t], axis=1), rcond=None)
-    residual = float(np.abs(design @ coef - np.stack([s, t], axis=1)).max())
-    if np.any(idx != 0) or residual > AFFINE_RTOL * max(float(np.hypot(s1 - s0, t1 - t0)), 1e-300):
-        raise InvalidInput(
-            f"the {face.surface.kind} conversion maps the loops onto its patch non-affinely",
-            code="loops_need_affine_map",
-        )
-    return conv.patches[0], coef[:2].T, coef[2]
+    a, b = affine_patch_map(face, conv)
+    return conv.patches[0], a, b
 
 
 def _orientation(face: Face, conv: Any, k: int) -> float:

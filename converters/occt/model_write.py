@@ -78,7 +78,7 @@ from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool, XCAFDoc_ShapeTo
 from ..core.bspline import BSplineSurface
 from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput, KernelError
-from ..core.model import Body, Face, Model
+from ..core.model import Body, Face, Model, affine_patch_map
 from ..core.surface import Conversion, identity_map
 from . import _compat
 from ._errors import occt_door
@@ -99,11 +99,6 @@ __all__ = [
 WRITE_FORMATS = ("step", "iges", "brep")
 #: default sewing tolerance relative to the model's size (``Model.size()``).
 SEWING_TOLERANCE = 1e-6
-#: the affine map of a face's loops onto its patch must reproduce the conversion's map within this x the
-#: patch's parameter extent on the check grid.
-AFFINE_RTOL = 1e-12
-#: check grid of the affine test (n x n over the construction's domain).
-AFFINE_GRID = 5
 #: vertex and edge tolerance of built faces, relative to the model's size (OCCT's floor: 1e-7 absolute).
 EDGE_TOLERANCE = 1e-9
 #: the tolerances (x the edge tolerance) ``BRepLib::BuildCurves3d`` is asked for, in turn, until it succeeds.
@@ -237,38 +232,6 @@ class BuiltModel:
 
 
 # ----------------------------------------------------------------- faces
-def _affine(face: Face, conv: Conversion, where: tuple[str | int, ...]) -> tuple[np.ndarray, np.ndarray]:
-    """(A, b) with patch (s, t) = A (u, v) + b on the construction's domain, checked on a grid.
-
-    Raises:
-        InvalidInput: ``loops_need_affine_map`` when the conversion's map is not affine (or leaves patch 0).
-    """
-    if conv.param_map is identity_map:
-        return np.eye(2), np.zeros(2)
-    (u0, u1), (v0, v1) = face.surface.domain()
-    uu, vv = np.meshgrid(np.linspace(u0, u1, AFFINE_GRID), np.linspace(v0, v1, AFFINE_GRID), indexing="ij")
-    u, v = uu.ravel(), vv.ravel()
-    idx, s, t = (np.asarray(a, dtype=np.float64).ravel() for a in conv.param_map(u, v))
-    (s0, s1), (t0, t1) = conv.patches[0].domain()
-    scale = max(float(np.hypot(s1 - s0, t1 - t0)), 1e-300)
-    design = np.stack([u, v, np.ones_like(u)], axis=1)
-    coef, *_ = np.linalg.lstsq(design, np.stack([s, t], axis=1), rcond=None)
-    residual = float(np.abs(design @ coef - np.stack([s, t], axis=1)).max())
-    if np.any(idx != 0) or residual > AFFINE_RTOL * scale:
-        raise InvalidInput(
-            f"the loops are in the {face.surface.kind} construction's parameters, but its conversion "
-            f"({conv.method}) maps them onto its patch non-affinely (deviation {residual:.3g}): give the face "
-            "a bspline surface with loops in its own parameters",
-            code="loops_need_affine_map",
-            field=(*where, "surface"),
-        )
-    a = coef[:2].T
-    b = coef[2]
-    if abs(float(np.linalg.det(a))) <= 1e-300:
-        raise InvalidInput("the conversion's map is singular", code="loops_need_affine_map", field=(*where, "surface"))
-    return a, b
-
-
 def _mapped(c: BSplineCurve, a: np.ndarray, b: np.ndarray) -> BSplineCurve:
     if np.array_equal(a, np.eye(2)) and not b.any():
         return c
@@ -519,7 +482,7 @@ def _build_face(face: Face, tol: float, where: tuple[str | int, ...]) -> list[To
             code="multi_patch_trimmed_face",
             field=where,
         )
-    a, b = _affine(face, conv, where)
+    a, b = affine_patch_map(face, conv, where)
     patch = conv.patches[0]
     g = to_geom(patch)
     outer = [_mapped(c, a, b) for c in face.outer.curves] if face.outer is not None else _domain_loop(patch)
