@@ -109,7 +109,7 @@ def evaluate(
                 code="too_many_points",
                 field=("params",),
             )
-        if not params:
+        if len(params) == 0:
             raise InvalidInput("params must not be empty", code="empty_array", field=("params",))
         try:
             uv = np.asarray(params, dtype=np.float64)
@@ -151,6 +151,8 @@ def evaluate(
             gu, gv = surface.grid(nu, nv)
             res = surface.evaluate(gu, gv, derivatives, normals, evaluator)
         out = {"params": np.stack([gu, gv], axis=1), "grid": {"nu": nu, "nv": nv}}
+        if surface.tensor_domain:
+            out["us"], out["vs"] = us, vs
     out.update(res)
     if asked >= 3 or curvature:
         _analysis_fields(surface, out, asked, curvature, evaluator)

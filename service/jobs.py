@@ -157,7 +157,15 @@ def _route(kw: dict[str, Any]) -> Any:
     route = _route_table().get(str(kw["route"]))
     if route is None:
         raise InvalidInput(f"unknown route {kw['route']!r}", code="unknown_route", field=("route",))
-    return serve(route, kw["body"], kw.get("path_params", {}), _settings(kw), InlinePool(run))
+    return serve(
+        route,
+        kw["body"],
+        kw.get("path_params", {}),
+        _settings(kw),
+        InlinePool(run),
+        accept=kw.get("accept"),
+        content_type=kw.get("content_type"),
+    )
 
 
 def _version(kw: dict[str, Any]) -> str:

@@ -16,19 +16,23 @@ small number the body states (``cheap_request``).
 
 from __future__ import annotations
 
+import contextlib
 import inspect
 import json
+import os
 import re
-from collections.abc import Callable, Coroutine
+from collections.abc import Callable, Coroutine, Iterator
 from typing import Annotated, Any, get_args, get_origin, get_type_hints
 
 from fastapi import Request
-from fastapi.responses import Response
+from fastapi.responses import Response, StreamingResponse
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
 from pydantic_core import from_json
 
-from .errors import MAX_ERRORS, RequestInvalid
+from . import arrow
+from .arrow import AnswerFile, Edge, Encoded
+from .errors import MAX_ERRORS, RequestInvalid, problem
 from .pool import JOB_INFO, Pool
 from .settings import Settings
 
@@ -169,8 +173,13 @@ def validation_problem(exc: ValidationError, prefix: tuple[str | int, ...] = ())
     return out
 
 
-def _encode(route: APIRoute, result: Any) -> tuple[int, str | None, list[tuple[str, str]], bytes]:  # an Answer
-    """The endpoint's return value as (status, media type, headers, body), as FastAPI would send it."""
+def _encode(
+    route: APIRoute, result: Any
+) -> tuple[int, str | None, list[tuple[str, str]], bytes | AnswerFile]:  # an Answer
+    """The endpoint's return value as (status, media type, headers, body), as FastAPI would send it; an
+    ``Encoded`` answer as it is (its body possibly in a file, ``service.arrow.AnswerFile``)."""
+    if isinstance(result, Encoded):
+        return result.status, result.media_type, [], result.body
     if isinstance(result, Response):
         headers = [
             (k.decode("latin-1"), v.decode("latin-1")) for k, v in result.raw_headers if k.lower() != b"content-length"
@@ -187,9 +196,20 @@ def _encode(route: APIRoute, result: Any) -> tuple[int, str | None, list[tuple[s
 
 
 def serve(
-    route: APIRoute, body: bytes, path_params: dict[str, str], settings: Settings, pool: Pool
-) -> tuple[int, str | None, list[tuple[str, str]], bytes]:
-    """Run ``route`` on a raw JSON body (in a worker): validate, call the endpoint, encode its answer.
+    route: APIRoute,
+    body: bytes,
+    path_params: dict[str, str],
+    settings: Settings,
+    pool: Pool,
+    accept: str | None = None,
+    content_type: str | None = None,
+) -> tuple[int, str | None, list[tuple[str, str]], bytes | AnswerFile]:
+    """Run ``route`` on a raw body (in a worker): validate, call the endpoint, encode its answer.
+
+    ``accept`` negotiates the answer's format (``service.arrow.negotiate``); a ``content_type`` of an Arrow
+    stream or multipart on a route that takes Arrow params (``service.arrow.ARROW_REQUEST_ROUTES``) is read
+    by ``service.arrow.read_request``: the request's JSON is validated by the body model, the params are
+    checked with numpy and handed to the endpoint's ``Edge`` parameter.
 
     ``pool`` is what the endpoint's ``Pool`` parameter receives: in a worker an ``InlinePool`` of the
     worker's own job table (the caller passes it, so that this module never imports the jobs or the routes
@@ -201,12 +221,18 @@ def serve(
     """
     hints = get_type_hints(route.endpoint, include_extras=True)
     args: dict[str, Any] = {}
+    params = None
+    if route.path_format in arrow.ARROW_REQUEST_ROUTES and arrow.request_kind(content_type) != "json":
+        body, params = arrow.read_request(body, str(content_type), settings.max_eval_points)
+    edge = Edge(arrow=arrow.negotiate(accept) != "json", params=params)
     for name in inspect.signature(route.endpoint).parameters:
         base = _base(hints.get(name))
         if base is Settings:
             args[name] = settings
         elif base is Pool:
             args[name] = pool
+        elif base is Edge:
+            args[name] = edge
         elif isinstance(base, type) and issubclass(base, BaseModel):
             try:
                 args[name] = base.model_validate_json(body)
@@ -220,21 +246,70 @@ def serve(
     return _encode(route, route.endpoint(**args))
 
 
+#: the chunks an answer file is sent in, bytes.
+_CHUNK = 1 << 20
+
+
+def _file_answer(
+    ref: AnswerFile, status: int, media_type: str | None, headers: list[tuple[str, str]]
+) -> StreamingResponse:
+    """Stream an answer the worker wrote into a file; the file is removed at once (the open descriptor keeps
+    it until the last chunk is sent), so that a client that goes away leaves nothing behind."""
+    try:
+        fd = os.open(ref.path, os.O_RDONLY)
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(ref.path)
+
+    def chunks() -> Iterator[bytes]:
+        try:
+            while data := os.read(fd, _CHUNK):
+                yield data
+        finally:
+            os.close(fd)
+
+    out = StreamingResponse(chunks(), status_code=status, media_type=media_type, headers=dict(headers))
+    out.headers["content-length"] = str(ref.size)
+    return out
+
+
 def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Response]]:
     key = route_key(route)
 
     async def handle(request: Request) -> Response:
         pool: Pool = request.app.state.pool
         settings: Settings = request.app.state.settings
+        accept = request.headers.get("accept")
+        if route.path_format not in arrow.ARROW_ROUTES and arrow.negotiate(accept) == "arrow_only":
+            rid = getattr(request.state, "request_id", None)
+            return problem(
+                406,
+                "Not acceptable",
+                f"{route.path_format} answers JSON only (application/json); Arrow ({arrow.ARROW_STREAM}) is "
+                "for the routes whose answers carry arrays",
+                "not_acceptable",
+                "accept",
+                rid if isinstance(rid, str) else None,
+            )
         body = await request.body()
+        content_type = request.headers.get("content-type")
         status, media_type, headers, content = await pool.arun(
             "route",
-            {"route": key, "body": body, "path_params": dict(request.path_params), "settings": settings},
-            cheap=cheap_request(route.path_format, body),
+            {
+                "route": key,
+                "body": body,
+                "path_params": dict(request.path_params),
+                "settings": settings,
+                "accept": accept,
+                "content_type": content_type,
+            },
+            cheap=arrow.request_kind(content_type) == "json" and cheap_request(route.path_format, body),
         )
         info = JOB_INFO.get()
         if info is not None:
             info["job"] = route.name
+        if isinstance(content, AnswerFile):
+            return _file_answer(content, status, media_type, headers)
         return Response(content, status_code=status, media_type=media_type, headers=dict(headers))
 
     return handle

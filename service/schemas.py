@@ -49,6 +49,8 @@ __all__ = [
     "ExampleInfo",
     "VersionResponse",
     "Problem",
+    "BatchItem",
+    "BatchResult",
 ]
 
 from surfbridge.schema import (  # noqa: F401 - the value models, re-exported for the API's requests
@@ -127,6 +129,11 @@ class EvaluateRequest(_Model):
         'conversion with constant per-patch parameter scales); "auto" (default): the patches where they apply, '
         "else native. Both agree to rounding (the cross-check measures it).",
     )
+    include_params: bool | None = Field(
+        None,
+        description="grid answers: also the full params list (nu x nv pairs) besides us and vs; null (default): "
+        "true for JSON answers, false for Arrow answers. Scattered params are always answered.",
+    )
 
 
 class CurvatureResult(BaseModel):
@@ -146,7 +153,11 @@ class CurvatureResult(BaseModel):
 
 
 class EvaluateResponse(BaseModel):
-    params: list[list[float]]
+    params: list[list[float]] | None = Field(
+        None, description="the points' parameters; on a grid only with include_params (default in JSON)"
+    )
+    us: list[float] | None = Field(None, description="a grid's u values (grid answers of tensor domains)")
+    vs: list[float] | None = Field(None, description="a grid's v values; point i * nv + j is at (us[i], vs[j])")
     points: list[list[float]]
     du: list[list[float]] | None = None
     dv: list[list[float]] | None = None
@@ -494,3 +505,29 @@ class Problem(BaseModel):
     field: str | None = Field(None, description="dotted path of the offending field, e.g. surface.poles.2")
     errors: list[dict[str, Any]] | None = None
     request_id: str | None = None
+
+
+class BatchItem(BaseModel):
+    """One line of a ``POST /v1/batch`` body (JSON Lines)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    op: str = Field(
+        description="a JSON geometry route's path after /v1/: evaluate, convert, crosscheck, export/step (iges, "
+        "brep, stl, obj, glb, ply), operations/split, operations/elevate, operations/insert-knots, "
+        "operations/extract-bezier, operations/analyze, operations/isocurve, operations/tspline-refine, "
+        "operations/project"
+    )
+    body: dict[str, Any] = Field(description="that route's request body, exactly as it takes it")
+
+
+class BatchResult(BaseModel):
+    """One line of a ``POST /v1/batch`` answer (JSON Lines, in input order)."""
+
+    index: int = Field(description="the item's position among the body's non-blank lines, from 0")
+    op: str | None = Field(description="the item's op (null when the line had none)")
+    status: int = Field(description="the status the single route answers: 200, or the problem's 4xx/5xx")
+    body: dict[str, Any] = Field(
+        description="the single route's JSON answer, or its problem+json; a file answer (exports) is "
+        "{media_type, headers, content_base64}"
+    )

@@ -2,56 +2,61 @@
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
-import numpy as np
 from fastapi import APIRouter
-from fastapi.responses import Response
 
-from surfbridge.converters.core.errors import KernelError
-
+from ..arrow import ARROW_STREAM, EdgeDep, arrow_request_body, arrow_responses
 from ..offload import JobRoute
 from ..schemas import EvaluateRequest, EvaluateResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
 
-__all__ = ["router"]
+__all__ = ["router", "EVALUATE_COLUMNS"]
 
 router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 
-def _fast_json(payload: dict[str, Any], status: int = 200) -> Response:
-    """Serialize numpy-heavy payloads without FastAPI's per-element encoder."""
-
-    def conv(o: Any) -> Any:
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        if isinstance(o, np.generic):
-            return o.item()
-        raise TypeError(type(o).__name__)
-
-    try:
-        text = json.dumps(payload, default=conv, allow_nan=False)
-    except ValueError as exc:  # a non-finite number: never handed to the client (nor a 500)
-        raise KernelError(
-            "the evaluation gave non-finite numbers (the surface's values overflow); scale the surface down",
-            code="non_finite_result",
-            field=("surface",),
-        ) from exc
-    return Response(text, status_code=status, media_type="application/json")
+#: the columns of an evaluation's Arrow answer (those the answer has), in this order.
+EVALUATE_COLUMNS = (
+    "params",
+    "points",
+    "du",
+    "dv",
+    "duu",
+    "duv",
+    "dvv",
+    "normals",
+    "duuu",
+    "duuv",
+    "duvv",
+    "dvvv",
+    *(f"curvature.{k}" for k in ("gaussian", "mean", "k1", "k2", "dir1", "dir2", "status", "reason")),
+)
 
 
-@router.post("/v1/evaluate", tags=["geometry"], responses=ERRORS, response_model=EvaluateResponse)
-def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
+@router.post(
+    "/v1/evaluate",
+    tags=["geometry"],
+    responses={**ERRORS, **arrow_responses("the points as an Arrow IPC stream (Accept: " + ARROW_STREAM + ")")},
+    response_model=EvaluateResponse,
+    openapi_extra=arrow_request_body(),
+)
+def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep, edge: EdgeDep) -> Any:
     """Points, derivatives up to order 3, unit normals and curvatures, vectorized: by the construction's own
     evaluator or, by default where exact, by the compiled B-spline evaluator on its converted patches
-    (``evaluator``)."""
+    (``evaluator``).
+
+    Answers JSON, or an Arrow IPC stream with ``Accept: application/vnd.apache.arrow.stream`` (one record
+    batch; a column per array, the other fields as JSON in the schema metadata under ``surfbridge``).
+    Scattered params may come in Arrow too: an Arrow stream body with the request's JSON in its schema
+    metadata under ``surfbridge.request``, or a multipart body with ``request`` and ``params`` parts."""
+    params = edge.params if edge.params is not None else req.params
     out = pool.run(
         "evaluate",
         {
             "surface": job_surface(req.surface),
             "settings": s,
-            "params": req.params,
+            "params": params,
             "grid": req.grid.model_dump() if req.grid else None,
             "derivatives": req.derivatives,
             "normals": req.normals,
@@ -60,4 +65,7 @@ def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep) -> Response:
             "evaluator": req.evaluator,
         },
     )
-    return _fast_json(out)
+    include = req.include_params if req.include_params is not None else not edge.arrow
+    if req.grid is not None and not include and "us" in out:
+        out.pop("params", None)
+    return edge.answer(out, EVALUATE_COLUMNS)

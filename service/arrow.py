@@ -1,0 +1,529 @@
+"""The array routes' answers in Arrow IPC or JSON (orjson, straight from numpy), and Arrow requests of params.
+
+Everything here runs in a worker (``service.offload``): the server process only relays bytes.
+
+*Answers.* A route whose JSON answer carries arrays answers an Arrow IPC **stream** (one schema, one record
+batch) when the request's ``Accept`` prefers ``application/vnd.apache.arrow.stream`` (``negotiate``). Each
+array field becomes a column named as the JSON field: an (n, k) float64 array a
+``fixed_size_list<item: double not null>[k]`` column, an (n,) one a ``double`` column; a nested object's
+arrays are named by their dotted path (``curvature.gaussian``). The rows are the points in the JSON
+answer's order. Every other field, as the JSON object the JSON answer would have without the columns, is the
+schema metadata under the key ``surfbridge`` (UTF-8 JSON). JSON answers are written by orjson from the
+numpy arrays (shortest round-trip floats: equal to the arrays bit for bit); a non-finite number is never
+written (422 ``non_finite_result``), in either format.
+
+*Requests.* ``/v1/evaluate`` also takes its scattered params in Arrow (``read_request``): an Arrow IPC stream
+body (``Content-Type: application/vnd.apache.arrow.stream``) whose batch has a ``params`` column
+(``fixed_size_list<double>[2]``, or ``[3]`` barycentric) or two ``double`` columns ``u`` and ``v``, with the
+rest of the request as JSON in the schema metadata under ``surfbridge.request``; or a ``multipart/form-data``
+body with a ``request`` part (that JSON) and a ``params`` part (such a stream, its metadata unused). The
+params are checked with numpy (type, nulls, finite, count), never through pydantic; every fault answers 422
+naming ``params`` (or ``body``, ``request``) and the rule.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import secrets
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Annotated, Any
+
+import numpy as np
+import orjson
+import pyarrow as pa
+from fastapi import Depends
+
+from surfbridge.converters.core.errors import InvalidInput, KernelError
+
+__all__ = [
+    "ARROW_STREAM",
+    "ANSWER_KEY",
+    "REQUEST_KEY",
+    "ARROW_ROUTES",
+    "ARROW_REQUEST_ROUTES",
+    "AnswerFile",
+    "Encoded",
+    "Edge",
+    "negotiate",
+    "json_body",
+    "arrow_body",
+    "file_body",
+    "params_of",
+    "read_request",
+    "request_kind",
+    "FILE_ANSWER_BYTES",
+    "EdgeDep",
+    "arrow_responses",
+    "arrow_request_body",
+]
+
+#: the media type of Arrow IPC stream answers and requests.
+ARROW_STREAM = "application/vnd.apache.arrow.stream"
+#: the schema metadata key of an answer's non-array fields.
+ANSWER_KEY = "surfbridge"
+#: the schema metadata key of a binary request's JSON (the request without params).
+REQUEST_KEY = "surfbridge.request"
+#: routes that answer Arrow when asked; any other JSON route answers 406 when Arrow is the only acceptable type.
+ARROW_ROUTES = frozenset(
+    {
+        "/v1/evaluate",
+        "/v1/crosscheck",
+        "/v1/operations/isocurve",
+        "/v1/operations/project",
+        "/v1/operations/split",
+        "/v1/operations/elevate",
+        "/v1/operations/insert-knots",
+        "/v1/operations/extract-bezier",
+    }
+)
+#: routes that take their params in Arrow (an Arrow stream body or multipart).
+ARROW_REQUEST_ROUTES = frozenset({"/v1/evaluate"})
+#: answers from this size on go from the worker to the server through a file in memory (``AnswerFile``),
+#: not through the worker's pipe (no pickled copy on either side).
+FILE_ANSWER_BYTES = 1 << 20
+
+_JSON_TYPES = ("application/json", "application/problem+json")
+
+
+def _ranges(accept: str) -> Iterable[tuple[str, float]]:
+    for item in accept.split(","):
+        parts = [p.strip() for p in item.split(";")]
+        media = parts[0].lower()
+        if not media:
+            continue
+        q = 1.0
+        for p in parts[1:]:
+            if p.lower().startswith("q="):
+                try:
+                    q = float(p[2:])
+                except ValueError:
+                    q = 0.0
+        yield media, q if np.isfinite(q) else 0.0
+
+
+def _quality(accept: str, media: str) -> float:
+    """The q of ``media`` in ``accept``: that of its most specific matching range (0 when none matches)."""
+    kind = media.split("/", 1)[0]
+    best, rank = 0.0, -1
+    for rng, q in _ranges(accept):
+        r = 2 if rng == media else 1 if rng == f"{kind}/*" else 0 if rng == "*/*" else -1
+        if r > rank:
+            best, rank = q, r
+    return best if rank >= 0 else 0.0
+
+
+def negotiate(accept: str | None) -> str:
+    """The answer format an ``Accept`` header asks for: ``"arrow"`` when it prefers the Arrow stream type to
+    JSON, ``"arrow_only"`` when moreover JSON is not acceptable (a route without Arrow answers 406), else
+    ``"json"`` (no header, ``*/*``, JSON preferred, or neither acceptable: JSON as ever)."""
+    if not accept or not accept.strip():
+        return "json"
+    arrow = _quality(accept, ARROW_STREAM)
+    json_q = max(_quality(accept, m) for m in _JSON_TYPES)
+    if arrow > json_q:
+        return "arrow" if json_q > 0 else "arrow_only"
+    return "json"
+
+
+def request_kind(content_type: str | None) -> str:
+    """``"arrow"``, ``"multipart"`` or ``"json"`` (anything else: read as JSON, as ever)."""
+    media = (content_type or "").split(";", 1)[0].strip().lower()
+    if media == ARROW_STREAM:
+        return "arrow"
+    if media == "multipart/form-data":
+        return "multipart"
+    return "json"
+
+
+@dataclass(frozen=True)
+class AnswerFile:
+    """An answer the worker wrote into a file (in ``/dev/shm`` where it exists): the server streams it to the
+    client and removes it. ``size`` in bytes."""
+
+    path: str
+    size: int
+
+
+def _answer_dir() -> str:
+    return "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else tempfile.gettempdir()
+
+
+def _answer_path() -> str:
+    from .pool import TEMP_PREFIX
+
+    return os.path.join(_answer_dir(), f"{TEMP_PREFIX}{os.getppid()}-answer-{secrets.token_hex(8)}")
+
+
+# ---------------------------------------------------------------------------------------------- answers
+
+
+def _non_finite(where: str) -> KernelError:
+    return KernelError(
+        f"the evaluation gave non-finite numbers ({where}; the surface's values overflow); scale the surface down",
+        code="non_finite_result",
+        field=("surface",),
+    )
+
+
+def _check_finite(value: Any, where: str = "answer") -> Any:
+    """``value`` with its arrays C-contiguous float64 where they were float, refusing non-finite numbers."""
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind == "f":
+            if not np.isfinite(value).all():
+                raise _non_finite(where)
+            return np.ascontiguousarray(value)
+        return value
+    if isinstance(value, float):
+        if not np.isfinite(value):
+            raise _non_finite(where)
+        return value
+    if isinstance(value, dict):
+        return {k: _check_finite(v, str(k)) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_check_finite(v, where) for v in value]
+    if isinstance(value, np.generic):
+        return _check_finite(value.item(), where)
+    return value
+
+
+def _default(o: Any) -> Any:
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    raise TypeError(type(o).__name__)
+
+
+def json_body(payload: Mapping[str, Any]) -> bytes:
+    """``payload`` as JSON by orjson, numpy arrays written straight from their memory.
+
+    Raises:
+        KernelError: ``non_finite_result`` when a number is not finite (orjson would write null).
+    """
+    checked = _check_finite(dict(payload))
+    return orjson.dumps(checked, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)
+
+
+def _column(name: str, value: Any) -> pa.Array:
+    """One answer field as an Arrow column (see the module's *Answers*)."""
+    if isinstance(value, np.ndarray) and value.dtype.kind == "f":
+        a = np.ascontiguousarray(value, dtype=np.float64)
+        if a.ndim == 1:
+            return pa.array(a, type=pa.float64())
+        k = int(np.prod(a.shape[1:])) if a.ndim > 1 else 1
+        values = pa.array(a.reshape(-1), type=pa.float64())
+        return pa.FixedSizeListArray.from_arrays(values, type=pa.list_(pa.field("item", pa.float64(), False), k))
+    if isinstance(value, np.ndarray):
+        return pa.array(value)
+    items = list(value)
+    sample = next((x for x in items if x is not None), None)
+    if isinstance(sample, (list, tuple)):
+        k = len(sample)
+        return pa.array(items, type=pa.list_(pa.field("item", pa.float64(), False), k))
+    if isinstance(sample, str):
+        return pa.array(items, type=pa.string())
+    if isinstance(sample, bool):
+        return pa.array(items, type=pa.bool_())
+    if isinstance(sample, int) and not all(isinstance(x, int) or x is None for x in items):
+        return pa.array(items, type=pa.float64())
+    if isinstance(sample, int):
+        return pa.array(items, type=pa.int64())
+    return pa.array(items, type=pa.float64())
+
+
+def _split(payload: Mapping[str, Any], columns: Sequence[str]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(the column fields by dotted name, the rest as a nested object)."""
+    rest: dict[str, Any] = {k: v for k, v in payload.items()}
+    cols: dict[str, Any] = {}
+    for name in columns:
+        head, _, tail = name.partition(".")
+        if tail:
+            inner = rest.get(head)
+            if isinstance(inner, dict) and tail in inner:
+                inner = dict(inner)
+                cols[name] = inner.pop(tail)
+                rest[head] = inner
+        elif head in rest and rest[head] is not None:
+            cols[name] = rest.pop(head)
+    return cols, {k: v for k, v in rest.items() if not (isinstance(v, dict) and not v)}
+
+
+def _batch(payload: Mapping[str, Any], columns: Sequence[str]) -> pa.RecordBatch:
+    checked = _check_finite(dict(payload))
+    cols, rest = _split(checked, columns)
+    arrays = {name: _column(name, value) for name, value in cols.items()}
+    lengths = {len(a) for a in arrays.values()}
+    if len(lengths) > 1:  # pragma: no cover - a route lists columns of one length
+        raise ValueError(f"columns of different lengths: { {k: len(a) for k, a in arrays.items()} }")
+    meta = {ANSWER_KEY.encode(): orjson.dumps(rest, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)}
+    schema = pa.schema([pa.field(k, a.type, nullable=a.null_count > 0) for k, a in arrays.items()], metadata=meta)
+    return pa.RecordBatch.from_arrays(list(arrays.values()), schema=schema)
+
+
+def arrow_body(payload: Mapping[str, Any], columns: Sequence[str]) -> bytes | AnswerFile:
+    """``payload`` as an Arrow IPC stream of one record batch: the fields named in ``columns`` (dotted for a
+    nested object's field) as columns, the rest as JSON in the schema metadata (``ANSWER_KEY``). From
+    ``FILE_ANSWER_BYTES`` on the stream is written straight into a file (``AnswerFile``), never held whole
+    in memory.
+
+    Raises:
+        KernelError: ``non_finite_result`` when a number is not finite.
+    """
+    batch = _batch(payload, columns)
+    mock = pa.MockOutputStream()
+    with pa.ipc.new_stream(mock, batch.schema) as writer:
+        writer.write_batch(batch)
+    size = int(mock.size())
+    if size < FILE_ANSWER_BYTES:
+        sink = pa.BufferOutputStream()
+        with pa.ipc.new_stream(sink, batch.schema) as writer:
+            writer.write_batch(batch)
+        return sink.getvalue().to_pybytes()
+    path = _answer_path()
+    try:
+        with pa.OSFile(path, "wb") as fh, pa.ipc.new_stream(fh, batch.schema) as writer:
+            writer.write_batch(batch)
+    except BaseException:
+        if os.path.exists(path):
+            os.unlink(path)
+        raise
+    return AnswerFile(path, size)
+
+
+def file_body(data: bytes) -> bytes | AnswerFile:
+    """A large encoded answer into a file (``AnswerFile``) for the server to stream; a small one as is."""
+    if len(data) < FILE_ANSWER_BYTES:
+        return data
+    path = _answer_path()
+    try:
+        with open(path, "wb") as fh:
+            fh.write(data)
+    except BaseException:
+        if os.path.exists(path):
+            os.unlink(path)
+        raise
+    return AnswerFile(path, len(data))
+
+
+@dataclass(frozen=True)
+class Encoded:
+    """A route's encoded answer as the worker hands it to the server: the body's bytes, or the file it is in."""
+
+    media_type: str
+    body: bytes | AnswerFile
+    status: int = 200
+
+
+@dataclass(frozen=True, eq=False)
+class Edge:
+    """How a request came in and how its answer goes out (built in the worker by ``service.offload``).
+
+    ``arrow``: the answer in Arrow (else JSON); ``params``: the (n, 2) or (n, 3) float64 params of a binary
+    request (else None: they are in the JSON body).
+    """
+
+    arrow: bool = False
+    params: np.ndarray | None = None
+
+    def answer(self, payload: Mapping[str, Any], columns: Sequence[str]) -> Encoded:
+        """The route's answer in the negotiated format (``columns`` as for ``arrow_body``), large ones in a file."""
+        if self.arrow:
+            return Encoded(ARROW_STREAM, arrow_body(payload, columns))
+        return Encoded("application/json", file_body(json_body(payload)))
+
+
+# ---------------------------------------------------------------------------------------------- requests
+
+
+def _bad(message: str, code: str, field: str = "params") -> InvalidInput:
+    return InvalidInput(message, code=code, field=(field,))
+
+
+def _read_stream(data: memoryview | bytes, field: str) -> pa.Table:
+    try:
+        reader = pa.ipc.open_stream(pa.py_buffer(data))
+        table = reader.read_all()
+    except (pa.ArrowInvalid, pa.ArrowException, OSError, ValueError, TypeError) as exc:
+        raise _bad(f"{field}: not an Arrow IPC stream ({exc})", "invalid_arrow", field) from None
+    return table
+
+
+def _float_values(col: pa.ChunkedArray, name: str) -> np.ndarray:
+    if col.null_count:
+        raise _bad(f"params: column {name!r} holds {col.null_count} null values", "null_value")
+    if col.type != pa.float64():
+        raise _bad(f"params: column {name!r} must be double (float64), got {col.type}", "bad_type")
+    return col.to_numpy() if col.num_chunks != 1 else col.chunk(0).to_numpy(zero_copy_only=False)
+
+
+def params_of(table: pa.Table, max_points: int) -> np.ndarray:
+    """The (n, k) float64 params of a request's table (``params`` or ``u`` and ``v`` columns), checked.
+
+    Raises:
+        InvalidInput: naming ``params``: ``missing_column``, ``bad_type``, ``null_value``, ``bad_shape``,
+            ``too_many_points``, ``empty_array``, ``not_finite``.
+    """
+    names = table.column_names
+    if table.num_rows > max_points:
+        raise _bad(f"at most {max_points} parameter pairs per request, got {table.num_rows}", "too_many_points")
+    if "params" in names:
+        col = table.column("params")
+        if not pa.types.is_fixed_size_list(col.type) or col.type.list_size not in (2, 3):
+            raise _bad(
+                f"params: the column must be fixed_size_list<double>[2] (or [3], barycentric), got {col.type}",
+                "bad_type",
+            )
+        if col.null_count:
+            raise _bad(f"params: {col.null_count} rows are null", "null_value")
+        k = col.type.list_size
+        flat = col.combine_chunks() if col.num_chunks != 1 else col.chunk(0)
+        values = flat.flatten()
+        if values.null_count:
+            raise _bad(f"params: {values.null_count} values are null", "null_value")
+        if values.type != pa.float64():
+            raise _bad(f"params: the values must be double (float64), got {values.type}", "bad_type")
+        uv = values.to_numpy(zero_copy_only=False).reshape(-1, k)
+    elif "u" in names and "v" in names:
+        uv = np.stack([_float_values(table.column("u"), "u"), _float_values(table.column("v"), "v")], axis=1)
+    else:
+        raise _bad(
+            f"params: the Arrow batch has no 'params' column (nor 'u' and 'v'); columns: {names}", "missing_column"
+        )
+    if uv.shape[0] == 0:
+        raise _bad("params must not be empty", "empty_array")
+    finite = np.isfinite(uv).all(axis=1)
+    if not finite.all():
+        first = int(np.argmin(finite))
+        raise _bad(f"params: row {first} is not finite ({uv[first].tolist()})", "not_finite")
+    return uv
+
+
+_BOUNDARY = re.compile(r'boundary="?([^";]+)"?', re.IGNORECASE)
+_NAME = re.compile(rb'name="([^"]*)"', re.IGNORECASE)
+
+
+def _multipart(body: bytes, content_type: str) -> dict[str, memoryview]:
+    """The parts of a ``multipart/form-data`` body by name (views into ``body``, no copies)."""
+    m = _BOUNDARY.search(content_type)
+    if m is None:
+        raise _bad("the multipart Content-Type has no boundary", "invalid_multipart", "body")
+    delim = b"--" + m.group(1).encode("latin-1")
+    view = memoryview(body)
+    parts: dict[str, memoryview] = {}
+    pos = body.find(delim)
+    if pos < 0:
+        raise _bad("the multipart body holds no part", "invalid_multipart", "body")
+    while True:
+        pos += len(delim)
+        if body[pos : pos + 2] == b"--":
+            break
+        head_end = body.find(b"\r\n\r\n", pos)
+        nxt = body.find(b"\r\n" + delim, pos)
+        if head_end < 0 or nxt < 0 or head_end > nxt:
+            raise _bad("the multipart body is truncated or malformed", "invalid_multipart", "body")
+        name = _NAME.search(body[pos:head_end])
+        if name is not None:
+            parts[name.group(1).decode("utf-8", "replace")] = view[head_end + 4 : nxt]
+        pos = nxt + 2
+    return parts
+
+
+def read_request(body: bytes, content_type: str, max_points: int) -> tuple[bytes, np.ndarray]:
+    """A binary evaluate request: (the request's JSON without params, the checked (n, k) params).
+
+    Raises:
+        InvalidInput: 422 naming ``params``, ``request`` or ``body`` and the rule (never anything else).
+    """
+    kind = request_kind(content_type)
+    if kind == "arrow":
+        table = _read_stream(body, "body")
+        meta = table.schema.metadata or {}
+        raw = meta.get(REQUEST_KEY.encode())
+        if raw is None:
+            raise _bad(
+                f"the Arrow stream's schema metadata has no {REQUEST_KEY!r} key (the request's JSON)",
+                "missing_metadata",
+                "request",
+            )
+        request = bytes(raw)
+    else:
+        parts = _multipart(body, content_type)
+        if "request" not in parts:
+            raise _bad("the multipart body has no 'request' part (the request's JSON)", "missing_part", "request")
+        if "params" not in parts:
+            raise _bad("the multipart body has no 'params' part (an Arrow IPC stream)", "missing_part", "params")
+        request = bytes(parts["request"])
+        table = _read_stream(parts["params"], "params")
+    try:
+        spec = orjson.loads(request)
+    except orjson.JSONDecodeError as exc:
+        raise _bad(f"request: not JSON ({exc})", "invalid_body", "request") from None
+    if isinstance(spec, dict) and "params" in spec:
+        raise _bad("request: params come in the Arrow column, not in the JSON", "params_twice", "params")
+    return request, params_of(table, max_points)
+
+
+# ---------------------------------------------------------------------------------------------- routes
+
+
+def _no_edge() -> Edge:
+    """An endpoint's ``Edge`` outside a worker (never reached: ``service.offload`` passes the real one)."""
+    return Edge()
+
+
+#: an endpoint parameter receiving the request's ``Edge`` (filled by ``service.offload.serve``).
+EdgeDep = Annotated[Edge, Depends(_no_edge)]
+
+_BINARY = {"type": "string", "format": "binary"}
+
+
+def arrow_responses(description: str) -> dict[int | str, dict[str, Any]]:
+    """The OpenAPI ``responses`` entry of a route that answers Arrow: its 200 in both media types."""
+    return {
+        200: {
+            "description": description,
+            "content": {
+                ARROW_STREAM: {
+                    "schema": {
+                        **_BINARY,
+                        "description": "an Arrow IPC stream, one record batch: a column per array field of the "
+                        "JSON answer (fixed_size_list<double>[k] for (n, k), double for (n,)); the other fields as "
+                        f"JSON in the schema metadata under {ANSWER_KEY!r}",
+                    }
+                }
+            },
+        },
+        406: {"description": "Arrow was the only acceptable answer type of a route that answers JSON only"},
+    }
+
+
+def arrow_request_body() -> dict[str, Any]:
+    """The ``openapi_extra`` of a route that takes its params in Arrow: the request body's two more media types."""
+    return {
+        "requestBody": {
+            "content": {
+                ARROW_STREAM: {
+                    "schema": {
+                        **_BINARY,
+                        "description": "an Arrow IPC stream: a 'params' column (fixed_size_list<double>[2]) or "
+                        f"'u' and 'v' double columns; the request without params as JSON in the schema metadata "
+                        f"under {REQUEST_KEY!r}",
+                    }
+                },
+                "multipart/form-data": {
+                    "schema": {
+                        "type": "object",
+                        "required": ["request", "params"],
+                        "properties": {
+                            "request": {"type": "string", "description": "the request without params (JSON)"},
+                            "params": {**_BINARY, "description": "an Arrow IPC stream with the params column"},
+                        },
+                    },
+                    "encoding": {"request": {"contentType": "application/json"}},
+                },
+            }
+        }
+    }
