@@ -210,6 +210,13 @@ def _project(kw: dict[str, Any]) -> dict[str, Any]:
     return project(s, points).to_dict()
 
 
+def _compare(kw: dict[str, Any]) -> dict[str, Any]:
+    """A definition against an uploaded artifact (``service.routes.compare.compare_job``)."""
+    from .routes.compare import compare_job
+
+    return compare_job(kw)
+
+
 def _selftest(kw: dict[str, Any]) -> dict[str, Any]:
     """Fault injection for the pool's own tests: crash, hang, or echo."""
     mode = kw.get("mode")
@@ -238,6 +245,7 @@ JOBS: dict[str, Callable[[dict[str, Any]], Any]] = {
     "isocurve_file": _isocurve_file,
     "operation": _operation,
     "project": _project,
+    "compare": _compare,
     "route": _route,
     "version": _version,
     "_selftest": _selftest,

@@ -43,6 +43,8 @@ __all__ = [
     "TSplineRefineRequest",
     "ProjectRequest",
     "ProjectResponse",
+    "CompareRequest",
+    "CompareResponse",
     "TSplineRefineResponse",
     "AnalyzeResponse",
     "OperationResponse",
@@ -414,6 +416,87 @@ class ProjectResponse(BaseModel):
     method: Literal["bezier_bounds", "sampled"] = Field(
         description='"bezier_bounds": pruned by the hull bounds of the exact Bézier pieces; "sampled": searched '
         "from a dense grid of the construction's parameters (kinds without an affine exact conversion)"
+    )
+
+
+class CompareRequest(_Model):
+    """The ``request`` part of POST /v1/compare (multipart, with the artifact as ``file``)."""
+
+    surface: SurfaceModel | None = Field(None, description="the definition: one surface (give surface or model)")
+    model: CadModel | None = Field(
+        None, description="the definition: a model (give surface or model); its faces are compared inside their loops"
+    )
+    tolerance: float | None = Field(
+        None,
+        gt=0,
+        allow_inf_nan=False,
+        description="absolute pass/fail tolerance, model units; default 1e-6 x the definition's size (the "
+        "bounding-box diagonal of its control points)",
+    )
+    samples: int = Field(
+        33,
+        ge=2,
+        description="grid values per direction on each face of the definition (and of a B-rep artifact), "
+        "boundaries included, plus as many points along each loop curve; at most max_compare_samples",
+    )
+    format: Literal["step", "iges", "brep", "stl", "obj", "ply"] | None = Field(
+        None, description="the artifact's format; default: the file name's extension, else detected from the bytes"
+    )
+
+
+class DeviationFigures(BaseModel):
+    max: float = Field(description="the largest distance, model units")
+    rms: float
+    count: int = Field(description="points measured")
+    at: dict[str, Any] = Field(
+        default_factory=dict,
+        description="where the largest occurs: point, foot (the closest point), distance; onto the definition: "
+        "field (its face), params, on_boundary (the foot is on the face's loops); onto a B-rep artifact: "
+        "artifact_field, artifact_params, and the sample's definition_field and definition_params; onto a "
+        "mesh: triangle (its index in the file)",
+    )
+
+
+class CompareFaceFigures(BaseModel):
+    field: str = Field(description="the definition's face: model.bodies.<b>.faces.<f>, or surface")
+    name: str | None = None
+    kind: str
+    max: float = Field(description="the larger of the face's two directions")
+    rms: float
+    count: int
+    passed: bool
+    artifact_to_definition: DeviationFigures = Field(description="the artifact's points nearest to this face")
+    definition_to_artifact: DeviationFigures = Field(description="this face's samples")
+
+
+class CompareMap(BaseModel):
+    points: list[tuple[float, float, float]] = Field(description="samples of the definition")
+    deviation: list[float] = Field(description="each sample's distance to the artifact")
+    params: list[tuple[float, float]]
+    faces: list[str] = Field(description="each sample's face")
+    total: int = Field(description="samples measured (the map holds at most max_compare_map_points of them)")
+
+
+class CompareResponse(BaseModel):
+    passed: bool = Field(description="both directions' max within the tolerance")
+    tolerance: float
+    size: float = Field(description="the definition's size (bounding-box diagonal of its control points)")
+    samples: int
+    units: str = Field(description="the definition's model units; a STEP or IGES file's lengths as OCCT reads them")
+    max: float = Field(description="the larger of the two directions' max")
+    artifact_to_definition: DeviationFigures
+    definition_to_artifact: DeviationFigures
+    faces: list[CompareFaceFigures] = Field(description="per face of the definition (one, field surface, for a surface)")
+    deviation_map: CompareMap
+    artifact: dict[str, Any] = Field(
+        description="what the file holds: format, kind (brep or mesh); bodies, faces, source_types, converted_faces, "
+        "approximated_faces, failed_faces, warnings, tolerance (B-rep); vertices, triangles (mesh)"
+    )
+    method: dict[str, str] = Field(description="how each direction was measured")
+    uncertainty: dict[str, float] = Field(
+        description="definition_spacing, artifact_spacing: the largest distance between neighbouring grid samples "
+        "(a deviation narrower than this may fall between samples); definition_boundary_chord, "
+        "artifact_boundary_chord: the chord error of the face boundaries used where a foot fell outside the loops"
     )
 
 

@@ -43,6 +43,13 @@ class Settings:
     #: points of one /v1/operations/project request (measured: about 0.2-0.8 ms a point on this 2-core
     #: machine under load, so 20,000 points stay well inside the job deadline).
     max_project_points: int = 20_000
+    #: /v1/compare: grid values per direction on each face (the definition's, and a B-rep artifact's).
+    max_compare_samples: int = 129
+    #: /v1/compare: points measured in one direction (the definition's samples; the artifact's samples, or a
+    #: mesh's vertices + triangle centroids), counted before any distance (about 0.3-0.6 ms a point projected).
+    max_compare_points: int = 40_000
+    #: /v1/compare: points of the answer's deviation map (evenly thinned beyond).
+    max_compare_map_points: int = 10_000
     #: cross-check samples (the grid merged with the knot lines) OCCT evaluates in one request.
     max_check_points: int = 40_000
     #: cross-check work: samples x basis products of OCCT's and the native evaluator (service.budget.check_work).
@@ -166,6 +173,16 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
         "422 too_expensive",
     ),
     "max_project_points": ("points of one /v1/operations/project request", "422 too_many_points"),
+    "max_compare_samples": (
+        "grid values per direction on each face of a /v1/compare (the definition's and a B-rep artifact's)",
+        "422 too_many_samples (field samples)",
+    ),
+    "max_compare_points": (
+        "points of one /v1/compare direction: the definition's samples (faces x samples^2 + loop points), the "
+        "artifact's samples, or a mesh's vertices + triangles, counted before any distance",
+        "422 too_many_points (field samples or file)",
+    ),
+    "max_compare_map_points": ("points of a /v1/compare deviation map (evenly thinned beyond)", "-"),
     "max_check_points": ("cross-check samples (the grid merged with the knot lines)", "422 too_expensive"),
     "max_check_work": (
         "cross-check work, estimated before it starts: samples x (OCCT's (p+1)(q+1) + the native evaluator's; "

@@ -5,6 +5,7 @@
 - ``conversion``: ``/v1/convert``, ``/v1/crosscheck``;
 - ``exchange``: ``/v1/export/{format}``, ``/v1/import``, ``/v1/ffd/mesh``;
 - ``analysis``: ``/v1/operations/project``;
+- ``compare``: ``/v1/compare`` (a definition against an uploaded artifact);
 - ``operations``: ``/v1/operations/*``.
 
 Their dependencies (the settings, the pool) come through ``_common``'s ``Depends``; a request's surface
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from . import analysis, conversion, evaluation, exchange, meta, operations
+from . import analysis, compare, conversion, evaluation, exchange, meta, operations
 
 __all__ = ["ROUTERS"]
 
@@ -25,6 +26,7 @@ ROUTERS: tuple[APIRouter, ...] = (
     evaluation.router,
     conversion.router,
     exchange.router,
+    compare.router,
     analysis.router,  # before operations: its /v1/operations/{op} catch-all would answer 404 for project
     operations.router,
 )
