@@ -152,10 +152,12 @@ def test_page_is_built_and_every_asset_is_served_without_outside_urls(server: st
         assert _outside_urls(data.decode()) == [], ref
     # the bundle carries three.js (vendored at build time, not fetched)
     assert b"WebGLRenderer" in _get(server + "/assets/app.js")[2] or b"WebGL" in _get(server + "/assets/app.js")[2]
-    # every file the build wrote is served, and none has an outside address
+    # every file the build wrote is served, and none has an outside address (but the licences' own texts, which
+    # cite theirs: a page never loads them)
     for path in (STATIC / "assets").rglob("*"):
         if path.is_file():
-            assert _outside_urls(path.read_text(errors="replace")) == [], path
+            if path.name != "LICENSES.txt":
+                assert _outside_urls(path.read_text(errors="replace")) == [], path
             assert _get(f"{server}/assets/{path.relative_to(STATIC / 'assets').as_posix()}")[0] == 200
 
 
@@ -1701,4 +1703,198 @@ def test_a_model_of_many_faces_loads_colours_and_picks(browser: Session, shots: 
     finally:
         page.unroute("**/v1/export/glb", glb_route)
         page.unroute("**/v1/crosscheck", crosscheck_route)
+    assert _script_errors(browser) == []
+
+
+# ---------------------------------------------------------------- evaluations through the binary path (Arrow)
+
+ARROW = "application/vnd.apache.arrow.stream"
+
+
+def _arrow_column(values: list[Any], text: bool = False) -> Any:
+    import pyarrow as pa
+
+    first = next((x for x in values if x is not None), None)
+    if text or isinstance(first, str):
+        return pa.array(values, pa.string())
+    if isinstance(first, list):
+        k = len(first)
+        flat = [c for x in values for c in (x if x is not None else [0.0] * k)]
+        mask = pa.array([x is None for x in values])
+        return pa.FixedSizeListArray.from_arrays(pa.array(flat, pa.float64()), k, mask=mask)
+    return pa.array(values, pa.float64())
+
+
+def _arrow_answer(answer: dict[str, Any], batches: int = 2) -> bytes:
+    """The binary contract's v1/evaluate answer, made with pyarrow from the service's JSON answer: each array field
+    a column of the same name ((n, k) numbers a fixed_size_list<float64>[k], (n,) float64 with nulls), curvature a
+    struct column of its fields, a grid's ``us``/``vs`` (and no ``params``: include_params is false) and every
+    other field in the schema metadata ``surfbridge``; written as ``batches`` record batches (the page must read
+    a chunked stream as well as the one batch the service writes)."""
+    import pyarrow as pa
+
+    n = len(answer["points"])
+    meta: dict[str, Any] = {}
+    columns: dict[str, Any] = {}
+    for key, value in answer.items():
+        if key == "curvature":
+            fields = {name: _arrow_column(v, text=name in ("status", "reason")) for name, v in value.items()}
+            columns[key] = pa.StructArray.from_arrays(list(fields.values()), names=list(fields))
+        elif isinstance(value, list) and len(value) == n:
+            columns[key] = _arrow_column(value)
+        else:
+            meta[key] = value
+    if "grid" in answer:
+        nv = answer["grid"]["nv"]
+        params = np.asarray(answer["params"])
+        meta["us"], meta["vs"] = params[::nv, 0].tolist(), params[:nv, 1].tolist()
+        del columns["params"]
+    table = pa.table(columns).replace_schema_metadata({"surfbridge": json.dumps(meta)})
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, table.schema) as writer:
+        for batch in table.to_batches(max_chunksize=max(1, -(-n // batches))):
+            writer.write_batch(batch)
+    data: bytes = sink.getvalue().to_pybytes()
+    return data
+
+
+def test_the_arrow_fixture_is_the_json_answer(server: str) -> None:
+    """The fixture the page is fed below holds the service's numbers exactly (read back by pyarrow)."""
+    import pyarrow as pa
+
+    answer = _evaluate(server, {"surface": example("nurbs_wave"), "grid": {"nu": 5, "nv": 4}, "curvature": True})
+    answer["curvature"]["gaussian"][3] = None
+    table = pa.ipc.open_stream(_arrow_answer(answer, batches=3)).read_all()
+    assert table.num_rows == 20 and len(table.to_batches()) == 3
+    assert np.array_equal(np.stack(table.column("points").to_pylist()), np.asarray(answer["points"]))
+    meta = json.loads(table.schema.metadata[b"surfbridge"])
+    assert meta["grid"] == {"nu": 5, "nv": 4} and "params" not in table.column_names
+    params = np.asarray(answer["params"])
+    assert np.array_equal(np.array([[u, v] for u in meta["us"] for v in meta["vs"]]), params)
+    curvature = table.column("curvature").combine_chunks()
+    assert curvature.field("gaussian").to_pylist() == answer["curvature"]["gaussian"]
+    assert curvature.field("status").to_pylist() == answer["curvature"]["status"]
+
+
+def test_the_page_reads_its_evaluations_from_arrow_streams(browser: Session, server: str, shots: Path) -> None:
+    """Every v1/evaluate the page makes asks for Arrow and is answered by the pyarrow fixture of the service's own
+    answer (chunked, curvature a struct column with a null, a grid's us/vs in place of params): the page shows
+    the service's numbers, exactly where it prints them in full."""
+    page = browser.page
+    asked: list[tuple[str, dict[str, Any]]] = []
+    degenerate: dict[str, Any] = {}
+
+    def arrow(r: Any) -> None:
+        body = json.loads(r.request.post_data or "{}")
+        asked.append((r.request.headers.get("accept", ""), body))
+        answer = _evaluate(server, body)
+        if body.get("grid") and body.get("curvature"):
+            # one point without curvature (null), as the service answers a degenerate point
+            k = int(np.argmax(answer["curvature"]["gaussian"]))
+            for name in ("gaussian", "mean", "k1", "k2", "dir1", "dir2"):
+                answer["curvature"][name][k] = None
+            answer["curvature"]["status"][k] = "degenerate"
+            degenerate.update(answer["curvature"])
+        r.fulfill(status=200, body=_arrow_answer(answer), headers={"Content-Type": ARROW})
+
+    def no_projection(r: Any) -> None:
+        problem = {"title": "Unavailable", "status": 503, "code": "unavailable", "detail": "no projection here"}
+        r.fulfill(status=503, body=json.dumps(problem), headers={"Content-Type": "application/problem+json"})
+
+    page.route("**/v1/evaluate", arrow)
+    page.route("**/v1/operations/project", no_projection)
+    try:
+        # a multi-patch surface: its iso lines and its 8 patches' boundaries are drawn from Arrow grids
+        _choose(page, "sphere_octants")
+        grids = [b for _, b in asked if b.get("grid") and not b.get("curvature")]
+        assert len(grids) == 9, asked  # the iso grid, then each patch's boundary grid
+        assert _near(_pixels(page.locator("#view canvas").screenshot()), BOUNDARY, 30).sum() > 200
+        # the curvature map: the legend's range is the fixture's, to the last bit, the null point counted apart
+        _choose(page, "nurbs_wave")
+        _surface_only(page)
+        _map(page, "gaussian")
+        assert page.get_attribute("body", "data-map-state") == "ready", page.inner_text("#legend-note")
+        values = [k for k in degenerate["gaussian"] if k is not None]
+        assert len(values) == 65 * 65 - 1
+        assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
+        assert float(page.get_attribute("#legend", "data-max") or "nan") == max(values)
+        assert "1 degenerate point(s)" in page.inner_text("#legend-note")
+        _map(page, "mean")
+        means = [h for h in degenerate["mean"] if h is not None]
+        assert float(page.get_attribute("#legend", "data-min") or "nan") == min(means)
+        assert float(page.get_attribute("#legend", "data-max") or "nan") == max(means)
+        _map(page, "deviation")
+        # picking: the mesh's own (u, v) where the GLB carries them, else (no projection here) the nearest grid
+        # point's, from the grid answer's us and vs
+        x, y = _view_point(page)
+        picked = _pick_point(page, x, y)
+        uv = [float(picked["u"]), float(picked["v"])]
+        spec = example("nurbs_wave")
+        if picked["(u, v) from"].startswith("nearest of the"):
+            assert uv in _evaluate(server, {"surface": spec, "grid": {"nu": 65, "nv": 65}})["params"]
+        else:
+            assert picked["(u, v) from"] == "the mesh's own (u, v)"
+        want = _evaluate(server, {"surface": spec, "params": [uv], "curvature": True})
+        for c, got in zip("xyz", want["points"][0], strict=True):
+            assert float(picked[c]) == pytest.approx(got, rel=1e-9, abs=1e-12)
+        for key, name in (("gaussian", "Gaussian K"), ("mean", "mean H"), ("k1", "k1"), ("k2", "k2")):
+            assert float(picked[name]) == pytest.approx(want["curvature"][key][0], rel=1e-9, abs=1e-12)
+        assert picked["curvature status"] == want["curvature"]["status"][0]
+        if want["curvature"]["dir1"][0] is not None:
+            assert picked["dir1"] == ", ".join(_fmt4(c) for c in want["curvature"]["dir1"][0])
+        # every evaluation asked for Arrow
+        assert {a for a, _ in asked} == {ARROW}, asked
+        assert len(asked) >= 12
+    finally:
+        page.unroute("**/v1/evaluate", arrow)
+        page.unroute("**/v1/operations/project", no_projection)
+        _lines_back(page)
+    assert _script_errors(browser) == []
+
+
+def _fmt4(x: float) -> str:
+    """A figure as the page's fmt prints it (4 significant digits, or an exponent out of [1e-3, 1e4))."""
+    if x == 0:
+        return "0"
+    if 1e-3 <= abs(x) < 1e4:
+        text = f"{float(f'{x:.4g}')!r}"
+        return text[:-2] if text.endswith(".0") else text
+    mantissa, exp = f"{x:.2e}".split("e")
+    return f"{mantissa}e{int(exp):+d}"
+
+
+def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, server: str) -> None:
+    """Against the service itself: each v1/evaluate of the page asked for Arrow and was answered Arrow, and the
+    curvature map's range is the JSON answer's, bit for bit."""
+    probe = urllib.request.Request(
+        server + "/v1/evaluate",
+        data=json.dumps({"surface": example("twist_net"), "params": [[0.5, 0.5]]}).encode(),
+        headers={"Content-Type": "application/json", "Accept": ARROW},
+        method="POST",
+    )
+    with urllib.request.urlopen(probe, timeout=60) as resp:
+        if not resp.headers.get("content-type", "").startswith(ARROW):
+            pytest.skip("the service does not answer v1/evaluate in Arrow yet (the page falls back to JSON)")
+    page = browser.page
+    seen: list[tuple[str, str, int]] = []
+
+    def on_response(resp: Any) -> None:
+        if resp.url == server + "/v1/evaluate":
+            seen.append((resp.request.headers.get("accept", ""), resp.headers.get("content-type", ""), resp.status))
+
+    page.on("response", on_response)
+    try:
+        _choose(page, "sphere_octants")
+        _choose(page, "nurbs_wave")
+        _map(page, "gaussian")
+        assert page.get_attribute("body", "data-map-state") == "ready", page.inner_text("#legend-note")
+    finally:
+        page.remove_listener("response", on_response)
+        _map(page, "deviation")
+    assert len(seen) >= 11, seen  # two iso grids, eight boundary grids, the curvature grid
+    assert all(a == ARROW and t.startswith(ARROW) and s == 200 for a, t, s in seen), seen
+    body = {"surface": example("nurbs_wave"), "grid": {"nu": 65, "nv": 65}, "curvature": True}
+    values = [k for k in _evaluate(server, body)["curvature"]["gaussian"] if k is not None]
+    assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
+    assert float(page.get_attribute("#legend", "data-max") or "nan") == max(values)
     assert _script_errors(browser) == []

@@ -1,10 +1,11 @@
-// Build the viewer into service/static: index.html, assets/app.js (the page + three.js, bundled and
-// minified by esbuild from node_modules, no network at run time), assets/app.css, assets/LICENSES.txt; and
+// Build the viewer into service/static: index.html, assets/app.js (the page + three.js + apache-arrow, bundled
+// and minified by esbuild from node_modules, no network at run time), assets/app.css, assets/LICENSES.txt (the
+// licence of every package bundled); and
 // docs/: Swagger UI (swagger-ui-dist) and ReDoc (redoc's standalone bundle) as the npm packages ship them, for
 // the service's /docs and /redoc pages (service/viewer.py), with their licences in docs/LICENSES.txt.
 // Usage: npm --prefix web ci && npm --prefix web run build
 import { createHash } from 'node:crypto';
-import { copyFileSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import * as esbuild from 'esbuild';
@@ -35,12 +36,26 @@ let html = readFileSync(join(here, 'src', 'index.html'), 'utf8');
 for (const name of ['app.js', 'app.css']) html = html.replace(`assets/${name}"`, `assets/${name}?v=${digest(name)}"`);
 writeFileSync(join(out, 'index.html'), html);
 
+// the licence (and NOTICE, where a package has one) of every package esbuild took a file from, three.js first
 const three = JSON.parse(readFileSync(join(here, 'node_modules', 'three', 'package.json'), 'utf8'));
-const license = readFileSync(join(here, 'node_modules', 'three', 'LICENSE'), 'utf8');
-writeFileSync(
-  join(assets, 'LICENSES.txt'),
-  `assets/app.js bundles three.js ${three.version}, under the MIT license:\n\n${license}`,
-);
+const bundled = new Set();
+for (const input of Object.keys(result.metafile.inputs)) {
+  const m = /node_modules\/((?:@[^/]+\/)?[^/]+)\//.exec(input);
+  if (m) bundled.add(m[1]);
+}
+const LICENCE_FILES = ['LICENSE', 'LICENSE.txt', 'LICENSE.md', 'NOTICE.txt', 'NOTICE'];
+const notices = [...bundled]
+  .sort((a, b) => (a === 'three' ? -1 : b === 'three' ? 1 : a.localeCompare(b)))
+  .map((name) => {
+    const root = join(here, 'node_modules', name);
+    const meta = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
+    const files = LICENCE_FILES.filter((f) => existsSync(join(root, f)));
+    if (!files.some((f) => f.startsWith('LICENSE'))) throw new Error(`${name}: no licence file to bundle`);
+    const texts = files.map((f) => readFileSync(join(root, f), 'utf8').trim());
+    return `assets/app.js bundles ${name} ${meta.version}, under the ${meta.license} license:\n\n${texts.join('\n\n')}\n`;
+  });
+writeFileSync(join(assets, 'LICENSES.txt'), notices.join('\n' + '-'.repeat(72) + '\n\n'));
+const arrow = JSON.parse(readFileSync(join(here, 'node_modules', 'apache-arrow', 'package.json'), 'utf8'));
 
 // /docs and /redoc: the packages' own prebuilt browser bundles, copied as they are
 const docs = join(out, 'docs');
@@ -77,6 +92,6 @@ writeFileSync(
 
 const bytes = Object.values(result.metafile.outputs).reduce((n, o) => n + o.bytes, 0);
 console.log(
-  `built ${out} (app.js ${(bytes / 1024).toFixed(0)} KiB, three ${three.version}; ` +
+  `built ${out} (app.js ${(bytes / 1024).toFixed(0)} KiB, three ${three.version}, apache-arrow ${arrow.version}; ` +
     `docs: swagger-ui-dist ${pkg('swagger-ui-dist').version}, redoc ${pkg('redoc').version})`,
 );

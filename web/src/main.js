@@ -2,7 +2,7 @@
 // errors by field, pick a model's faces and a surface's points, colour by deviation against the tolerance,
 // curvature or zebra stripes, and compare with another system's file.
 
-import { ApiError, getJSON, postBytes, postFile, postForm, postJSON } from './api.js';
+import { ApiError, getJSON, postArrow, postBytes, postFile, postForm, postJSON, rowOf } from './api.js';
 import { cssDiverging, curvaturePosition, curvatureScale, divergingAt, scaleOf } from './colormap.js';
 import { formatJSON, parseWithSpans, spanOf } from './jsonpos.js';
 import {
@@ -45,13 +45,22 @@ const state = {
   importedPatches: null,
   map: 'deviation', // what colours the surface: deviation, gaussian, mean, zebra, compare, plain
   check: null, // the cross-check's samples {points, deviation, u, v} and its tolerance
-  grid: null, // the iso-line evaluation grid {params, points}
+  grid: null, // the iso-line evaluation grid {meta: {us, vs, ...}, columns: {points, params?}} (postArrow)
   curvature: null, // {key, promise} of the curvature grid of the surface shown
   compare: null, // the last v1/compare answer for what is shown
   picks: 0,
 };
 
 let view = null;
+
+/**
+ * v1/evaluate through the binary path (an Arrow IPC stream): {meta, columns, widths, rows}, each array of the
+ * answer a flat Float64Array (`columns.points`: x, y, z of each point in turn; `columns.curvature.gaussian`, ...).
+ */
+const evaluate = (body) => postArrow('v1/evaluate', body);
+
+/** A number of a column (NaN where the answer has null) as a figure: null for NaN. */
+const valueOf = (x) => (typeof x === 'number' && Number.isNaN(x) ? null : x);
 
 /** More digits, for figures a reader may copy (parameters, coordinates, curvatures). */
 function fmtLong(x) {
@@ -282,7 +291,7 @@ function setMapState(name, note = '') {
 /** The curvature grid of the surface shown (v1/evaluate with "curvature": true), fetched once per surface. */
 function curvatureOf(surface) {
   if (!state.curvature || state.curvature.surface !== surface) {
-    const promise = postJSON('v1/evaluate', {
+    const promise = evaluate({
       surface,
       grid: { nu: CURVATURE_GRID, nv: CURVATURE_GRID },
       curvature: true,
@@ -366,15 +375,15 @@ async function paint() {
     return;
   }
   if (surface !== state.surface || mode !== state.map) return;
-  const values = out.curvature && out.curvature[mode];
-  if (!Array.isArray(values)) {
+  const values = out.columns.curvature && out.columns.curvature[mode];
+  if (!(values instanceof Float64Array) || !out.columns.points) {
     view.setSamples(null);
     setMapState('error', 'no curvature map: v1/evaluate answered without curvature');
     return;
   }
   const scale = curvatureScale(values, state.size, mode === 'gaussian' ? 2 : 1);
-  const colours = values.map((k) => (typeof k === 'number' ? divergingAt(curvaturePosition(scale, k)) : NULL_RGB));
-  view.setSamples(out.points, colours);
+  const colours = Array.from(values, (k) => (Number.isFinite(k) ? divergingAt(curvaturePosition(scale, k)) : NULL_RGB));
+  view.setSamples(out.columns.points, colours);
   const name = mode === 'gaussian' ? 'Gaussian curvature K' : 'Mean curvature H';
   $('legend-title').textContent = name;
   $('legend-bar').style.background = cssDiverging();
@@ -465,17 +474,23 @@ async function compareFile(file) {
 /** The (u, v) of the evaluation grid's point nearest p (the fallback when no projection answers). */
 function nearestGridParams(p) {
   const g = state.grid;
-  if (!g || !g.points || !g.params) return null;
+  const xyz = g && g.columns.points;
+  if (!xyz) return null;
   let best = -1;
   let bestD = Infinity;
-  g.points.forEach((q, k) => {
-    const d = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 + (q[2] - p[2]) ** 2;
+  for (let k = 0; k < g.rows; k += 1) {
+    const d = (xyz[3 * k] - p[0]) ** 2 + (xyz[3 * k + 1] - p[1]) ** 2 + (xyz[3 * k + 2] - p[2]) ** 2;
     if (d < bestD) {
       bestD = d;
       best = k;
     }
-  });
-  return best >= 0 ? g.params[best] : null;
+  }
+  if (best < 0) return null;
+  if (g.columns.params) return rowOf(g.columns.params, g.widths.params || 2, best);
+  // a grid's answer names its parameters once per direction (us, vs; u index outer)
+  const { us, vs } = g.meta;
+  if (!Array.isArray(us) || !Array.isArray(vs) || us.length * vs.length !== g.rows) return null;
+  return [us[Math.floor(best / vs.length)], vs[best % vs.length]];
 }
 
 /** The cross-check sample nearest p: {deviation, u, v, point}. */
@@ -537,11 +552,11 @@ async function pickPoint(hit) {
   let ev = null;
   if (uv) {
     try {
-      ev = await postJSON('v1/evaluate', { surface, params: [uv], curvature: true });
+      ev = await evaluate({ surface, params: [uv], curvature: true });
     } catch (err) {
       notes.push(`no curvature: ${failureText('v1/evaluate', err)}`);
       try {
-        ev = await postJSON('v1/evaluate', { surface, params: [uv] });
+        ev = await evaluate({ surface, params: [uv] });
       } catch (err2) {
         notes.push(failureText('v1/evaluate', err2));
       }
@@ -550,7 +565,7 @@ async function pickPoint(hit) {
   if (token !== state.picks || surface !== state.surface) return;
   const rows = [];
   if (uv) rows.push(['u', fmtLong(uv[0])], ['v', fmtLong(uv[1])], ['(u, v) from', source]);
-  const xyz = ev && ev.points ? ev.points[0] : null;
+  const xyz = ev ? rowOf(ev.columns.points, 3, 0) : null;
   if (xyz) rows.push(['x', fmtLong(xyz[0])], ['y', fmtLong(xyz[1])], ['z', fmtLong(xyz[2])]);
   if (distance !== null) rows.push(['mesh to surface', fmt(distance)]);
   const sample = nearestSample(xyz || hit.point);
@@ -560,17 +575,20 @@ async function pickPoint(hit) {
     rows.push(['deviation', fmt(sample.deviation), within ? 'ok' : 'bad'], ['tolerance', fmt(tol)]);
     if (sample.u !== null) rows.push(['deviation at sample', `(${fmt(sample.u)}, ${fmt(sample.v)})`]);
   } else notes.push('no deviation: the cross-check did not answer');
-  const c = ev && ev.curvature;
+  const c = ev && ev.columns.curvature;
   if (c) {
+    const first = (column) => (column ? valueOf(column[0]) : null);
     rows.push(
-      ['Gaussian K', fmtLong(c.gaussian[0])],
-      ['mean H', fmtLong(c.mean[0])],
-      ['k1', fmtLong(c.k1[0])],
-      ['k2', fmtLong(c.k2[0])],
+      ['Gaussian K', fmtLong(first(c.gaussian))],
+      ['mean H', fmtLong(first(c.mean))],
+      ['k1', fmtLong(first(c.k1))],
+      ['k2', fmtLong(first(c.k2))],
       ['curvature status', String(c.status ? c.status[0] : '—')],
     );
-    if (c.dir1 && c.dir1[0]) rows.push(['dir1', c.dir1[0].map(fmt).join(', ')]);
-    if (c.dir2 && c.dir2[0]) rows.push(['dir2', c.dir2[0].map(fmt).join(', ')]);
+    const dir1 = rowOf(c.dir1, 3, 0);
+    const dir2 = rowOf(c.dir2, 3, 0);
+    if (dir1) rows.push(['dir1', dir1.map(fmt).join(', ')]);
+    if (dir2) rows.push(['dir2', dir2.map(fmt).join(', ')]);
     if (c.reason && c.reason[0]) notes.push(c.reason[0]);
   }
   figureRows($('pick-figures'), rows);
@@ -642,12 +660,18 @@ async function remesh(deflection) {
 
 // ---------------------------------------------------------------- lines
 
-function gridLines(points, nu, nv, step) {
+/** Every step-th row and column of a grid's points (flat x, y, z, u index outer) as polylines of [x, y, z]. */
+function gridLines(xyz, nu, nv, step) {
+  const at = (i, j) => Array.from(xyz.subarray(3 * (i * nv + j), 3 * (i * nv + j) + 3));
   const lines = [];
-  for (let i = 0; i < nu; i += step) lines.push(points.slice(i * nv, (i + 1) * nv));
+  for (let i = 0; i < nu; i += step) {
+    const line = [];
+    for (let j = 0; j < nv; j += 1) line.push(at(i, j));
+    lines.push(line);
+  }
   for (let j = 0; j < nv; j += step) {
     const line = [];
-    for (let i = 0; i < nu; i += 1) line.push(points[i * nv + j]);
+    for (let i = 0; i < nu; i += 1) line.push(at(i, j));
     lines.push(line);
   }
   return lines;
@@ -658,10 +682,10 @@ async function patchBoundaries(patches) {
   const todo = patches.slice(0, MAX_BOUNDARY_PATCHES);
   for (let k = 0; k < todo.length; k += 8) {
     const batch = todo.slice(k, k + 8).map((patch) =>
-      postJSON('v1/evaluate', { surface: patch, grid: { nu: BOUNDARY_GRID, nv: BOUNDARY_GRID } }),
+      evaluate({ surface: patch, grid: { nu: BOUNDARY_GRID, nv: BOUNDARY_GRID } }),
     );
     for (const out of await Promise.all(batch)) {
-      lines.push(...gridLines(out.points, BOUNDARY_GRID, BOUNDARY_GRID, BOUNDARY_GRID - 1));
+      lines.push(...gridLines(out.columns.points, BOUNDARY_GRID, BOUNDARY_GRID, BOUNDARY_GRID - 1));
     }
   }
   return lines;
@@ -680,7 +704,7 @@ async function show(surface, { fit = true } = {}) {
   const [conv, check, iso] = await Promise.allSettled([
     postJSON('v1/convert', { surface }),
     postJSON('v1/crosscheck', { surface, deviation_map: true, operations: false }),
-    postJSON('v1/evaluate', { surface, grid: { nu: ISO_GRID, nv: ISO_GRID } }),
+    evaluate({ surface, grid: { nu: ISO_GRID, nv: ISO_GRID } }),
   ]);
   const failures = [conv, check, iso].filter((r) => r.status === 'rejected').map((r) => r.reason);
   state.check = null;
@@ -714,8 +738,8 @@ async function show(surface, { fit = true } = {}) {
   }
   state.grid = iso.status === 'fulfilled' ? iso.value : null;
   if (iso.status === 'fulfilled') {
-    const g = iso.value.grid || { nu: ISO_GRID, nv: ISO_GRID };
-    view.setPolylines('iso', gridLines(iso.value.points, g.nu, g.nv, ISO_STEP));
+    const g = iso.value.meta.grid || { nu: ISO_GRID, nv: ISO_GRID };
+    view.setPolylines('iso', gridLines(iso.value.columns.points, g.nu, g.nv, ISO_STEP));
   }
   if (failures.length) {
     const seen = new Set();

@@ -105,28 +105,32 @@ function zebraMaterial() {
  * samples spread over a surface, so that colouring a large mesh stays linear in its vertices.
  */
 export class Nearest {
+  /** `points`: flat x, y, z coordinates (a Float64Array of an Arrow answer's column) or [[x, y, z], ...]. */
   constructor(points) {
-    this.points = points;
+    const xyz = ArrayBuffer.isView(points) ? points : Float64Array.from(points.flat());
+    this.xyz = xyz;
+    this.count = Math.floor(xyz.length / 3);
     const lo = [Infinity, Infinity, Infinity];
     const hi = [-Infinity, -Infinity, -Infinity];
-    for (const p of points) for (let j = 0; j < 3; j += 1) {
-      lo[j] = Math.min(lo[j], p[j]);
-      hi[j] = Math.max(hi[j], p[j]);
+    for (let k = 0; k < 3 * this.count; k += 1) {
+      const j = k % 3;
+      lo[j] = Math.min(lo[j], xyz[k]);
+      hi[j] = Math.max(hi[j], xyz[k]);
     }
     const span = hi.map((h, j) => Math.max(h - lo[j], 0));
     const diag = Math.hypot(...span) || 1;
     // cells of about one point each on a surface (points ~ area / cell^2)
-    const cell = Math.max(diag / Math.max(1, Math.sqrt(points.length)), diag * 1e-6);
+    const cell = Math.max(diag / Math.max(1, Math.sqrt(this.count)), diag * 1e-6);
     this.lo = lo;
     this.cell = cell;
     this.dims = span.map((x) => Math.max(1, Math.floor(x / cell) + 1));
     this.buckets = new Map();
-    points.forEach((p, k) => {
-      const key = this.key(this.index(p[0], p[1], p[2]));
+    for (let k = 0; k < this.count; k += 1) {
+      const key = this.key(this.index(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]));
       const b = this.buckets.get(key);
       if (b) b.push(k);
       else this.buckets.set(key, [k]);
-    });
+    }
   }
 
   index(x, y, z) {
@@ -139,7 +143,7 @@ export class Nearest {
 
   /** The index of the point nearest (x, y, z), or -1 when there are none. */
   query(x, y, z) {
-    if (!this.points.length) return -1;
+    if (!this.count) return -1;
     const c = this.index(x, y, z);
     let best = -1;
     let bestD = Infinity;
@@ -156,8 +160,8 @@ export class Nearest {
             const b = this.buckets.get(this.key([i, j, k]));
             if (!b) continue;
             for (const s of b) {
-              const p = this.points[s];
-              const d = (p[0] - x) ** 2 + (p[1] - y) ** 2 + (p[2] - z) ** 2;
+              const p = this.xyz;
+              const d = (p[3 * s] - x) ** 2 + (p[3 * s + 1] - y) ** 2 + (p[3 * s + 2] - z) ** 2;
               if (d < bestD) {
                 bestD = d;
                 best = s;
@@ -421,8 +425,8 @@ export class View {
     this.render();
   }
 
-  /** Colour the mesh by samples: `points` [[x, y, z]..] and their `colours` [[r, g, b]..] (0..1, sRGB);
-   * null for the plain surface colour. */
+  /** Colour the mesh by samples: `points` [[x, y, z]..] or their flat coordinates (a Float64Array), and their
+   * `colours` [[r, g, b]..] (0..1, sRGB); null for the plain surface colour. */
   setSamples(points, colours) {
     // colours are given in sRGB (as CSS and CAD files give them); vertex colours are linear
     const linear = (c) => (c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
