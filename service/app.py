@@ -58,13 +58,16 @@ def worker_memory_limit_mb(settings: Settings, machine_mb: float | None = None) 
 
 def make_pool(settings: Settings) -> Pool:
     """The job runner the settings ask for (supervised processes, or inline when workers = 0), running
-    ``service.jobs``.
+    ``service.jobs``. It never waits for a worker: the caller (the lifespan) binds its socket at once.
 
-    The compiled evaluation kernels are compiled (first run on a machine, ~25 s) or loaded from their
-    cache here, once, before any worker starts: the workers then load them from the cache.
+    With workers, the server process never compiles the kernels: the first general worker starts alone and
+    compiles them into their cache in its warm-up (first run on a machine: 25-60 s) or loads them, and the
+    other workers start once it is ready and load the cache (``PoolConfig.first_alone``). Until then
+    ``/readyz`` answers 503 and jobs wait for a worker up to their deadline (``WorkerPool``'s *Bounded
+    waits*). Inline (workers = 0), the kernels are compiled or loaded here, before the pool is answered.
     """
-    converters.warm()
     if settings.workers <= 0:
+        converters.warm()
         return InlinePool(jobs.run)
     config = PoolConfig(
         workers=settings.workers,
@@ -76,6 +79,7 @@ def make_pool(settings: Settings) -> Pool:
         max_queue=settings.max_queue,
         queue_timeout=settings.queue_timeout,
         startup_timeout=settings.startup_timeout,
+        first_alone=True,
     )
     return WorkerPool(jobs.run, config, jobs.warm_up)
 

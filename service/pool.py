@@ -142,6 +142,10 @@ class PoolConfig:
     startup_timeout: float = 60.0
     #: the Retry-After of a PoolBusy answer, seconds.
     retry_after: int = 2
+    #: start one general worker alone and the others once it is ready: on a fresh machine the first one
+    #: compiles the kernels into their cache (its warm-up) and the others load them, instead of every worker
+    #: compiling the same kernels at once. The pool's constructor never waits either way.
+    first_alone: bool = False
 
 
 #: the prefix of every worker's temporary directory: ``surfbridge-worker-<server pid>-<random>``.
@@ -435,15 +439,32 @@ class WorkerPool:
         self._executor = ThreadPoolExecutor(max_workers=sum(self._lanes.values()) + 2, thread_name_prefix="pool")
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0, "retries": 0, "busy": 0}
         clean_stale_temp_dirs()
-        for lane, count in self._lanes.items():
-            for _ in range(count):
-                self._spawn(lane)
+        if self.config.first_alone:
+            # the others are counted as starting from now, so that early jobs wait for them (*Bounded waits*)
+            rest = [lane for lane, count in self._lanes.items() for _ in range(count)][1:]
+            for lane in rest:
+                self._starting[lane] += 1
+            self._spawn("any", then=rest)
+        else:
+            for lane, count in self._lanes.items():
+                for _ in range(count):
+                    self._spawn(lane)
 
     # ------------------------------------------------------------------ workers joining and leaving
 
-    def _spawn(self, lane: str, delay: float = 0.0, retire: _Worker | None = None) -> None:
+    def _spawn(
+        self, lane: str, delay: float = 0.0, retire: _Worker | None = None, then: list[str] | None = None
+    ) -> None:
         """Start a worker in the background; it joins the pool once ready (retried until it is). ``retire``
-        (a worker being recycled) serves on until then and is stopped once the new worker has joined."""
+        (a worker being recycled) serves on until then and is stopped once the new worker has joined. ``then``:
+        the lanes of workers to start once this one is ready (``first_alone``; already counted as starting)."""
+
+        def start_rest() -> None:
+            for other in then or ():
+                if not self._closed:
+                    self._spawn(other)  # counts it as starting again before the count below drops
+                with self._lock:
+                    self._starting[other] -= 1
 
         def start() -> None:
             wait = delay
@@ -464,6 +485,7 @@ class WorkerPool:
                             self._idle.remove(idle_old)
                         if retire is not None:
                             retire.retired = True  # a busy one is stopped when its job ends (``_release``)
+                    start_rest()
                     self._release(w)
                     if idle_old is not None:
                         idle_old.stop()
@@ -472,6 +494,9 @@ class WorkerPool:
                 wait = min(30.0, max(1.0, 2 * wait))
             with self._lock:
                 self._starting[lane] -= 1
+            with self._lock:
+                for other in then or ():
+                    self._starting[other] -= 1  # closed before the first was ready: never started
 
         with self._lock:
             self._starting[lane] += 1

@@ -103,6 +103,12 @@ class Settings:
 
     @classmethod
     def from_env(cls, environ: dict[str, str] | None = None) -> Settings:
+    #: items (non-blank lines) of one POST /v1/batch -> 422 too_many_items.
+    max_batch_items: int = 1000
+    #: bytes of one POST /v1/batch body -> 422 batch_too_large (413 beyond max_body_bytes).
+    max_batch_bytes: int = 16 * 1024 * 1024
+    #: seconds one batch may take: items not started by then are answered 504 batch_deadline in place.
+    max_batch_seconds: float = 600.0
         """Defaults overridden by ``SURFBRIDGE_<FIELD>`` environment variables."""
         env = os.environ if environ is None else environ
         out = cls()
@@ -252,6 +258,13 @@ GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
     "MAX_POLES_PER_DIRECTION": (limits.MAX_POLES_PER_DIRECTION, "poles along one direction", "too_many_poles"),
     "MAX_POLES": (limits.MAX_POLES, "poles of one surface", "too_many_poles"),
     "MAX_COORDINATE": (limits.MAX_COORDINATE, "|coordinate| of any pole or point", "coordinate_too_large"),
+    "max_batch_items": ("items (non-blank lines) of one POST /v1/batch, counted before any work", "422 too_many_items"),
+    "max_batch_bytes": ("bytes of one POST /v1/batch body (413 beyond `max_body_bytes`)", "422 batch_too_large"),
+    "max_batch_seconds": (
+        "seconds of one batch (its items run `workers` at a time, each under `job_timeout`); items not started "
+        "by then are answered in place",
+        "504 batch_deadline (in the item's result line)",
+    ),
     "MIN_WEIGHT": (limits.MIN_WEIGHT, "smallest weight (weights must be > 0)", "weight_not_positive"),
     "MAX_WEIGHT_RATIO": (limits.MAX_WEIGHT_RATIO, "max(weight) / min(weight)", "weight_ratio_too_large"),
     "MAX_KNOT": (limits.MAX_KNOT, "|knot| of any knot vector (so that every knot range is finite)", "knot_too_large"),

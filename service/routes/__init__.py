@@ -6,7 +6,8 @@
 - ``exchange``: ``/v1/export/{format}``, ``/v1/import``, ``/v1/ffd/mesh``;
 - ``analysis``: ``/v1/operations/project``;
 - ``compare``: ``/v1/compare`` (a definition against an uploaded artifact);
-- ``operations``: ``/v1/operations/*``.
+- ``operations``: ``/v1/operations/*``;
+- ``batch``: ``/v1/batch`` (JSON Lines of the routes above, run as their single requests are).
 
 Their dependencies (the settings, the pool) come through ``_common``'s ``Depends``; a request's surface
 reaches its job through ``_common.job_surface`` only.
@@ -16,7 +17,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from . import analysis, compare, conversion, evaluation, exchange, meta, operations
+from . import analysis, batch, compare, conversion, evaluation, exchange, meta, operations
 
 __all__ = ["ROUTERS"]
 
@@ -29,4 +30,5 @@ ROUTERS: tuple[APIRouter, ...] = (
     compare.router,
     analysis.router,  # before operations: its /v1/operations/{op} catch-all would answer 404 for project
     operations.router,
+    batch.router,
 )
