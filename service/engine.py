@@ -380,7 +380,7 @@ def export(
         from surfbridge.converters.meshing.mesher import free_edges, mesh_patches
 
         nm = mesh_patches(conv.patches, lin, max_triangles=settings.max_triangles)
-        boundary = free_edges(nm.triangles)[0]
+        boundary = free_edges(nm.faces)[0]
         if solid and boundary:
             raise InvalidInput(
                 f"the mesh has {boundary} boundary edges: the surface is not closed, so it bounds no solid",
@@ -391,9 +391,11 @@ def export(
             {
                 "X-Surfbridge-Mesher": "native",
                 # against the patches; an approximate conversion adds its own measured error
-                "X-Surfbridge-Mesh-Bound": repr(float(nm.bound) + (0.0 if conv.exact else float(conv.max_error))),
+                "X-Surfbridge-Mesh-Bound": repr(
+                    float(nm.metadata["bound"]) + (0.0 if conv.exact else float(conv.max_error))
+                ),
                 "X-Surfbridge-Mesh-Free-Edges": str(boundary),
-                "X-Surfbridge-Triangles": str(int(nm.triangles.shape[0])),
+                "X-Surfbridge-Triangles": str(int(nm.faces.shape[0])),
                 "X-Surfbridge-Linear-Deflection": repr(lin),
             }
         )
@@ -413,16 +415,16 @@ def export(
     else:
         assert is_mesh
         m = occt.mesh(shape, lin, ang, relative)
-        if m.triangles.shape[0] > settings.max_triangles:
+        if m.faces.shape[0] > settings.max_triangles:
             raise InvalidInput(
-                f"the mesh has {m.triangles.shape[0]} triangles, over the budget of {settings.max_triangles};"
+                f"the mesh has {m.faces.shape[0]} triangles, over the budget of {settings.max_triangles};"
                 " use a larger linear_deflection",
                 code="triangle_budget",
                 field=("mesh", "linear_deflection"),
             )
         data = occt.mesh_bytes(m, fmt)
         headers["X-Surfbridge-Mesher"] = "brepmesh"
-        headers["X-Surfbridge-Triangles"] = str(int(m.triangles.shape[0]))
+        headers["X-Surfbridge-Triangles"] = str(int(m.faces.shape[0]))
         headers["X-Surfbridge-Linear-Deflection"] = repr(lin)
     return Export(data, media, f"{name}.{ext}", headers)
 
@@ -543,25 +545,24 @@ def _model_mesh(
         from surfbridge.converters.meshing.trimmed import mesh_model
 
         nm = mesh_model(model, lin, max_triangles=settings.max_triangles)
-        parts = [occt.FacePart(f.body, f.face, f.vertices, f.triangles, f.normals) for f in nm.faces]
+        parts = list(nm.faces)
         merged = None
         if nm.fallback:
             parts = sorted(
                 parts + occt.model_face_meshes(built, lin, ang, False, only={(b, f) for b, f, _ in nm.fallback}),
-                key=lambda p: (p.body, p.face),
+                key=lambda p: (int(p.metadata["body"]), int(p.metadata["face"])),
             )
             headers["X-Surfbridge-Mesh-Fallback"] = _header_text(
                 "; ".join(f"bodies.{b}.faces.{f}: {why}" for b, f, why in nm.fallback)
             )
         else:
-            v, t, n, _ = nm.merged()
-            merged = (v, t, n)
+            merged = nm.merged()
         # against the patches; approximate conversions add their own measured error
         approx = max((float(face.surface.to_bspline().max_error) for _, _, face in model.faces()), default=0.0)
         headers["X-Surfbridge-Mesher"] = "native"
         if nm.faces:
             headers["X-Surfbridge-Mesh-Bound"] = repr(float(nm.bound) + approx)
-    count = int(sum(p.triangles.shape[0] for p in parts))
+    count = int(sum(p.faces.shape[0] for p in parts))
     if count > settings.max_triangles:
         raise InvalidInput(
             f"the mesh has {count} triangles, over the budget of {settings.max_triangles};"

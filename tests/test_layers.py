@@ -1,7 +1,8 @@
 """The layer rules: which folder may import what, and an import graph without cycles.
 
 - ``converters`` (outside ``occt/``) imports numpy and the standard library only; numba only in the
-  two compiled-kernel modules (``core/_kernels.py``, ``meshing/kernels.py``).
+  two compiled-kernel modules (``core/_kernels.py``, ``meshing/kernels.py``), trimesh only in the one
+  module of the mesh type (``meshing/mesh.py``).
 - Only ``converters/occt/`` imports OCP, build123d or cadquery.
 - The folders of ``converters`` are floors: a module imports only its own floor or lower ones, and
   no two modules import each other, directly or round a circle (lazy imports in functions count).
@@ -22,6 +23,8 @@ PACKAGES = {
 }
 ALLOWED = {"numpy", "surfbridge", "__future__"} | set(sys.stdlib_module_names)
 KERNEL_MODULES = {"converters/core/_kernels.py", "converters/meshing/kernels.py"}
+#: the mesh type (trimesh.Trimesh) is made and written in this module alone
+MESH_TYPE_MODULE = "converters/meshing/mesh.py"
 #: converters' floors, lowest first: each may import its own floor and those below it
 FLOORS = [
     {"core"},
@@ -95,7 +98,12 @@ def test_converters_import_numpy_and_stdlib_only() -> None:
     bad = {}
     for p in files:
         rel = p.relative_to(ROOT).as_posix()
-        extra = _top_imports(p) - ALLOWED - ({"numba"} if rel in KERNEL_MODULES else set())
+        extra = (
+            _top_imports(p)
+            - ALLOWED
+            - ({"numba"} if rel in KERNEL_MODULES else set())
+            - ({"trimesh"} if rel == MESH_TYPE_MODULE else set())
+        )
         if extra:
             bad[rel] = sorted(extra)
     assert bad == {}

@@ -4,6 +4,7 @@ closed surfaces, no degenerate triangles, vertices on the surface, input rules a
 from __future__ import annotations
 
 import io
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pytest
@@ -17,38 +18,41 @@ from surfbridge.converters.meshing import mesher
 
 from .conftest import random_nurbs
 
+if TYPE_CHECKING:
+    from trimesh import Trimesh
+
 
 def _lattice(n: int) -> np.ndarray:
     """Barycentric lattice points of a triangle (corners included): (k, 3)."""
     return np.array([(i / n, j / n, (n - i - j) / n) for i in range(n + 1) for j in range(n + 1 - i)])
 
 
-def same_parameter_deviation(patches: list[BSplineSurface], m: mesher.Mesh, n: int = 6) -> float:
+def same_parameter_deviation(patches: list[BSplineSurface], m: Trimesh, n: int = 6) -> float:
     """Max over lattice points of every triangle of |T(x) - S(x)|, S evaluated by the patch's own
     Cox-de Boor evaluator at the interpolated parameters (what the bound certifies)."""
     lam = _lattice(n)
     worst = 0.0
-    assert m.corner_uv is not None and m.face_index is not None
+    corner_uv, face_index = m.metadata["corner_uv"], m.metadata["face_index"]
     for k, s in enumerate(patches):
-        t = np.flatnonzero(m.face_index == k)
+        t = np.flatnonzero(face_index == k)
         if t.size == 0:
             continue
-        x = np.einsum("pi,tic->tpc", lam, m.vertices[m.triangles[t]]).reshape(-1, 3)
-        uv = np.einsum("pi,tic->tpc", lam, m.corner_uv[t]).reshape(-1, 2)
+        x = np.einsum("pi,tic->tpc", lam, m.vertices[m.faces[t]]).reshape(-1, 3)
+        uv = np.einsum("pi,tic->tpc", lam, corner_uv[t]).reshape(-1, 2)
         pts = s.derivatives(uv[:, 0], uv[:, 1], 0)[:, 0, 0]
         worst = max(worst, float(np.linalg.norm(pts - x, axis=1).max()))
     return worst
 
 
-def vertex_error(patches: list[BSplineSurface], m: mesher.Mesh) -> float:
+def vertex_error(patches: list[BSplineSurface], m: Trimesh) -> float:
     """Max distance between each triangle corner and the surface at that corner's parameters."""
     worst = 0.0
-    assert m.corner_uv is not None and m.face_index is not None
+    corner_uv, face_index = m.metadata["corner_uv"], m.metadata["face_index"]
     for k, s in enumerate(patches):
-        t = np.flatnonzero(m.face_index == k)
-        uv = m.corner_uv[t].reshape(-1, 2)
+        t = np.flatnonzero(face_index == k)
+        uv = corner_uv[t].reshape(-1, 2)
         pts = s.derivatives(uv[:, 0], uv[:, 1], 0)[:, 0, 0]
-        worst = max(worst, float(np.abs(pts - m.vertices[m.triangles[t]].reshape(-1, 3)).max()))
+        worst = max(worst, float(np.abs(pts - m.vertices[m.faces[t]].reshape(-1, 3)).max()))
     return worst
 
 
@@ -75,10 +79,10 @@ def test_bound_holds_on_random_nurbs(p: int, q: int, rational: bool, seed: int) 
         d = rel * size
         m = mesher.mesh_patches([s], d)
         dev = same_parameter_deviation([s], m)
-        assert m.bound <= d
-        assert dev <= m.bound, (p, q, rational, rel, dev, m.bound)
+        assert m.metadata["bound"] <= d
+        assert dev <= m.metadata["bound"], (p, q, rational, rel, dev, m.metadata["bound"])
         # the bound is not vacuous: the measured deviation is a sizeable part of it
-        assert dev >= 0.1 * m.bound, (dev, m.bound)
+        assert dev >= 0.1 * m.metadata["bound"], (dev, m.metadata["bound"])
         assert vertex_error([s], m) <= 1e-12 * size
 
 
@@ -88,8 +92,8 @@ def test_bound_holds_on_examples(name: str) -> None:
     d = 2e-3 * size
     m = mesher.mesh_patches(patches, d)
     dev = same_parameter_deviation(patches, m)
-    assert dev <= m.bound <= d
-    assert dev >= 0.1 * m.bound
+    assert dev <= m.metadata["bound"] <= d
+    assert dev >= 0.1 * m.metadata["bound"]
     assert vertex_error(patches, m) <= 1e-12 * size
 
 
@@ -111,9 +115,9 @@ def test_every_example_meshes_within_its_bound(name: str) -> None:
     patches, size = _patches(name)
     d = 1e-2 * size
     m = mesher.mesh_patches(patches, d)
-    assert m.triangles.shape[0] > 0
+    assert m.faces.shape[0] > 0
     dev = same_parameter_deviation(patches, m)
-    assert dev <= m.bound <= d
+    assert dev <= m.metadata["bound"] <= d
     # degree-5 nets subdivided into pieces round to a few 1e-12 x size (inside the bound's weld allowance)
     assert vertex_error(patches, m) <= 1e-11 * size
 
@@ -174,8 +178,8 @@ def test_parameter_triangles_tile_each_patch(name: str, poles: bool) -> None:
     domain's: with shared edges, the triangles tile each parameter domain exactly once."""
     patches, size = _patches(name)
     m = mesher.mesh_patches(patches, 2e-3 * size)
-    assert m.corner_uv is not None and m.face_index is not None
-    cu = m.corner_uv
+    corner_uv, face_index = m.metadata["corner_uv"], m.metadata["face_index"]
+    cu = corner_uv
     area = 0.5 * (
         (cu[:, 1, 0] - cu[:, 0, 0]) * (cu[:, 2, 1] - cu[:, 0, 1])
         - (cu[:, 1, 1] - cu[:, 0, 1]) * (cu[:, 2, 0] - cu[:, 0, 0])
@@ -183,7 +187,7 @@ def test_parameter_triangles_tile_each_patch(name: str, poles: bool) -> None:
     assert area.min() > 0.0
     for k, s in enumerate(patches):
         (u0, u1), (v0, v1) = s.domain()
-        total = float(area[m.face_index == k].sum())
+        total = float(area[face_index == k].sum())
         full = (u1 - u0) * (v1 - v0)
         assert total <= full * (1 + 1e-12)
         # triangles dropped at collapsed edges (zero 3-D area) are the only missing parameter area
@@ -195,8 +199,7 @@ def test_random_nurbs_tiling_is_exact() -> None:
     for rational in (True, False):
         s = random_nurbs(rng, 3, 2, rational=rational, spans=3)
         m = mesher.mesh_patches([s], 3e-3 * _size([s]))
-        cu = m.corner_uv
-        assert cu is not None
+        cu = m.metadata["corner_uv"]
         area = 0.5 * (
             (cu[:, 1, 0] - cu[:, 0, 0]) * (cu[:, 2, 1] - cu[:, 0, 1])
             - (cu[:, 1, 1] - cu[:, 0, 1]) * (cu[:, 2, 0] - cu[:, 0, 0])
@@ -204,7 +207,7 @@ def test_random_nurbs_tiling_is_exact() -> None:
         (u0, u1), (v0, v1) = s.domain()
         assert area.min() > 0.0
         assert abs(area.sum() - (u1 - u0) * (v1 - v0)) <= 1e-12
-        assert mesher.free_edges(m.triangles)[1] == 0
+        assert mesher.free_edges(m.faces)[1] == 0
 
 
 # ------------------------------------------------------------------ watertight, degenerate edges, normals
@@ -216,11 +219,11 @@ def test_closed_surfaces_are_watertight(name: str, euler: int) -> None:
 
     patches, size = _patches(name)
     m = mesher.mesh_patches(patches, 1e-3 * size)
-    assert mesher.free_edges(m.triangles) == (0, 0)
-    t = m.triangles
+    assert mesher.free_edges(m.faces) == (0, 0)
+    t = m.faces
     edges = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), 1), axis=0)
-    assert m.vertices.shape[0] - edges.shape[0] + m.triangles.shape[0] == euler
-    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.triangles), process=False)
+    assert m.vertices.shape[0] - edges.shape[0] + m.faces.shape[0] == euler
+    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.faces), process=False)
     assert tm.is_watertight and tm.is_winding_consistent
 
 
@@ -228,43 +231,43 @@ def test_sphere_vertices_normals_and_no_degenerate_triangles() -> None:
     spec = example("sphere_octants")
     center, radius = np.array(spec["center"]), float(spec["radius"])
     patches, size = _patches("sphere_octants")
-    m = mesher.mesh_patches(patches, 1e-3 * size, normals=True)
+    m = mesher.mesh_patches(patches, 1e-3 * size)
     r = np.linalg.norm(m.vertices - center, axis=1)
     assert np.abs(r - radius).max() <= 1e-12 * size
-    assert m.normals is not None
+    normals = m.vertex_normals
     radial = (m.vertices - center) / r[:, None]
-    dots = (m.normals * radial).sum(axis=1)
+    dots = (normals * radial).sum(axis=1)
     # every normal is the sphere's (one orientation for all, the poles included)
     assert np.abs(np.abs(dots) - 1.0).max() < 1e-6 or np.abs(dots).min() > 0.999
     assert np.all(np.sign(dots) == np.sign(dots[0]))
-    e1 = m.vertices[m.triangles[:, 1]] - m.vertices[m.triangles[:, 0]]
-    e2 = m.vertices[m.triangles[:, 2]] - m.vertices[m.triangles[:, 0]]
+    e1 = m.vertices[m.faces[:, 1]] - m.vertices[m.faces[:, 0]]
+    e2 = m.vertices[m.faces[:, 2]] - m.vertices[m.faces[:, 0]]
     fn = np.cross(e1, e2)
     area = 0.5 * np.linalg.norm(fn, axis=1)
     assert area.min() > 1e-10 * size**2
     # triangles wind the same way as the vertex normals
-    centroid_n = m.normals[m.triangles].sum(axis=1)
+    centroid_n = m.vertex_normals[m.faces].sum(axis=1)
     assert np.all((fn * centroid_n).sum(axis=1) > 0)
     # the mesh encloses nearly the sphere's volume (a chordal mesh is inside, within the bound)
-    vol = abs(np.einsum("ij,ij->i", m.vertices[m.triangles[:, 0]] - center, fn).sum()) / 6.0
+    vol = abs(np.einsum("ij,ij->i", m.vertices[m.faces[:, 0]] - center, fn).sum()) / 6.0
     full = 4.0 / 3.0 * np.pi * radius**3
-    assert full * (1.0 - 3.0 * m.bound / radius) <= vol <= full
+    assert full * (1.0 - 3.0 * m.metadata["bound"] / radius) <= vol <= full
 
 
 def test_collapsed_pole_rows_leave_a_fan() -> None:
     """hemisphere_bezier has two pole rows: the pole is one vertex, no triangle has zero area."""
     patches, size = _patches("hemisphere_bezier")
-    m = mesher.mesh_patches(patches, 1e-3 * size, normals=True)
+    m = mesher.mesh_patches(patches, 1e-3 * size)
     for pole in ([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]):
         hits = np.flatnonzero(np.linalg.norm(m.vertices - np.array(pole), axis=1) < 1e-12)
         assert hits.size == 1
-    e1 = m.vertices[m.triangles[:, 1]] - m.vertices[m.triangles[:, 0]]
-    e2 = m.vertices[m.triangles[:, 2]] - m.vertices[m.triangles[:, 0]]
+    e1 = m.vertices[m.faces[:, 1]] - m.vertices[m.faces[:, 0]]
+    e2 = m.vertices[m.faces[:, 2]] - m.vertices[m.faces[:, 0]]
     assert (0.5 * np.linalg.norm(np.cross(e1, e2), axis=1)).min() > 1e-10 * size**2
-    assert m.normals is not None and np.all(np.isfinite(m.normals))
-    np.testing.assert_allclose(np.linalg.norm(m.normals, axis=1), 1.0, atol=1e-12)
+    assert np.all(np.isfinite(m.vertex_normals))
+    np.testing.assert_allclose(np.linalg.norm(m.vertex_normals, axis=1), 1.0, atol=1e-12)
     # the free edges are the half great circle y = 0 only
-    tri = m.triangles
+    tri = m.faces
     e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
     uniq, counts = np.unique(e, axis=0, return_counts=True)
     free = uniq[counts == 1]
@@ -275,21 +278,21 @@ def test_collapsed_pole_rows_leave_a_fan() -> None:
 def test_periodic_patch_is_closed_across_its_seam() -> None:
     patches, size = _patches("periodic_tube")
     m = mesher.mesh_patches(patches, 1e-3 * size)
-    assert m.uv is not None
-    tri = m.triangles
+    uv = m.visual.uv
+    tri = m.faces
     e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
     uniq, counts = np.unique(e, axis=0, return_counts=True)
     assert counts.max() == 2
     (v0, v1) = patches[0].domain()[1]
-    ends = m.uv[uniq[counts == 1].ravel(), 1]
+    ends = uv[uniq[counts == 1].ravel(), 1]
     assert np.all((np.abs(ends - v0) < 1e-12) | (np.abs(ends - v1) < 1e-12))
 
 
 def test_multi_patch_triangles_name_their_patch() -> None:
     patches, size = _patches("sphere_octants")
     m = mesher.mesh_patches(patches, 3e-3 * size)
-    assert m.face_index is not None
-    assert sorted(np.unique(m.face_index).tolist()) == list(range(len(patches)))
+    face_index = m.metadata["face_index"]
+    assert sorted(np.unique(face_index).tolist()) == list(range(len(patches)))
     assert vertex_error(patches, m) <= 1e-12 * size
 
 
@@ -302,8 +305,8 @@ def test_smaller_deflection_more_triangles_and_estimate_is_a_lower_bound() -> No
     for rel in (1e-2, 3e-3, 1e-3):
         m = mesher.mesh_patches([s], rel * size)
         est = mesher.estimate_triangles([s], rel * size)
-        assert est <= m.triangles.shape[0] <= 2 * est
-        counts.append(m.triangles.shape[0])
+        assert est <= m.faces.shape[0] <= 2 * est
+        counts.append(m.faces.shape[0])
     assert counts[0] < counts[1] < counts[2]
 
 
@@ -317,9 +320,9 @@ def test_budget_refused_before_building() -> None:
         mesher.mesh_patches(patches, 1e-10 * size, max_triangles=None)
     assert exc.value.code == "bad_deflection" and exc.value.field == ("mesh", "linear_deflection")
     m = mesher.mesh_patches(patches, 1e-2 * size, max_triangles=2_000_000)
-    assert 0 < m.triangles.shape[0] <= 2_000_000
+    assert 0 < m.faces.shape[0] <= 2_000_000
     with pytest.raises(InvalidInput, match="budget") as exc:
-        mesher.mesh_patches(patches, 1e-2 * size, max_triangles=m.triangles.shape[0] - 1)
+        mesher.mesh_patches(patches, 1e-2 * size, max_triangles=m.faces.shape[0] - 1)
     assert exc.value.code == "triangle_budget"
 
 
@@ -359,9 +362,9 @@ def test_mesh_bytes_accepts_the_native_mesh() -> None:
     patches, size = _patches("sphere_octants")
     m = mesher.mesh_patches(patches, 5e-3 * size)
     for fmt in ("stl", "ply", "obj", "glb"):
-        data = occt.mesh_bytes(m, fmt)  # type: ignore[arg-type]
+        data = occt.mesh_bytes(m, fmt)
         back = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-        assert len(back.faces) == m.triangles.shape[0]  # type: ignore[attr-defined]
+        assert len(back.faces) == m.faces.shape[0]
 
 
 def _closest_deviation(s: BSplineSurface, vertices: np.ndarray, triangles: np.ndarray, corner_uv: np.ndarray) -> float:
@@ -417,15 +420,12 @@ def test_fewer_triangles_than_brepmesh_at_its_measured_deviation() -> None:
 
     s = _bench_reference()
     bm = occt.mesh(occt.make_shape([s]), 1e-3, 0.5)
-    assert bm.uv is not None
-    dev_b = _closest_deviation(s, bm.vertices, bm.triangles, bm.uv[bm.triangles])
+    dev_b = _closest_deviation(s, bm.vertices, bm.faces, bm.visual.uv[bm.faces])
     native = mesher.mesh_patches([s], 1e-3)
-    assert native.corner_uv is not None
-    dev_n = _closest_deviation(s, native.vertices, native.triangles, native.corner_uv)
-    assert dev_n <= native.bound <= 1e-3
+    dev_n = _closest_deviation(s, native.vertices, native.faces, native.metadata["corner_uv"])
+    assert dev_n <= native.metadata["bound"] <= 1e-3
     # one rescale towards BRepMesh's measured deviation (the chord error scales with the deflection)
     scaled = mesher.mesh_patches([s], 1e-3 * dev_b / dev_n * 0.97)
-    assert scaled.corner_uv is not None
-    dev_s = _closest_deviation(s, scaled.vertices, scaled.triangles, scaled.corner_uv)
+    dev_s = _closest_deviation(s, scaled.vertices, scaled.faces, scaled.metadata["corner_uv"])
     assert dev_s <= dev_b, (dev_s, dev_b)
-    assert scaled.triangles.shape[0] <= bm.triangles.shape[0], (scaled.triangles.shape[0], bm.triangles.shape[0])
+    assert scaled.faces.shape[0] <= bm.faces.shape[0], (scaled.faces.shape[0], bm.faces.shape[0])

@@ -247,16 +247,16 @@ def test_the_mesh_of_a_holed_face_stays_out_of_the_hole() -> None:
     face = _square_with_hole(_circle9(0.5, 0.5, 0.25))
     built = occt.model_shape(Model((Body("faces", (face,)),)))
     mesh = occt.mesh(built.shape, 0.002, 0.2)
-    tri = mesh.vertices[mesh.triangles]
+    tri = mesh.vertices[mesh.faces]
     centroids = tri.mean(axis=1)
     dist = np.hypot(centroids[:, 0] - 0.5, centroids[:, 1] - 0.5)
-    assert mesh.triangles.shape[0] > 50
+    assert mesh.faces.shape[0] > 50
     assert dist.min() > 0.25 - 1e-9, f"a triangle's centroid lies in the hole at distance {dist.min():.6g}"
     # the triangles cover the face: their area is the face's within the chords' deviation
     area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum()
     assert area == pytest.approx(1 - math.pi / 16, abs=2 * math.pi * 0.25 * 0.002)
     stl = occt.mesh_bytes(mesh, "stl")
-    assert len(stl) == 84 + 50 * mesh.triangles.shape[0]
+    assert len(stl) == 84 + 50 * mesh.faces.shape[0]
 
 
 def test_a_trimmed_face_on_a_coons_patch_maps_its_loops_affinely() -> None:

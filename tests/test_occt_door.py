@@ -505,15 +505,15 @@ def test_mesh_lies_on_the_surface_within_the_deflection(bicubic: BSplineSurface)
     size = size_of(bicubic)
     deflection = 1e-3 * size
     m = occt.mesh(occt.make_face(bicubic), deflection, 0.5)
-    assert m.triangles.shape[0] > 100 and m.uv is not None and m.face_index is not None
-    assert m.triangles.dtype == np.int64 and m.vertices.dtype == np.float64
-    assert m.triangles.min() == 0 and m.triangles.max() == m.vertices.shape[0] - 1
-    assert np.all(m.face_index == 0)
-    on = np.abs(points(bicubic, m.uv[:, 0], m.uv[:, 1]) - m.vertices).max()
+    assert m.faces.shape[0] > 100 and m.visual.uv is not None and m.metadata["face_index"] is not None
+    assert m.faces.dtype == np.int64 and m.vertices.dtype == np.float64
+    assert m.faces.min() == 0 and m.faces.max() == m.vertices.shape[0] - 1
+    assert np.all(m.metadata["face_index"] == 0)
+    on = np.abs(points(bicubic, m.visual.uv[:, 0], m.visual.uv[:, 1]) - m.vertices).max()
     assert on <= 1e-12 * size, f"vertices leave the surface by {on:.3g}"
-    tri = m.vertices[m.triangles]
+    tri = m.vertices[m.faces]
     centroids = tri.mean(axis=1)
-    dist = closest_distances(bicubic, centroids, m.uv[m.triangles].mean(axis=1))
+    dist = closest_distances(bicubic, centroids, m.visual.uv[m.faces].mean(axis=1))
     assert dist.max() <= deflection, f"centroid {dist.max():.3g} from the surface, deflection {deflection:.3g}"
     assert dist.max() > 0.05 * deflection, "a flat mesh of a curved surface cannot be this close"
 
@@ -522,10 +522,10 @@ def test_mesh_orientation_follows_the_face(bicubic: BSplineSurface) -> None:
     face = occt.make_face(bicubic)
     for shape, sign in ((face, 1.0), (face.Reversed(), -1.0)):
         m = occt.mesh(shape, 2e-3, 0.5)
-        assert m.uv is not None
-        tri = m.vertices[m.triangles]
+        assert m.visual.uv is not None
+        tri = m.vertices[m.faces]
         tn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-        uv = m.uv[m.triangles].mean(axis=1)
+        uv = m.visual.uv[m.faces].mean(axis=1)
         d = bicubic.derivatives(uv[:, 0], uv[:, 1], 1)
         sn = unit_normals(d[:, 1, 0], d[:, 0, 1])
         assert np.all(sign * np.einsum("ij,ij->i", tn, sn) > 0.0)
@@ -539,7 +539,7 @@ def test_mesh_of_a_shell_tags_faces_and_leaves_the_shape_alone(bicubic: BSplineS
 
     shape = occt.make_shape([occt.segment(bicubic, 0.0, 0.45, 0.0, 1.0), occt.segment(bicubic, 0.45, 1.0, 0.0, 1.0)])
     m = occt.mesh(shape, 2e-3, 0.5)
-    assert m.face_index is not None and set(m.face_index.tolist()) == {0, 1}
+    assert set(m.metadata["face_index"].tolist()) == {0, 1}
     from OCP.TopAbs import TopAbs_FACE
     from OCP.TopExp import TopExp_Explorer
 
@@ -561,7 +561,7 @@ def test_closed_shell_makes_an_outward_solid_and_mesh() -> None:
     cube = [bilinear(*(corner[i] for i in q)) for q in quads]  # normals point every which way
     solid = occt.make_solid(occt.make_shape(cube))
     m = occt.mesh(solid, 1e-3, 0.5)
-    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.triangles), process=False)
+    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.faces), process=False)
     tm.merge_vertices()
     assert tm.is_watertight
     assert abs(tm.volume - 1.0) <= 1e-12, "reversed faces must be flipped: the unit cube's signed volume is +1"
@@ -587,14 +587,14 @@ def test_mesh_bytes_parse_back(bicubic: BSplineSurface, fmt: str) -> None:
     m = occt.mesh(bicubic, 2e-3, 0.5)
     data = occt.mesh_bytes(m, fmt)
     back = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-    assert back.faces.shape == m.triangles.shape
+    assert back.faces.shape == m.faces.shape
     if fmt == "stl":  # STL stores each triangle's three corners
-        assert np.allclose(back.vertices.reshape(-1, 3, 3), m.vertices[m.triangles], atol=1e-6)
-        assert data[80:84] == np.uint32(m.triangles.shape[0]).tobytes()  # binary STL header count
+        assert np.allclose(back.vertices.reshape(-1, 3, 3), m.vertices[m.faces], atol=1e-6)
+        assert data[80:84] == np.uint32(m.faces.shape[0]).tobytes()  # binary STL header count
     else:
         assert back.vertices.shape == m.vertices.shape
         assert np.allclose(back.vertices, m.vertices, atol=1e-6)
-        assert np.array_equal(back.faces, m.triangles)
+        assert np.array_equal(back.faces, m.faces)
     with pytest.raises(InvalidInput):
         occt.mesh_bytes(m, "3mf")
 

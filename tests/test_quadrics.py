@@ -200,7 +200,7 @@ def _closed_shell_checks(kernel, shape, radius: float) -> None:  # type: ignore[
     assert props.Mass() == pytest.approx(4 / 3 * math.pi * radius**3, rel=1e-5)
     m = kernel.mesh(shape, 0.005 * radius, 0.3)
     # merge the vertices the faces share along sewn edges; drop the zero-area triangles at the poles
-    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.triangles), process=True, validate=True)
+    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.faces), process=True, validate=True)
     assert tm.is_watertight and tm.is_winding_consistent
     assert tm.volume == pytest.approx(4 / 3 * math.pi * radius**3, rel=2e-2)
 

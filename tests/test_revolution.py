@@ -421,7 +421,7 @@ def test_full_turn_of_a_semicircle_is_a_closed_watertight_sphere(kernel) -> None
     assert shape.ShapeType() == TopAbs_SHELL
     assert BRepCheck_Shell(TopoDS.Shell(shape)).Closed() == BRepCheck_NoError
     m = kernel.mesh(shape, 0.01, 0.3)
-    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.triangles), process=True, validate=True)
+    tm = trimesh.Trimesh(np.array(m.vertices), np.array(m.faces), process=True, validate=True)
     assert tm.is_watertight and tm.is_winding_consistent
 
 

@@ -542,10 +542,10 @@ def test_faces_valid_shell_and_stl(conversion: str, kernel) -> None:  # type: ig
     assert shape.ShapeType() == (TopAbs_FACE if conversion == "degenerate" else TopAbs_SHELL)
     m = kernel.mesh(shape, 1e-3, 0.3)
     verts = np.array(m.vertices)
-    assert len(m.triangles) > 50
+    assert len(m.faces) > 50
     assert np.abs(np.linalg.norm(verts, axis=-1) - 1).max() <= 1e-6
     stl = kernel.mesh_bytes(m, "stl")
-    assert len(stl) == 84 + 50 * len(m.triangles)
+    assert len(stl) == 84 + 50 * len(m.faces)
 
 
 # ----------------------------------------------------------------- parameters: check_params, samples, grid

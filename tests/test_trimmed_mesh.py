@@ -54,8 +54,8 @@ def deviations(model: Any, mm: ModelMesh) -> float:
     """The largest |mesh point - S(its parameters)| / bound over vertices, triangle centroids and edge midpoints."""
     worst = 0.0
     for fm in mm.faces:
-        s = model.bodies[fm.body].faces[fm.face].surface
-        uv, v, t = fm.uv, fm.vertices, fm.triangles
+        s = model.bodies[fm.metadata["body"]].faces[fm.metadata["face"]].surface
+        uv, v, t = np.asarray(fm.visual.uv), np.asarray(fm.vertices), np.asarray(fm.faces)
         pts = [(uv, v)]
         pts.append((uv[t].mean(axis=1), v[t].mean(axis=1)))
         for a, b in ((0, 1), (1, 2), (2, 0)):
@@ -74,10 +74,10 @@ def test_a_plate_with_a_circular_hole_has_the_closed_form_area(d: float) -> None
     (fm,) = mm.faces
     exact = 1.0 - math.pi * R**2
     # the loop polygon is inscribed in the circle: the area is larger, by at most the perimeter x the sagitta
-    err = area(fm.vertices, fm.triangles) - exact
+    err = area(fm.vertices, fm.faces) - exact
     assert 0.0 < err <= 2 * math.pi * R * d, (d, err)
     # no triangle in the hole: every centroid outside the circle less its sagitta, and the hole's polygon
-    c = fm.vertices[fm.triangles].mean(axis=1)
+    c = fm.vertices[fm.faces].mean(axis=1)
     assert np.linalg.norm(c[:, :2] - 0.5, axis=1).min() >= R - d
     assert deviations(model, mm) <= 1.0
 
@@ -88,9 +88,9 @@ def test_two_holes_and_an_offset_hole_tile_the_rest() -> None:
     mm = mesh_model(model, 1e-3)
     (fm,) = mm.faces
     exact = 1.0 - math.pi * sum(r * r for _, _, r in holes)
-    err = area(fm.vertices, fm.triangles) - exact
+    err = area(fm.vertices, fm.faces) - exact
     assert 0.0 < err <= 2 * math.pi * sum(r for _, _, r in holes) * 1e-3
-    c = fm.vertices[fm.triangles].mean(axis=1)[:, :2]
+    c = fm.vertices[fm.faces].mean(axis=1)[:, :2]
     for cx, cy, r in holes:
         assert np.linalg.norm(c - [cx, cy], axis=1).min() >= r - 1e-3
 
@@ -103,24 +103,25 @@ def test_a_curved_patch_with_a_hole_is_within_its_bound_everywhere() -> None:
         assert deviations(model, mm) <= 1.0
         (fm,) = mm.faces
         # no centroid inside the hole, tested in the face's parameters
-        uvc = fm.uv[fm.triangles].mean(axis=1)
+        uvc = fm.visual.uv[fm.faces].mean(axis=1)
         assert np.linalg.norm(uvc - [0.45, 0.55], axis=1).min() >= 0.2 - 0.05
         # the mesh is oriented along du x dv (the face is not reversed): every triangle with parameter area
         # (the ear clipping may leave a flat one where a chain meets a cell side between collinear nodes)
-        q = fm.uv[fm.triangles]
+        q = fm.visual.uv[fm.faces]
         flat = (q[:, 1, 0] - q[:, 0, 0]) * (q[:, 2, 1] - q[:, 0, 1]) == (q[:, 1, 1] - q[:, 0, 1]) * (
             q[:, 2, 0] - q[:, 0, 0]
         )
         assert flat.sum() <= 2
-        n = np.cross(*(fm.vertices[fm.triangles[:, k]] - fm.vertices[fm.triangles[:, 0]] for k in (1, 2)))
-        assert np.all(np.einsum("ij,ij->i", n, fm.normals[fm.triangles[:, 0]])[~flat] > 0)
+        n = np.cross(*(fm.vertices[fm.faces[:, k]] - fm.vertices[fm.faces[:, 0]] for k in (1, 2)))
+        assert np.all(np.einsum("ij,ij->i", n, fm.vertex_normals[fm.faces[:, 0]])[~flat] > 0)
 
 
 def test_the_box_is_watertight_and_its_area_is_six() -> None:
     model = build_model(box())
     mm = mesh_model(model, 1e-3)
     assert mm.fallback == () and mm.free_edges == (0,)
-    v, t, n, owner = mm.merged()
+    merged = mm.merged()
+    v, t, owner = np.asarray(merged.vertices), np.asarray(merged.faces), merged.metadata["owner"]
     assert free_edges(t) == (0, 0)
     assert area(v, t) == pytest.approx(6.0, rel=1e-12)
     assert sorted({tuple(x) for x in owner.tolist()}) == [(0, f) for f in range(6)]
@@ -169,7 +170,7 @@ def test_a_249_face_rhino_solid_meshes_natively() -> None:
     d = 1e-3 * imported.model.size()
     mm = mesh_model(imported.model, d, tolerance=imported.tolerance)
     assert mm.fallback == () and mm.bound <= d and len(mm.faces) == 249
-    v, t, _, _ = mm.merged()
+    t = np.asarray(mm.merged().faces)
     # a closed solid (BRepMesh's mesh of it, welded by position, has no open edge either): edges shorter
     # than the file's tolerance are matched, the poles' degenerate edges are one vertex, the samples
     # within rounding of a grid line are put on it

@@ -11,10 +11,10 @@ the cross term), so::
 
     |S(x) - T(x)| <= (M_ss W_s² + 2 M_st W_s W_t + M_tt W_t²) / 8      (Filip, Magedson & Markot 1986)
 
-for every point T(x) of the mesh and the surface point S(x) at the same parameters. ``Mesh.bound``
-is the maximum of this figure over the triangles (plus rounding and weld allowances). The triangles
-tile each patch's parameter domain, so it bounds from above the distance from every mesh point to
-the surface and from every surface point to the mesh (the two-sided Hausdorff distance).
+for every point T(x) of the mesh and the surface point S(x) at the same parameters. The mesh's
+``metadata["bound"]`` is the maximum of this figure over the triangles (plus rounding and weld
+allowances). The triangles tile each patch's parameter domain, so it bounds from above the distance
+from every mesh point to the surface and from every surface point to the mesh (the two-sided Hausdorff distance).
 
 The derivative bounds come from control nets (the convex hull of Bernstein coefficients), on
 sub-cells obtained by subdivision. Polynomial pieces: the second-difference nets. Rational pieces
@@ -39,8 +39,8 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -50,11 +50,13 @@ from ..core.bezier import elevate_net
 from ..core.bspline import BSplineSurface
 from ..core.errors import InvalidInput
 from ..core.operations import clamp
-from ..core.validate import read_only
 from . import kernels
+from .mesh import make_mesh
+
+if TYPE_CHECKING:
+    from .mesh import Trimesh
 
 __all__ = [
-    "Mesh",
     "Pieces",
     "bezier_pieces",
     "chord_constants",
@@ -79,51 +81,6 @@ WELD_TOLERANCE = 1e-9
 _FIELD = ("mesh", "linear_deflection")
 #: the triangle budget when the caller gives none (memory stays bounded whatever the deflection).
 DEFAULT_MAX_TRIANGLES = 20_000_000
-
-
-@dataclass(frozen=True, eq=False)
-class Mesh:
-    """A triangle mesh (the fields of ``converters.occt.Mesh``, plus normals and the certified bound).
-
-    Attributes:
-        vertices: (n, 3) float64 positions, shared between triangles (one vertex per point).
-        triangles: (m, 3) int64 vertex indices, counter-clockwise along du x dv.
-        uv: (n, 2) parameters of each vertex on its patch (a welded vertex keeps one patch's).
-        face_index: (m,) index of the patch each triangle belongs to.
-        normals: (n, 3) unit surface normals at the vertices (du x dv; from the triangles where the
-            surface normal is degenerate), or None.
-        bound: the certified deviation: every mesh point lies within ``bound`` of the surface point
-            with the same parameters (hence of the surface), and every surface point within ``bound``
-            of the mesh.
-        linear_deflection: the requested deflection (``bound <= linear_deflection``).
-        pieces: number of Bézier pieces meshed.
-        corner_uv: (m, 3, 2) patch parameters of each triangle's corners (exact on seams, where a
-            welded vertex has two parameter pairs); a triangle's point with barycentric weights λ
-            is certified against the surface at ``Σ λ_i corner_uv[i]`` on patch ``face_index``.
-    """
-
-    vertices: np.ndarray
-    triangles: np.ndarray
-    uv: np.ndarray | None = None
-    face_index: np.ndarray | None = field(default=None)
-    normals: np.ndarray | None = None
-    bound: float = math.nan
-    linear_deflection: float = math.nan
-    pieces: int = 0
-    corner_uv: np.ndarray | None = None
-
-    def __post_init__(self) -> None:
-        set_ = object.__setattr__
-        set_(self, "vertices", read_only(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
-        set_(self, "triangles", read_only(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
-        if self.uv is not None:
-            set_(self, "uv", read_only(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
-        if self.face_index is not None:
-            set_(self, "face_index", read_only(np.asarray(self.face_index, dtype=np.int64).ravel()))
-        if self.corner_uv is not None:
-            set_(self, "corner_uv", read_only(np.asarray(self.corner_uv, dtype=np.float64).reshape(-1, 3, 2)))
-        if self.normals is not None:
-            set_(self, "normals", read_only(np.asarray(self.normals, dtype=np.float64).reshape(-1, 3)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -625,8 +582,7 @@ def mesh_patches(
     linear_deflection: float,
     *,
     max_triangles: int | None = DEFAULT_MAX_TRIANGLES,
-    normals: bool = False,
-) -> Mesh:
+) -> Trimesh:
     """Triangulate B-spline patches with a certified chord bound (see the module docstring).
 
     Args:
@@ -635,10 +591,19 @@ def mesh_patches(
         max_triangles: refuse when the mesh would have more triangles: first from the grid counts
             alone (before anything is allocated), then from the exact count (before evaluation).
             None lifts the limit.
-        normals: also compute unit vertex normals (``Mesh.normals``; not needed for STL/OBJ/GLB/PLY bytes).
 
     Returns:
-        The mesh; ``bound <= linear_deflection`` is the certified two-sided deviation.
+        The mesh (``meshing.mesh.make_mesh``): ``faces`` counter-clockwise along du x dv; ``vertex_normals``
+        the unit surface normals du x dv / |du x dv| at the vertices (where the parametrization is
+        degenerate, at poles, the area-weighted normals of the vertex's triangles); ``visual.uv`` each
+        vertex's parameters on its patch (a welded vertex keeps one patch's). ``metadata``: ``mesher``
+        ``"native"``; ``bound`` (<= ``linear_deflection``), the certified deviation: every mesh point
+        lies within it of the surface point with the same parameters (hence of the surface), and every
+        surface point within it of the mesh; ``linear_deflection``; ``pieces``, the Bézier pieces meshed;
+        ``face_index`` (m,), the patch of each triangle; ``corner_uv`` (m, 3, 2), the patch parameters
+        of each triangle's corners (exact on seams, where a welded vertex has two parameter pairs): a
+        triangle's point with barycentric weights λ is certified against the surface at
+        ``Σ λ_i corner_uv[i]`` on patch ``face_index``.
 
     Raises:
         InvalidInput: ``bad_deflection`` (not finite or <= 0) or ``triangle_budget`` (over
@@ -805,12 +770,11 @@ def mesh_patches(
         local = v_piece[sel] - pt.piece0
         s_, t_ = v_s[sel], v_t[sel]
         pxyz = np.empty((sel.size, 3))
-        pnrm = np.empty((sel.size if normals else 0, 4))
+        pnrm = np.empty((sel.size, 4))
         kernels.bezier_points(pt.nets, local, s_, t_, pxyz, pnrm)
         xyz[sel] = pxyz
-        if normals:
-            # a vanishing partial (a pole) makes the normal undefined: flagged by an infinite scale
-            nrm[sel], nscale[sel] = pnrm[:, :3], pnrm[:, 3]
+        # a vanishing partial (a pole) makes the normal undefined: flagged by an infinite scale
+        nrm[sel], nscale[sel] = pnrm[:, :3], pnrm[:, 3]
         a_, b_ = local // pt.nb, local % pt.nb
         u0, u1 = pt.ub[a_], pt.ub[a_ + 1]
         v0, v1 = pt.vb[b_], pt.vb[b_ + 1]
@@ -870,21 +834,29 @@ def mesh_patches(
         new_index = np.cumsum(used) - 1
         tris = new_index[tris]
         xyz, uv = xyz[used], uv[used]
-        if normals:
-            nrm, nscale = nrm[used], nscale[used]
-    vnormals = None
-    if normals:
-        ln = np.linalg.norm(nrm, axis=1)
-        bad = ~(ln > 1e-8 * nscale)
-        if bad.any():  # degenerate parametrization (poles): the area-weighted triangle normals
-            acc = np.zeros_like(nrm)
-            for c in range(3):
-                for corner in range(3):
-                    acc[:, c] += np.bincount(tris[:, corner], weights=fn[:, c], minlength=xyz.shape[0])
-            nrm[bad] = acc[bad]
-        ln = np.linalg.norm(nrm, axis=1)
-        vnormals = nrm / np.where(ln > 0, ln, 1.0)[:, None]
-    return Mesh(xyz, tris, uv, pp[tri_piece], vnormals, bound, d, n_piece, corner_uv)
+        nrm, nscale = nrm[used], nscale[used]
+    ln = np.linalg.norm(nrm, axis=1)
+    bad = ~(ln > 1e-8 * nscale)
+    if bad.any():  # degenerate parametrization (poles): the area-weighted triangle normals
+        acc = np.zeros_like(nrm)
+        for c in range(3):
+            for corner in range(3):
+                acc[:, c] += np.bincount(tris[:, corner], weights=fn[:, c], minlength=xyz.shape[0])
+        nrm[bad] = acc[bad]
+    ln = np.linalg.norm(nrm, axis=1)
+    vnormals = nrm / np.where(ln > 0, ln, 1.0)[:, None]
+    return make_mesh(
+        xyz,
+        tris,
+        vnormals,
+        uv,
+        mesher="native",
+        bound=float(bound),
+        linear_deflection=d,
+        pieces=int(n_piece),
+        face_index=pp[tri_piece].astype(np.int64),
+        corner_uv=corner_uv,
+    )
 
 
 def warm_up() -> None:
@@ -898,4 +870,4 @@ def warm_up() -> None:
         knots, mults = np.array([0.0, 1.0]), np.array([3, 3])
         s = BSplineSurface(2, 2, knots, mults, knots, mults, poles, weights)
         for d in (0.3, 0.01):  # strips and rings
-            mesh_patches([s], d, normals=True)
+            mesh_patches([s], d)

@@ -40,7 +40,7 @@ import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -50,12 +50,14 @@ from ..core.curves import BSplineCurve
 from ..core.errors import InvalidInput, SurfbridgeError
 from ..core.model import Face, Loop, Model, affine_patch_map, signed_area
 from ..core.surface import identity_map
-from ..core.validate import read_only
 from . import kernels
+from .mesh import make_mesh, vertex_uv
 from .mesher import _ABS_MARGIN, DEFAULT_MAX_TRIANGLES, _check_budget, _check_deflection, _subdivision, plan_each
 
+if TYPE_CHECKING:
+    from .mesh import Trimesh
+
 __all__ = [
-    "FaceMesh",
     "ModelMesh",
     "mesh_model",
     "face_patch_map",
@@ -81,51 +83,25 @@ _REL = 1e-9
 
 # ============================================================ values
 @dataclass(frozen=True, eq=False)
-class FaceMesh:
-    """The mesh of one model face (in the model's coordinates: the body's placement applied).
-
-    Attributes:
-        body, face: the face's indices in the model.
-        vertices: (n, 3); triangles (m, 3), counter-clockwise seen from the face's outside.
-        normals: (n, 3) unit normals on the face's outside.
-        uv: (n, 2) parameters of the vertices on the face's patch.
-        vertex_id: (n,) each vertex's index in its body's welded vertex set (shared edges share ids).
-        bound: the face's certified bound (triangles and loop edges).
-    """
-
-    body: int
-    face: int
-    vertices: np.ndarray
-    triangles: np.ndarray
-    normals: np.ndarray
-    uv: np.ndarray
-    vertex_id: np.ndarray
-    bound: float
-
-    def __post_init__(self) -> None:
-        for name, dt in (
-            ("vertices", np.float64),
-            ("triangles", np.int64),
-            ("normals", np.float64),
-            ("uv", np.float64),
-            ("vertex_id", np.int64),
-        ):
-            object.__setattr__(self, name, read_only(np.asarray(getattr(self, name), dtype=dt)))
-
-
-@dataclass(frozen=True, eq=False)
 class ModelMesh:
     """Every face of a model meshed natively, or listed as fallen back with its reason.
 
     Attributes:
-        faces: the face meshes, in model order (fallen-back faces absent).
+        faces: the face meshes (``meshing.mesh.make_mesh``), in model order (fallen-back faces absent), in
+            the model's coordinates (the body's placement applied): ``faces`` counter-clockwise seen from
+            the face's outside, ``vertex_normals`` the unit surface normals on the face's outside,
+            ``visual.uv`` the vertices' parameters on the face's patch ``face_index`` (of
+            ``face.surface.to_bspline().patches``); ``metadata``: ``mesher`` ``"native-trimmed"``,
+            ``body``, ``face``, ``bound`` (the face's certified bound: triangles and loop edges),
+            ``linear_deflection``, ``pieces`` (the Bézier pieces of its patches), ``face_index`` (m,) and
+            ``vertex_id`` (n,), each vertex's index in its body's welded vertex set (shared edges share ids).
         bound: the certified deviation over every native face (``<= linear_deflection``).
         linear_deflection: the requested deflection.
         fallback: (body, face, reason) of every face the native mesher could not certify.
         free_edges: per body, edges used by one triangle only in the native faces' welded mesh.
     """
 
-    faces: tuple[FaceMesh, ...]
+    faces: tuple[Trimesh, ...]
     bound: float
     linear_deflection: float
     fallback: tuple[tuple[int, int, str], ...] = ()
@@ -133,29 +109,37 @@ class ModelMesh:
 
     @property
     def triangles(self) -> int:
-        return int(sum(f.triangles.shape[0] for f in self.faces))
+        return int(sum(f.faces.shape[0] for f in self.faces))
 
-    def merged(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(vertices, triangles, normals, face of each triangle as (body, face)) welded per body."""
+    def merged(self) -> Trimesh:
+        """The faces welded per body by ``vertex_id`` (one vertex per point of a shared edge), as one mesh:
+        ``vertex_normals`` the faces' normals averaged at shared vertices (a crease's vertex gets the mean
+        of its faces'), ``metadata["owner"]`` (m, 2) the (body, face) of each triangle, ``mesher``,
+        ``bound`` and ``linear_deflection`` the model's."""
         verts, tris, nrms, owner = [], [], [], []
         base = 0
-        for b in sorted({f.body for f in self.faces}):
-            faces = [f for f in self.faces if f.body == b]
-            n = max(int(f.vertex_id.max()) + 1 for f in faces if f.vertex_id.size) if faces else 0
+        for b in sorted({int(f.metadata["body"]) for f in self.faces}):
+            faces = [f for f in self.faces if f.metadata["body"] == b]
+            n = max((int(f.metadata["vertex_id"].max()) + 1 for f in faces if f.vertices.shape[0]), default=0)
             v = np.zeros((n, 3))
             nr = np.zeros((n, 3))
             for f in faces:
-                v[f.vertex_id] = f.vertices
-                nr[f.vertex_id] += f.normals
-                tris.append(f.vertex_id[f.triangles] + base)
-                owner.append(np.tile([f.body, f.face], (f.triangles.shape[0], 1)))
+                vid = f.metadata["vertex_id"]
+                v[vid] = f.vertices
+                nr[vid] += f.vertex_normals
+                tris.append(vid[f.faces] + base)
+                owner.append(np.tile([b, int(f.metadata["face"])], (f.faces.shape[0], 1)))
             ln = np.linalg.norm(nr, axis=1)
             nrms.append(nr / np.where(ln > 0, ln, 1.0)[:, None])
             verts.append(v)
             base += n
+        meta = {"mesher": "native-trimmed", "bound": self.bound, "linear_deflection": self.linear_deflection}
         if not verts:
-            return np.zeros((0, 3)), np.zeros((0, 3), np.int64), np.zeros((0, 3)), np.zeros((0, 2), np.int64)
-        return np.concatenate(verts), np.concatenate(tris), np.concatenate(nrms), np.concatenate(owner)
+            empty = np.zeros((0, 3), np.int64)
+            return make_mesh(np.zeros((0, 3)), empty, None, owner=np.zeros((0, 2), np.int64), **meta)
+        return make_mesh(
+            np.concatenate(verts), np.concatenate(tris), np.concatenate(nrms), owner=np.concatenate(owner), **meta
+        )
 
 
 class _Fallback(Exception):
@@ -361,6 +345,7 @@ class _Region:
     patch: BSplineSurface
     flip: bool
     loops: list[list[int]]  # curve indices per loop (outer first, counterclockwise)
+    patch_index: int = 0  # the patch's index in the face's conversion
     nets: np.ndarray = field(default_factory=lambda: np.zeros(0))  # (P, p+1, q+1, 4)
     ub: np.ndarray = field(default_factory=lambda: np.zeros(0))  # fine piece breaks
     vb: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -485,35 +470,39 @@ def mesh_model(
             ),
             (),
         )
-    faces_out: list[FaceMesh] = []
+    faces_out: list[Trimesh] = []
     worst = 0.0
     free: list[int] = []
     total = 0
     for b, body in enumerate(model.bodies):
         res = _mesh_body(body, b, target, size, tol, fallback)
         for fm in res[0]:
-            total += fm.triangles.shape[0]
+            total += fm.faces.shape[0]
             _check_budget(total, max_triangles)
         faces_out.extend(res[0])
         worst = max(worst, res[1])
         free.append(res[2])
     bound = worst * (1.0 + 1e-12) + _ABS_MARGIN * size if faces_out else math.nan
-    placed = [_placed(fm, model.bodies[fm.body].placement) for fm in faces_out]
+    placed = [_placed(fm, model.bodies[int(fm.metadata["body"])].placement, d) for fm in faces_out]
     return ModelMesh(tuple(placed), bound, d, tuple(fallback), tuple(free))
 
 
-def _placed(fm: FaceMesh, m: np.ndarray | None) -> FaceMesh:
-    if m is None:
-        return fm
-    r, t = m[:3, :3], m[:3, 3]
-    return FaceMesh(
-        fm.body, fm.face, fm.vertices @ r.T + t, fm.triangles, fm.normals @ r.T, fm.uv, fm.vertex_id, fm.bound
-    )
+def _placed(fm: Trimesh, m: np.ndarray | None, d: float) -> Trimesh:
+    """The face mesh in the model's coordinates, with the requested deflection in its metadata."""
+    meta = {**fm.metadata, "linear_deflection": d}
+    v, nrm = np.asarray(fm.vertices), np.asarray(fm.vertex_normals)
+    if m is not None:
+        r, t = m[:3, :3], m[:3, 3]
+        v = v @ r.T + t
+        nrm = nrm @ np.linalg.inv(r)  # normals transform by the inverse transpose
+        ln = np.linalg.norm(nrm, axis=1)
+        nrm = nrm / np.where(ln > 0, ln, 1.0)[:, None]
+    return make_mesh(v, np.asarray(fm.faces), nrm, vertex_uv(fm), **meta)
 
 
 def _mesh_body(
     body: Any, b: int, target: float, size: float, tol: float, fallback: list[tuple[int, int, str]]
-) -> tuple[list[FaceMesh], float, int]:
+) -> tuple[list[Trimesh], float, int]:
     """The native faces of one body, welded along their shared edges; (faces, worst bound, free edges)."""
     regions: list[_Region] = []
     curves: list[_Curve] = []
@@ -527,8 +516,8 @@ def _mesh_body(
             fallback.append((b, f, str(exc)))
             failed.add(f)
             continue
-        for patch, flip, loops in of_face:
-            pending.append(_Region(b, f, patch, flip, []))
+        for k, (patch, flip, loops) in enumerate(of_face):
+            pending.append(_Region(b, f, patch, flip, [], patch_index=k))
             pending_loops.append(loops)
     reasons = _plan_regions(pending, target)
     planned = [i for i, why in enumerate(reasons) if why is None]
@@ -618,9 +607,10 @@ def _mesh_body(
     all_tris = []
     for f in sorted(faces):
         parts = faces[f]
-        vs, ts, ns, uvs, ids = [], [], [], [], []
+        vs, ts, ns, uvs, ids, owner = [], [], [], [], [], []
         base = 0
         fb = 0.0
+        n_pieces = 0
         for r, m in parts:
             off = offsets[id(r)]
             g = vid[off : off + m["xyz"].shape[0]]
@@ -631,20 +621,28 @@ def _mesh_body(
             ns.append(m["normals"])
             uvs.append(m["uv"])
             ids.append(g)
+            owner.append(np.full(int(keep.sum()), r.patch_index, dtype=np.int64))
             base += m["xyz"].shape[0]
             fb = max(fb, float(m["bound"]))
-        fm = FaceMesh(
-            b,
-            f,
-            np.concatenate(vs),
-            np.concatenate(ts),
-            np.concatenate(ns),
-            np.concatenate(uvs),
-            np.concatenate(ids),
-            fb + moved,
+            n_pieces += int(r.nets.shape[0])
+        vertex_id = np.concatenate(ids)
+        faces_tri = np.concatenate(ts)
+        result.append(
+            make_mesh(
+                np.concatenate(vs),
+                faces_tri,
+                np.concatenate(ns),
+                np.concatenate(uvs),
+                mesher="native-trimmed",
+                body=b,
+                face=f,
+                bound=fb + moved,
+                pieces=n_pieces,
+                face_index=np.concatenate(owner),
+                vertex_id=vertex_id,
+            )
         )
-        result.append(fm)
-        all_tris.append(fm.vertex_id[fm.triangles])
+        all_tris.append(vertex_id[faces_tri])
     from .mesher import free_edges
 
     nfree = free_edges(np.concatenate(all_tris))[0] if all_tris else 0

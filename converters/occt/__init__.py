@@ -21,7 +21,7 @@ from .curves import (
 )
 from .exchange import ImportedFace, read_brep, read_iges, read_step, write_brep, write_iges, write_step
 from .geom import evaluate, from_geom, increase_degree, insert_knots, normals, segment, to_geom
-from .meshing import Mesh, mesh, mesh_bytes
+from .meshing import mesh, mesh_bytes
 from .models import BuiltBody, BuiltModel, ImportedFaceInfo, ImportedModel, model_shape, read_model, write_model
 from .oracles import oracle
 from .shapes import make_face, make_shape, make_solid, to_build123d, to_cadquery
@@ -42,7 +42,6 @@ __all__ = [
     "write_brep",
     "read_brep",
     "ImportedFace",
-    "Mesh",
     "mesh",
     "mesh_bytes",
     "increase_degree",

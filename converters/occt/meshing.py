@@ -1,36 +1,42 @@
 """Triangle meshes of shapes by OCCT's BRepMesh, and their STL / OBJ / GLB / PLY bytes (via trimesh).
 
-Models: ``model_face_meshes`` gives BRepMesh's triangles per model face (body, face in model order);
+Meshes are ``trimesh.Trimesh`` (``meshing.mesh.make_mesh``): BRepMesh's nodes and triangles, the
+surface's unit normals at the nodes (``BRepLib_ToolTriangulatedShape.ComputeNormals``: the face's surface
+at each node's (u, v), the triangles' where the surface normal is undefined; reversed on reversed faces),
+the nodes' (u, v) as ``visual.uv``, and ``metadata`` ``mesher`` ``"brepmesh"``, ``bound`` None,
+``linear_deflection``, ``angular_deflection``, ``relative`` and ``face_index``.
+
+Models: ``model_face_meshes`` gives BRepMesh's mesh of each model face (body, face in model order);
 ``model_mesh_bytes`` writes any per-face meshes (native or BRepMesh) as one GLB scene (a node per body,
-a child mesh node per face named ``model.bodies.<b>.faces.<f>``) or as one merged STL / OBJ / PLY.
+a child mesh node per face named ``model.bodies.<b>.faces.<f>``) or as one STL / OBJ / PLY.
 """
 
 from __future__ import annotations
 
-import io
 import math
-from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from OCP.BRepBuilderAPI import BRepBuilderAPI_Copy
+from OCP.BRepLib import BRepLib_ToolTriangulatedShape
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
 from ..core.errors import InvalidInput, KernelError
-from ..core.validate import read_only
+from ..meshing.mesh import make_mesh, mesh_file, vertex_uv
 from . import _compat
 from ._errors import occt_door
 from .shapes import as_shape
 
+if TYPE_CHECKING:
+    from ..meshing.mesh import Trimesh
+
 __all__ = [
-    "Mesh",
     "MESH_FORMATS",
     "MIN_ANGULAR_DEFLECTION",
     "mesh",
     "mesh_bytes",
-    "FacePart",
     "model_face_meshes",
     "model_mesh_bytes",
     "face_node_name",
@@ -40,33 +46,6 @@ __all__ = [
 MESH_FORMATS = {"stl": "stl", "obj": "obj", "glb": "glb", "ply": "ply"}
 #: BRepMesh hangs at an angular deflection of 1e-3 rad or less (measured, see occt-notes.md).
 MIN_ANGULAR_DEFLECTION = 1e-3
-
-
-@dataclass(frozen=True, eq=False)
-class Mesh:
-    """A triangle mesh; each face of the shape keeps its own vertices (no welding across edges).
-
-    Attributes:
-        vertices: (n, 3) float64 positions (face locations applied).
-        triangles: (m, 3) int64 vertex indices, counter-clockwise seen from outside: along du x dv
-            for a forward face, against it for a reversed one.
-        uv: (n, 2) surface parameters of each vertex, or None when the mesher gave none.
-        face_index: (m,) index of the shape's face each triangle belongs to (exploration order).
-    """
-
-    vertices: np.ndarray
-    triangles: np.ndarray
-    uv: np.ndarray | None = None
-    face_index: np.ndarray | None = field(default=None)
-
-    def __post_init__(self) -> None:
-        set_ = object.__setattr__
-        set_(self, "vertices", read_only(np.asarray(self.vertices, dtype=np.float64).reshape(-1, 3)))
-        set_(self, "triangles", read_only(np.asarray(self.triangles, dtype=np.int64).reshape(-1, 3)))
-        if self.uv is not None:
-            set_(self, "uv", read_only(np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)))
-        if self.face_index is not None:
-            set_(self, "face_index", read_only(np.asarray(self.face_index, dtype=np.int64).ravel()))
 
 
 def _check_deflection(value: Any, name: str, minimum: float) -> float:
@@ -82,7 +61,7 @@ def _check_deflection(value: Any, name: str, minimum: float) -> float:
 
 
 @occt_door
-def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relative: bool = False) -> Mesh:
+def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relative: bool = False) -> Trimesh:
     """Triangulate with ``BRepMesh_IncrementalMesh`` (on a copy: the caller's shape is not modified).
 
     The caller bounds the deflections against the model's size and a triangle budget; this function
@@ -96,7 +75,11 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
         relative: OCCT's relative-deflection mode.
 
     Returns:
-        The mesh, with uv and face_index.
+        The mesh (module docstring); each face of the shape keeps its own vertices (no welding across
+        edges), face locations applied; ``faces`` counter-clockwise seen from outside (along du x dv for
+        a forward face, against it for a reversed one); ``visual.uv`` the nodes' surface parameters
+        (absent when a face has none); ``metadata["face_index"]`` the shape's face (exploration order)
+        of each triangle.
 
     Raises:
         InvalidInput: bad deflection values or not a shape.
@@ -108,7 +91,9 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
     mesher = BRepMesh_IncrementalMesh(work, lin, bool(relative), ang, False)
     if not mesher.IsDone():
         raise KernelError("BRepMesh_IncrementalMesh did not finish", code="mesh_failed")
+    compute_normals = _compat.static(BRepLib_ToolTriangulatedShape, "ComputeNormals")
     verts: list[np.ndarray] = []
+    nrms: list[np.ndarray] = []
     uvs: list[np.ndarray] = []
     tris: list[np.ndarray] = []
     owner: list[np.ndarray] = []
@@ -123,22 +108,29 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
             raise KernelError(f"face {index} got no triangulation", code="mesh_failed")
         trsf = loc.Transformation()
         n, m = tri.NbNodes(), tri.NbTriangles()
+        if not tri.HasNormals():
+            compute_normals(face, tri)  # the surface's at the UV nodes (the copy's triangulation)
         pts = np.empty((n, 3))
+        nrm = np.empty((n, 3))
         for i in range(n):
             p = tri.Node(i + 1).Transformed(trsf)
             pts[i] = (p.X(), p.Y(), p.Z())
+            q = tri.Normal(i + 1).Transformed(trsf)
+            nrm[i] = (q.X(), q.Y(), q.Z())
         if tri.HasUVNodes():
             uv = np.empty((n, 2))
             for i in range(n):
-                q = tri.UVNode(i + 1)
-                uv[i] = (q.X(), q.Y())
+                w = tri.UVNode(i + 1)
+                uv[i] = (w.X(), w.Y())
             uvs.append(uv)
         else:
             has_uv = False
         t = np.array([tri.Triangle(k + 1).Get() for k in range(m)], dtype=np.int64).reshape(m, 3) - 1
         if face.Orientation() == TopAbs_REVERSED:
             t = t[:, [0, 2, 1]]
+            nrm = -nrm
         verts.append(pts)
+        nrms.append(nrm / np.linalg.norm(nrm, axis=1)[:, None])
         tris.append(t + offset)
         owner.append(np.full(m, index, dtype=np.int64))
         offset += n
@@ -146,55 +138,42 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
         exp.Next()
     if not tris:
         raise KernelError("the mesh has no triangles", code="mesh_empty")
-    return Mesh(
+    return make_mesh(
         np.concatenate(verts),
         np.concatenate(tris),
+        np.concatenate(nrms),
         np.concatenate(uvs) if has_uv else None,
-        np.concatenate(owner),
+        mesher="brepmesh",
+        bound=None,
+        linear_deflection=lin,
+        angular_deflection=ang,
+        relative=bool(relative),
+        face_index=np.concatenate(owner),
     )
 
 
-def mesh_bytes(mesh: Mesh, fmt: str) -> bytes:
-    """A mesh file: binary STL, OBJ, binary GLB or binary PLY (written by trimesh, in memory).
+def _check_format(fmt: str) -> None:
+    if fmt not in MESH_FORMATS:
+        raise InvalidInput(
+            f"format must be one of {sorted(MESH_FORMATS)}, got {fmt!r}", code="bad_format", field=("fmt",)
+        )
+
+
+def mesh_bytes(mesh: Trimesh, fmt: str) -> bytes:
+    """A mesh file: binary STL, OBJ, binary GLB or binary PLY (``meshing.mesh.mesh_file``: with the vertex
+    normals in GLB, OBJ and PLY and the uvs in GLB, OBJ and PLY; written by trimesh, in memory).
 
     Args:
-        mesh: the mesh.
+        mesh: the mesh (any mesher's).
         fmt: ``"stl"``, ``"obj"``, ``"glb"`` or ``"ply"``.
 
     Raises:
         InvalidInput: unknown format, or an empty mesh.
     """
-    import trimesh  # heavy; only needed here
-
-    if fmt not in MESH_FORMATS:
-        raise InvalidInput(
-            f"format must be one of {sorted(MESH_FORMATS)}, got {fmt!r}", code="bad_format", field=("fmt",)
-        )
-    if mesh.triangles.shape[0] == 0:
+    _check_format(fmt)
+    if mesh.faces.shape[0] == 0:
         raise InvalidInput("the mesh has no triangles", code="empty_mesh")
-    tm = trimesh.Trimesh(vertices=np.array(mesh.vertices), faces=np.array(mesh.triangles), process=False)
-    out = tm.export(file_type=MESH_FORMATS[fmt])
-    if isinstance(out, str):
-        return out.encode("utf-8")
-    if isinstance(out, io.BytesIO):  # pragma: no cover - older trimesh
-        return out.getvalue()
-    return bytes(out)
-
-
-@dataclass(frozen=True, eq=False)
-class FacePart:
-    """The triangles of one model face, in the model's coordinates.
-
-    Attributes:
-        body, face: the face's indices in the model.
-        vertices: (n, 3); triangles (m, 3) counter-clockwise seen from outside; normals (n, 3) or None.
-    """
-
-    body: int
-    face: int
-    vertices: np.ndarray
-    triangles: np.ndarray
-    normals: np.ndarray | None = None
+    return mesh_file(mesh, MESH_FORMATS[fmt])
 
 
 def face_node_name(body: int, face: int) -> str:
@@ -211,6 +190,22 @@ def _explore_faces(shape: Any) -> list[Any]:
     return out
 
 
+def _face_mesh(
+    b: int, f: int, pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]], meta: dict[str, Any]
+) -> Trimesh:
+    """One model face's BRepMesh mesh from its pieces (vertices, triangles, normals, uv or None)."""
+    offs = np.cumsum([0] + [v.shape[0] for v, _, _, _ in pieces])
+    faces = np.concatenate([t + o for (_, t, _, _), o in zip(pieces, offs[:-1], strict=True)])
+    uvs = [uv for _, _, _, uv in pieces]
+    return make_mesh(
+        np.concatenate([v for v, _, _, _ in pieces]),
+        faces,
+        np.concatenate([n for _, _, n, _ in pieces]),
+        None if any(uv is None for uv in uvs) else np.concatenate([uv for uv in uvs if uv is not None]),
+        **{**meta, "body": b, "face": f, "face_index": np.full(faces.shape[0], f, dtype=np.int64)},
+    )
+
+
 @occt_door
 def model_face_meshes(
     built: Any,
@@ -218,120 +213,115 @@ def model_face_meshes(
     angular_deflection: float,
     relative: bool = False,
     only: set[tuple[int, int]] | None = None,
-) -> list[FacePart]:
-    """BRepMesh's triangles of a built model (``model_shape``), per model face in model order.
+) -> list[Trimesh]:
+    """BRepMesh's mesh of a built model (``model_shape``), one mesh per model face in model order.
 
     Args:
         built: the ``BuiltModel``.
         only: mesh just these (body, face) pairs, each face alone (the native mesher's fallbacks);
             None meshes the whole shape at once (shared edges meshed once, so faces meet).
 
+    Returns:
+        Per face, ``mesh``'s vertices, triangles, normals and uvs of that face (in the model's
+        coordinates), ``metadata`` as ``mesh``'s with ``body`` and ``face``, and ``face_index`` the face.
+
     Raises:
         InvalidInput, KernelError: as ``mesh``.
     """
-    parts: dict[tuple[int, int], list[tuple[np.ndarray, np.ndarray]]] = {}
+    parts: dict[tuple[int, int], list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]]] = {}
+    meta: dict[str, Any] = {}
     if only is not None:
         for b, bb in enumerate(built.bodies):
             for topo, f in zip(bb.faces, bb.face_of, strict=True):
                 if (b, f) in only:
                     m = mesh(topo.Moved(bb.location), linear_deflection, angular_deflection, relative)
-                    parts.setdefault((b, f), []).append((np.array(m.vertices), np.array(m.triangles)))
+                    meta = {k: v for k, v in m.metadata.items() if k != "face_index"}
+                    uv = vertex_uv(m)
+                    parts.setdefault((b, f), []).append(
+                        (np.array(m.vertices), np.array(m.faces), np.array(m.vertex_normals), uv)
+                    )
     else:
         m = mesh(built.shape, linear_deflection, angular_deflection, relative)
+        meta = {k: v for k, v in m.metadata.items() if k != "face_index"}
         owner: list[tuple[int, int]] = []
         for b, bb in enumerate(built.bodies):
             for e in _explore_faces(bb.shape):
                 k = next((i for i, topo in enumerate(bb.faces) if e.IsPartner(topo)), None)
                 owner.append((b, bb.face_of[k] if k is not None else -1))
-        assert m.face_index is not None
-        if len(owner) != int(m.face_index.max()) + 1:
+        face_index = m.metadata["face_index"]
+        if len(owner) != int(face_index.max()) + 1:
             raise KernelError("the mesh's faces do not match the model's", code="mesh_failed")
+        all_uv = vertex_uv(m)
+        all_n = np.asarray(m.vertex_normals)
         for k, (b, f) in enumerate(owner):
-            sel = np.flatnonzero(m.face_index == k)
+            sel = np.flatnonzero(face_index == k)
             if f < 0 or sel.size == 0:
                 continue
-            tri = np.array(m.triangles[sel])
+            tri = np.array(m.faces[sel])
             used, inv = np.unique(tri, return_inverse=True)
-            parts.setdefault((b, f), []).append((np.array(m.vertices[used]), inv.reshape(-1, 3)))
-    out = []
-    for (b, f), pieces in sorted(parts.items()):
-        offs = np.cumsum([0] + [v.shape[0] for v, _ in pieces])
-        out.append(
-            FacePart(
-                b,
-                f,
-                np.concatenate([v for v, _ in pieces]),
-                np.concatenate([t + o for (_, t), o in zip(pieces, offs[:-1], strict=True)]),
+            parts.setdefault((b, f), []).append(
+                (
+                    np.array(m.vertices[used]),
+                    inv.reshape(-1, 3),
+                    all_n[used],
+                    None if all_uv is None else all_uv[used],
+                )
             )
-        )
-    return out
+    return [_face_mesh(b, f, pieces, meta) for (b, f), pieces in sorted(parts.items())]
 
 
-def model_mesh_bytes(
-    model: Any,
-    parts: list[FacePart],
-    fmt: str,
-    merged: tuple[np.ndarray, np.ndarray, np.ndarray | None] | None = None,
-) -> bytes:
-    """A model's per-face meshes as a file: GLB as a scene (one node per body, named by the body's name or
-    ``body.<b>``, with one child mesh node per face named ``face_node_name(b, f)``, extras
-    ``{"body", "face", "name"}``, the face's or else the body's color as material, vertex normals); STL,
-    OBJ and PLY as one mesh (``merged`` = (vertices, triangles, normals) when the caller welded them,
-    else the faces side by side).
+def model_mesh_bytes(model: Any, parts: list[Trimesh], fmt: str, merged: Trimesh | None = None) -> bytes:
+    """A model's per-face meshes (``metadata`` ``body`` and ``face``) as a file.
+
+    GLB: a scene, one node per body (named by the body's name or ``body.<b>``) with one child mesh node
+    per face named ``face_node_name(b, f)``, extras ``{"body", "face", "name"}``, the face's or else the
+    body's color as material, and each face's vertex normals and uvs. OBJ and PLY: one mesh, the faces
+    side by side, each with its own vertices (so each vertex carries its face's normal and its face's
+    parameters; the vertices of a shared edge are at the same positions in both faces). STL: ``merged``
+    (the faces welded by the caller) when given, else the faces side by side.
 
     Raises:
         InvalidInput: unknown format, or no triangles.
     """
     import trimesh
     from trimesh.visual.material import PBRMaterial
-    from trimesh.visual.texture import TextureVisuals
 
-    if fmt not in MESH_FORMATS:
-        raise InvalidInput(
-            f"format must be one of {sorted(MESH_FORMATS)}, got {fmt!r}", code="bad_format", field=("fmt",)
-        )
-    if not parts or sum(p.triangles.shape[0] for p in parts) == 0:
+    _check_format(fmt)
+    if not parts or sum(p.faces.shape[0] for p in parts) == 0:
         raise InvalidInput("the mesh has no triangles", code="empty_mesh")
     if fmt != "glb":
-        if merged is None:
-            offs = np.cumsum([0] + [p.vertices.shape[0] for p in parts])
-            verts = np.concatenate([p.vertices for p in parts])
-            tris = np.concatenate([p.triangles + o for p, o in zip(parts, offs[:-1], strict=True)])
-            nrm = None
-        else:
-            verts, tris, nrm = merged
-        kw: dict[str, Any] = {} if nrm is None or fmt == "stl" else {"vertex_normals": np.array(nrm)}
-        tm = trimesh.Trimesh(vertices=np.array(verts), faces=np.array(tris), process=False, **kw)
-        if fmt == "obj":
-            out = tm.export(file_type="obj", include_normals=True)
-        elif fmt == "ply":
-            out = tm.export(file_type="ply", vertex_normal=True)
-        else:
-            out = tm.export(file_type=MESH_FORMATS[fmt])
-        return out.encode("utf-8") if isinstance(out, str) else bytes(out)
+        if merged is not None and fmt == "stl":
+            return mesh_file(merged, "stl")
+        offs = np.cumsum([0] + [p.vertices.shape[0] for p in parts])
+        uvs = [vertex_uv(p) for p in parts]
+        side = make_mesh(
+            np.concatenate([p.vertices for p in parts]),
+            np.concatenate([np.asarray(p.faces) + o for p, o in zip(parts, offs[:-1], strict=True)]),
+            np.concatenate([p.vertex_normals for p in parts]),
+            None if any(uv is None for uv in uvs) else np.concatenate([uv for uv in uvs if uv is not None]),
+        )
+        return mesh_file(side, MESH_FORMATS[fmt])
     scene = trimesh.Scene(base_frame="world")
     body_nodes: dict[int, str] = {}
     for p in parts:
-        body = model.bodies[p.body]
-        if p.body not in body_nodes:
-            name = body.name or f"body.{p.body}"
+        b, f = int(p.metadata["body"]), int(p.metadata["face"])
+        body = model.bodies[b]
+        if b not in body_nodes:
+            name = body.name or f"body.{b}"
             while name in body_nodes.values() or name == "world":
                 name += "_"
-            body_nodes[p.body] = name
-            scene.graph.update(frame_from="world", frame_to=name, metadata={"body": p.body, "name": body.name})
-        face = body.faces[p.face]
+            body_nodes[b] = name
+            scene.graph.update(frame_from="world", frame_to=name, metadata={"body": b, "name": body.name})
+        face = body.faces[f]
         color = face.color if face.color is not None else body.color
-        kw = {} if p.normals is None else {"vertex_normals": np.array(p.normals)}
-        tm = trimesh.Trimesh(vertices=np.array(p.vertices), faces=np.array(p.triangles), process=False, **kw)
-        if color is not None:
-            tm.visual = TextureVisuals(material=PBRMaterial(baseColorFactor=[*color, 1.0]))
-        node = face_node_name(p.body, p.face)
+        material = None if color is None else PBRMaterial(baseColorFactor=[*color, 1.0])
+        tm = make_mesh(p.vertices, p.faces, p.vertex_normals, vertex_uv(p), material)
+        node = face_node_name(b, f)
         scene.geometry[node] = tm
         scene.graph.update(
-            frame_from=body_nodes[p.body],
+            frame_from=body_nodes[b],
             frame_to=node,
             geometry=node,
-            metadata={"body": p.body, "face": p.face, "name": face.name},
+            metadata={"body": b, "face": f, "name": face.name},
         )
-    out = scene.export(file_type="glb", include_normals=True)
-    return bytes(out)
+    return bytes(scene.export(file_type="glb", include_normals=True))
