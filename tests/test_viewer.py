@@ -843,7 +843,7 @@ def _per_face_glb(spec: dict[str, Any]) -> tuple[bytes, dict[str, float], int]:
         scene.graph.update(frame_from=scene.graph.base_frame, frame_to=f"body.{b}")
         for shape, f in zip(body.faces, body.face_of, strict=True):
             m = occt.mesh(shape, 1e-3 * model.size(), 0.5)
-            tm = trimesh.Trimesh(np.asarray(m.vertices), np.asarray(m.triangles), process=False)
+            tm = trimesh.Trimesh(np.asarray(m.vertices), np.asarray(m.faces), process=False)
             colour = spec["bodies"][b]["faces"][f].get("color") or spec["bodies"][b].get("color")
             if colour:
                 material = trimesh.visual.material.PBRMaterial(baseColorFactor=[*colour, 1.0])
