@@ -263,11 +263,11 @@ def _batch(payload: Mapping[str, Any], columns: Sequence[str]) -> pa.RecordBatch
     return pa.RecordBatch.from_arrays(list(arrays.values()), schema=schema)
 
 
-def arrow_body(payload: Mapping[str, Any], columns: Sequence[str]) -> bytes | AnswerFile:
+def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool = False) -> bytes | AnswerFile:
     """``payload`` as an Arrow IPC stream of one record batch: the fields named in ``columns`` (dotted for a
-    nested object's field) as columns, the rest as JSON in the schema metadata (``ANSWER_KEY``). From
-    ``FILE_ANSWER_BYTES`` on the stream is written straight into a file (``AnswerFile``), never held whole
-    in memory.
+    nested object's field) as columns, the rest as JSON in the schema metadata (``ANSWER_KEY``). With
+    ``files``, from ``FILE_ANSWER_BYTES`` on the stream is written straight into a file (``AnswerFile``),
+    never held whole in memory.
 
     Raises:
         KernelError: ``non_finite_result`` when a number is not finite.
@@ -277,7 +277,7 @@ def arrow_body(payload: Mapping[str, Any], columns: Sequence[str]) -> bytes | An
     with pa.ipc.new_stream(mock, batch.schema) as writer:
         writer.write_batch(batch)
     size = int(mock.size())
-    if size < FILE_ANSWER_BYTES:
+    if size < FILE_ANSWER_BYTES or not files:
         sink = pa.BufferOutputStream()
         with pa.ipc.new_stream(sink, batch.schema) as writer:
             writer.write_batch(batch)
@@ -322,17 +322,20 @@ class Edge:
     """How a request came in and how its answer goes out (built in the worker by ``service.offload``).
 
     ``arrow``: the answer in Arrow (else JSON); ``params``: the (n, 2) or (n, 3) float64 params of a binary
-    request (else None: they are in the JSON body).
+    request (else None: they are in the JSON body); ``files``: large answers may go into a file
+    (``AnswerFile``: the server that asked for the job streams it).
     """
 
     arrow: bool = False
     params: np.ndarray | None = None
+    files: bool = False
 
     def answer(self, payload: Mapping[str, Any], columns: Sequence[str]) -> Encoded:
         """The route's answer in the negotiated format (``columns`` as for ``arrow_body``), large ones in a file."""
         if self.arrow:
-            return Encoded(ARROW_STREAM, arrow_body(payload, columns))
-        return Encoded("application/json", file_body(json_body(payload)))
+            return Encoded(ARROW_STREAM, arrow_body(payload, columns, self.files))
+        data = json_body(payload)
+        return Encoded("application/json", file_body(data) if self.files else data)
 
 
 # ---------------------------------------------------------------------------------------------- requests

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from functools import cache
 from typing import Any
 
@@ -35,10 +36,13 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
     nder, normals = kw.get("derivatives", 0), kw.get("normals", False)
     if kw.get("curvature", False):  # curvature costs order 2 and returns about as many numbers as 4 vectors
         nder, normals = max(nder, 2), True
+    limits = _settings(kw)
+    if kw.get("arrow", False):  # an Arrow answer's numbers cost 8 bytes each, no text (Settings)
+        limits = replace(limits, max_response_values=limits.max_arrow_response_values)
     if params is not None and grid is None:
-        budget.check_evaluate(s, len(params), nder, normals, _settings(kw), "params")
+        budget.check_evaluate(s, len(params), nder, normals, limits, "params")
     elif grid is not None and params is None:
-        budget.check_evaluate(s, int(grid["nu"]) * int(grid["nv"]), nder, normals, _settings(kw), "grid")
+        budget.check_evaluate(s, int(grid["nu"]) * int(grid["nv"]), nder, normals, limits, "grid")
     return engine.evaluate(
         s,
         kw["settings"],
@@ -165,6 +169,7 @@ def _route(kw: dict[str, Any]) -> Any:
         InlinePool(run),
         accept=kw.get("accept"),
         content_type=kw.get("content_type"),
+        files=bool(kw.get("files", False)),
     )
 
 

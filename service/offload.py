@@ -203,13 +203,15 @@ def serve(
     pool: Pool,
     accept: str | None = None,
     content_type: str | None = None,
+    files: bool = False,
 ) -> tuple[int, str | None, list[tuple[str, str]], bytes | AnswerFile]:
     """Run ``route`` on a raw body (in a worker): validate, call the endpoint, encode its answer.
 
     ``accept`` negotiates the answer's format (``service.arrow.negotiate``); a ``content_type`` of an Arrow
     stream or multipart on a route that takes Arrow params (``service.arrow.ARROW_REQUEST_ROUTES``) is read
     by ``service.arrow.read_request``: the request's JSON is validated by the body model, the params are
-    checked with numpy and handed to the endpoint's ``Edge`` parameter.
+    checked with numpy and handed to the endpoint's ``Edge`` parameter. With ``files`` a large answer may come
+    back as a ``service.arrow.AnswerFile`` (the caller streams it and removes it), else always as bytes.
 
     ``pool`` is what the endpoint's ``Pool`` parameter receives: in a worker an ``InlinePool`` of the
     worker's own job table (the caller passes it, so that this module never imports the jobs or the routes
@@ -224,7 +226,7 @@ def serve(
     params = None
     if route.path_format in arrow.ARROW_REQUEST_ROUTES and arrow.request_kind(content_type) != "json":
         body, params = arrow.read_request(body, str(content_type), settings.max_eval_points)
-    edge = Edge(arrow=arrow.negotiate(accept) != "json", params=params)
+    edge = Edge(arrow=arrow.negotiate(accept) != "json", params=params, files=files)
     for name in inspect.signature(route.endpoint).parameters:
         base = _base(hints.get(name))
         if base is Settings:
@@ -302,6 +304,7 @@ def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Respons
                 "settings": settings,
                 "accept": accept,
                 "content_type": content_type,
+                "files": True,
             },
             cheap=arrow.request_kind(content_type) == "json" and cheap_request(route.path_format, body),
         )

@@ -38,6 +38,9 @@ class Settings:
     max_mesh_work: float = 1_000_000.0
     #: numbers in one /v1/evaluate answer (points x returned vectors x 3, + params) -> 422 too_expensive.
     max_response_values: int = 3_000_000
+    #: numbers in one /v1/evaluate answer in Arrow (8 bytes each, no text: 10^6 grid points with first
+    #: derivatives and normals are 12 x 10^6) -> 422 too_expensive.
+    max_arrow_response_values: int = 16_000_000
     #: evaluation work of one request: points x (p+1)(q+1) x derivative terms -> 422 too_expensive.
     max_eval_work: int = 500_000_000
     #: points of one /v1/operations/project request (measured: about 0.2-0.8 ms a point on this 2-core
@@ -100,15 +103,15 @@ class Settings:
     max_iges_entities: int = 200_000
     #: CORS origins (empty: CORS off).
     cors_origins: tuple[str, ...] = ()
-
-    @classmethod
-    def from_env(cls, environ: dict[str, str] | None = None) -> Settings:
     #: items (non-blank lines) of one POST /v1/batch -> 422 too_many_items.
     max_batch_items: int = 1000
     #: bytes of one POST /v1/batch body -> 422 batch_too_large (413 beyond max_body_bytes).
     max_batch_bytes: int = 16 * 1024 * 1024
     #: seconds one batch may take: items not started by then are answered 504 batch_deadline in place.
     max_batch_seconds: float = 600.0
+
+    @classmethod
+    def from_env(cls, environ: dict[str, str] | None = None) -> Settings:
         """Defaults overridden by ``SURFBRIDGE_<FIELD>`` environment variables."""
         env = os.environ if environ is None else environ
         out = cls()
@@ -170,7 +173,12 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     ),
     "max_mesh_work": ("estimated triangles x sqrt((p+1)(q+1)) (BRepMesh slows with the degree)", "422 triangle_budget"),
     "max_response_values": (
-        "numbers in one evaluation answer: points x (3 per returned vector) + params",
+        "numbers in one evaluation answer in JSON: points x (3 per returned vector) + params",
+        "422 too_expensive",
+    ),
+    "max_arrow_response_values": (
+        "numbers in one evaluation answer in Arrow (Accept: application/vnd.apache.arrow.stream; 8 bytes each): "
+        "points x (3 per returned vector), + params when answered",
         "422 too_expensive",
     ),
     "max_eval_work": (
@@ -250,6 +258,13 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     ),
     "max_iges_entities": ("directory entries in an uploaded IGES file", "422 iges_too_complex"),
     "cors_origins": ("allowed CORS origins, comma-separated (empty: CORS off)", "-"),
+    "max_batch_items": ("items (non-blank lines) of one POST /v1/batch, counted before any work", "422 too_many_items"),
+    "max_batch_bytes": ("bytes of one POST /v1/batch body (413 beyond `max_body_bytes`)", "422 batch_too_large"),
+    "max_batch_seconds": (
+        "seconds of one batch (its items run `workers` at a time, each under `job_timeout`); items not started "
+        "by then are answered in place",
+        "504 batch_deadline (in the item's result line)",
+    ),
 }
 
 #: the geometry layer's fixed rules (converters/core/limits.py): name -> (value, what, code).
@@ -258,13 +273,6 @@ GEOMETRY_LIMITS: dict[str, tuple[object, str, str]] = {
     "MAX_POLES_PER_DIRECTION": (limits.MAX_POLES_PER_DIRECTION, "poles along one direction", "too_many_poles"),
     "MAX_POLES": (limits.MAX_POLES, "poles of one surface", "too_many_poles"),
     "MAX_COORDINATE": (limits.MAX_COORDINATE, "|coordinate| of any pole or point", "coordinate_too_large"),
-    "max_batch_items": ("items (non-blank lines) of one POST /v1/batch, counted before any work", "422 too_many_items"),
-    "max_batch_bytes": ("bytes of one POST /v1/batch body (413 beyond `max_body_bytes`)", "422 batch_too_large"),
-    "max_batch_seconds": (
-        "seconds of one batch (its items run `workers` at a time, each under `job_timeout`); items not started "
-        "by then are answered in place",
-        "504 batch_deadline (in the item's result line)",
-    ),
     "MIN_WEIGHT": (limits.MIN_WEIGHT, "smallest weight (weights must be > 0)", "weight_not_positive"),
     "MAX_WEIGHT_RATIO": (limits.MAX_WEIGHT_RATIO, "max(weight) / min(weight)", "weight_ratio_too_large"),
     "MAX_KNOT": (limits.MAX_KNOT, "|knot| of any knot vector (so that every knot range is finite)", "knot_too_large"),

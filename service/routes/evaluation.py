@@ -63,6 +63,7 @@ def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep, edge: EdgeDep)
             "curvature": req.curvature,
             "clamp": req.clamp,
             "evaluator": req.evaluator,
+            "arrow": edge.arrow,
         },
     )
     include = req.include_params if req.include_params is not None else not edge.arrow
