@@ -897,3 +897,6 @@ def warm() -> None:
         for fn in (surface_points, surface_grid):
             for nslot in (-1, kk * kk) if nder else (-1,):
                 fn(flat, flat, 1, 1, h, t, t, nder, RATIONAL, np.zeros((4, kk * kk + 1, 4)), sl, nslot, 1e-14)
+    from . import _project_kernels  # the closest-point search's kernels (their own module)
+
+    _project_kernels.warm()

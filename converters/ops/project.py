@@ -30,8 +30,10 @@ from typing import Any
 
 import numpy as np
 
+from ..core import _project_kernels as _pk
+from ..core._kernels import c64
 from ..core.bspline import BSplineSurface
-from ..core.operations import extract_bezier
+from ..core.operations import _saturate, clamp
 from ..core.surface import Conversion, Surface
 from ..core.validate import check_points
 
@@ -43,7 +45,6 @@ __all__ = [
     "LEVELS",
     "TOP_CELLS",
     "STARTS",
-    "SECOND",
     "TOLERANCE",
     "NEWTON_STEPS",
     "BACKTRACK",
@@ -55,8 +56,6 @@ TOP_CELLS = 64
 LEVELS = 3
 #: Newton starts per point at most (the surviving leaves that are discrete local minima, nearest first).
 STARTS = 8
-#: second-round Newton starts per point at most (surviving leaves whose bound is below the first round's).
-SECOND = 1 << 20
 #: relative improvement below which a leaf is not searched in the second round.
 TOLERANCE = 1e-10
 #: Newton iterations per start.
@@ -65,9 +64,7 @@ NEWTON_STEPS = 16
 BACKTRACK = 8
 #: Gauss-Newton iterations of the dense-grid search (kinds without an affine exact conversion).
 SAMPLED_STEPS = 80
-#: (point, cell) pairs per block of the bound computations.
-PAIR_BLOCK = 1 << 21
-#: points per block.
+#: points per block of the dense-grid search.
 CHUNK = 4096
 
 
@@ -101,10 +98,21 @@ class Level:
 
 @dataclass(frozen=True)
 class Hierarchy:
-    """The cell levels of every Bézier piece; ``piece_patch`` (P,) the conversion patch of each piece."""
+    """The cell levels of every Bézier piece, and the pieces as the compiled search reads them.
+
+    ``piece_patch`` (P,) the conversion patch of each piece; ``nets`` (P, pmax+1, qmax+1, 4) their homogeneous
+    Bézier nets (zero-padded), ``degrees`` (P, 2), ``piece_rect`` (P, 4) each piece's rectangle and
+    ``patch_box`` (patches, 4) each patch's domain (s0, s1, t0, t1); ``first`` (patches,) the first piece of
+    each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major."""
 
     levels: tuple[Level, ...]
     piece_patch: np.ndarray
+    nets: np.ndarray
+    degrees: np.ndarray
+    piece_rect: np.ndarray
+    patch_box: np.ndarray
+    first: np.ndarray
+    grid: np.ndarray
 
 
 def _sub_matrices(p: int, n: int) -> np.ndarray:
@@ -123,226 +131,134 @@ def _sub_matrices(p: int, n: int) -> np.ndarray:
 
 def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
     """The cell hierarchy of every patch's Bézier pieces (see the module's docstring)."""
-    pieces: list[tuple[int, BSplineSurface]] = []
+    homs: list[np.ndarray] = []  # the Bézier pieces (Piegl & Tiller A5.6, as ``extract_bezier``), by patch
+    rects: list[tuple[float, float, float, float]] = []
+    degs: list[tuple[int, int]] = []
+    owner: list[int] = []
+    first, grid = [], []
     for k, patch in enumerate(patches):
-        for row in extract_bezier(patch):
-            pieces.extend((k, piece) for piece in row)
-    n0 = max(1, int(np.ceil(np.sqrt(TOP_CELLS / len(pieces)))))
+        c = clamp(patch)
+        p, q = c.u_degree, c.v_degree
+        h = c.homogeneous()
+        u_flat, v_flat = c.flat_knots()
+        for x in c.u_knots[1:-1]:
+            u_flat, h = _saturate(u_flat, p, h, float(x), p)
+        h = np.swapaxes(h, 0, 1)
+        for x in c.v_knots[1:-1]:
+            v_flat, h = _saturate(v_flat, q, h, float(x), q)
+        h = np.swapaxes(h, 0, 1)
+        uk, vk = c.u_knots, c.v_knots
+        first.append(len(homs))
+        grid.append((uk.size - 1, vk.size - 1))
+        for a in range(uk.size - 1):
+            for b in range(vk.size - 1):
+                homs.append(h[a * p : a * p + p + 1, b * q : b * q + q + 1])
+                rects.append((float(uk[a]), float(uk[a + 1]), float(vk[b]), float(vk[b + 1])))
+                degs.append((p, q))
+                owner.append(k)
+    n0 = max(1, int(np.ceil(np.sqrt(TOP_CELLS / len(homs)))))
+    pmax = max(hh.shape[0] for hh in homs)
+    qmax = max(hh.shape[1] for hh in homs)
+    nets = np.zeros((len(homs), pmax, qmax, 4))
+    for i, hh in enumerate(homs):
+        nets[i, : hh.shape[0], : hh.shape[1]] = hh
+    degrees = np.array(degs, dtype=np.int64)
+    piece_rect = np.array(rects)
+    patch_box = np.array([[*pt.domain()[0], *pt.domain()[1]] for pt in patches])
+    piece_patch = np.array(owner, dtype=np.int64)
+    groups: dict[tuple[int, int], list[int]] = {}
+    for i, (p, q) in enumerate(degrees.tolist()):
+        groups.setdefault((p, q), []).append(i)
     levels: list[Level] = []
     for level in range(LEVELS + 1):
         n = n0 << level
-        lo, hi, st, rect = [], [], [], []
-        for _, piece in pieces:
-            h = piece.homogeneous()
+        lo, hi = np.empty((len(homs), n * n, 3)), np.empty((len(homs), n * n, 3))
+        for (p, q), members in groups.items():  # the cells' nets: the blossoms of each piece's net, by degree
             sub = np.einsum(
-                "aip,bjq,pqd->abijd",
-                _sub_matrices(piece.u_degree, n),
-                _sub_matrices(piece.v_degree, n),
-                h,
+                "aip,bjq,gpqd->gabijd",
+                _sub_matrices(p, n),
+                _sub_matrices(q, n),
+                nets[members, : p + 1, : q + 1],
                 optimize=True,
             )
             e = sub[..., :3] / sub[..., 3:]
-            lo.append(e.min(axis=(2, 3)).reshape(-1, 3))
-            hi.append(e.max(axis=(2, 3)).reshape(-1, 3))
-            (s0, s1), (t0, t1) = piece.domain()
-            cs = s0 + (np.arange(n) + 0.5) * (s1 - s0) / n
-            ct = t0 + (np.arange(n) + 0.5) * (t1 - t0) / n
-            ss, tt = np.meshgrid(cs, ct, indexing="ij")
-            st.append(np.stack([ss.ravel(), tt.ravel()], axis=1))
-            hs, ht = 0.5 * (s1 - s0) / n, 0.5 * (t1 - t0) / n
-            rect.append(np.stack([ss.ravel() - hs, ss.ravel() + hs, tt.ravel() - ht, tt.ravel() + ht], axis=1))
-        sample_st = np.concatenate(st)
+            lo[members] = e.min(axis=(3, 4)).reshape(len(members), n * n, 3)
+            hi[members] = e.max(axis=(3, 4)).reshape(len(members), n * n, 3)
+        frac = (np.arange(n) + 0.5) / n
+        fs, ft = (x.ravel() for x in np.meshgrid(frac, frac, indexing="ij"))
+        r = piece_rect[:, None, :]
+        ss = r[..., 0] + fs[None] * (r[..., 1] - r[..., 0])
+        tt = r[..., 2] + ft[None] * (r[..., 3] - r[..., 2])
+        hs, ht = 0.5 * (r[..., 1] - r[..., 0]) / n, 0.5 * (r[..., 3] - r[..., 2]) / n
+        rect = np.stack([ss - hs, ss + hs, tt - ht, tt + ht], axis=-1).reshape(-1, 4)
+        sample_st = np.stack([ss, tt], axis=-1).reshape(-1, 2)
         sample = np.empty((sample_st.shape[0], 3))
-        for i, (k, _) in enumerate(pieces):
-            sel = slice(i * n * n, (i + 1) * n * n)
-            sample[sel] = patches[k].evaluate(sample_st[sel, 0], sample_st[sel, 1], 0)["points"]
-        levels.append(Level(n, np.concatenate(lo), np.concatenate(hi), sample, sample_st, np.concatenate(rect)))
-    return Hierarchy(tuple(levels), np.array([k for k, _ in pieces], dtype=np.int64))
-
-
-def _box_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """|p - box| for pairs: p, lo, hi (m, 3)."""
-    return np.linalg.norm(np.maximum(np.maximum(lo - p, p - hi), 0.0), axis=1)
-
-
-def _bound(h: Hierarchy, pts: np.ndarray, slack: float) -> tuple[np.ndarray, np.ndarray]:
-    """The surviving leaf pairs (point index, leaf index) after branch and bound over the levels."""
-    top = h.levels[0]
-    # the top level for every point at once, then the survivors' children as (point, cell) pairs
-    gap = np.maximum(np.maximum(top.lo[None] - pts[:, None], pts[:, None] - top.hi[None]), 0.0)
-    lower = np.sqrt(np.einsum("ijk,ijk->ij", gap, gap))
-    upper = np.sqrt(((top.sample[None] - pts[:, None]) ** 2).sum(axis=-1)).min(axis=1)
-    gi, ci = np.nonzero(lower <= upper[:, None] + slack)
-    for depth, level in enumerate(h.levels):
-        if depth > 0:
-            lower = np.empty(gi.size)
-            upper_pair = np.empty(gi.size)
-            for b0 in range(0, gi.size, PAIR_BLOCK):
-                g, c = gi[b0 : b0 + PAIR_BLOCK], ci[b0 : b0 + PAIR_BLOCK]
-                p = pts[g]
-                lower[b0 : b0 + PAIR_BLOCK] = _box_distance(p, level.lo[c], level.hi[c])
-                upper_pair[b0 : b0 + PAIR_BLOCK] = np.linalg.norm(level.sample[c] - p, axis=1)
-            np.minimum.at(upper, gi, upper_pair)  # the upper bound only shrinks, level by level
-            keep = lower <= upper[gi] + slack
-            gi, ci = gi[keep], ci[keep]
-        if depth + 1 < len(h.levels):  # the four children of (piece, a, b) on the next level
-            n = level.n
-            piece, rest = np.divmod(ci, n * n)
-            a, b = np.divmod(rest, n)
-            m = 2 * n
-            kids = [piece * m * m + (2 * a + i) * m + (2 * b + j) for i in (0, 1) for j in (0, 1)]
-            ci = np.stack(kids, axis=1).ravel()
-            gi = np.repeat(gi, 4)
-    return gi, ci
-
-
-def _newton_step(
-    patch: BSplineSurface, p: np.ndarray, st: np.ndarray, box: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """One projected Newton step of ½|S - p|² from ``st`` within ``box`` (s0, s1, t0, t1); returns
-    (Newton point, projected gradient point, S(st), |S(st) - p|)."""
-    r = patch.evaluate(st[:, 0], st[:, 1], 2)
-    diff = r["points"] - p
-    su, sv = r["du"], r["dv"]
-    gu, gv = np.einsum("ij,ij->i", diff, su), np.einsum("ij,ij->i", diff, sv)
-    e, f, g = np.einsum("ij,ij->i", su, su), np.einsum("ij,ij->i", su, sv), np.einsum("ij,ij->i", sv, sv)
-    huu = e + np.einsum("ij,ij->i", diff, r["duu"])
-    huv = f + np.einsum("ij,ij->i", diff, r["duv"])
-    hvv = g + np.einsum("ij,ij->i", diff, r["dvv"])
-    det = huu * hvv - huv * huv
-    indefinite = (det <= 1e-12 * np.maximum(e * g, 1e-300)) | (huu <= 0) | (hvv <= 0)
-    huu, huv, hvv = np.where(indefinite, e, huu), np.where(indefinite, f, huv), np.where(indefinite, g, hvv)
-    det = np.maximum(huu * hvv - huv * huv, 1e-300)
-    du = (hvv * gu - huv * gv) / det
-    dv = (huu * gv - huv * gu) / det
-    # active bounds: a coordinate at its bound with the gradient pushing out stays, the other moves alone
-    at_u = ((st[:, 0] <= box[:, 0]) & (gu > 0)) | ((st[:, 0] >= box[:, 1]) & (gu < 0))
-    at_v = ((st[:, 1] <= box[:, 2]) & (gv > 0)) | ((st[:, 1] >= box[:, 3]) & (gv < 0))
-    du = np.where(at_u, 0.0, np.where(at_v, gu / np.maximum(huu, 1e-300), du))
-    dv = np.where(at_v, 0.0, np.where(at_u, gv / np.maximum(hvv, 1e-300), dv))
-    nxt = np.stack([np.clip(st[:, 0] - du, box[:, 0], box[:, 1]), np.clip(st[:, 1] - dv, box[:, 2], box[:, 3])], axis=1)
-    # the projected gradient step (diagonally scaled): a descent direction where the clamped Newton one is not
-    grad = np.stack(
-        [
-            np.clip(st[:, 0] - gu / np.maximum(e, 1e-300), box[:, 0], box[:, 1]),
-            np.clip(st[:, 1] - gv / np.maximum(g, 1e-300), box[:, 2], box[:, 3]),
-        ],
-        axis=1,
+        cell_patch = np.repeat(piece_patch, n * n)
+        for k, patch in enumerate(patches):
+            sel = np.flatnonzero(cell_patch == k)
+            sample[sel] = patch.evaluate(sample_st[sel, 0], sample_st[sel, 1], 0)["points"]
+        levels.append(Level(n, lo.reshape(-1, 3), hi.reshape(-1, 3), sample, sample_st, rect))
+    return Hierarchy(
+        tuple(levels),
+        piece_patch,
+        nets,
+        degrees,
+        piece_rect,
+        patch_box,
+        np.array(first, dtype=np.int64),
+        np.array(grid, dtype=np.int64),
     )
-    return nxt, grad, r["points"], np.linalg.norm(diff, axis=1)
 
 
-def _newton(
-    patches: tuple[BSplineSurface, ...],
-    pts: np.ndarray,
-    patch_of: np.ndarray,
-    st: np.ndarray,
-    boxes: np.ndarray | None = None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Projected Newton for pairs (query point ``pts`` (m, 3), patch, start ``st``), clamped to the patch's
-    domain (or to ``boxes`` (m, 4)); returns the best (st, foot, distance) met by each pair (never above the start)."""
-    m = pts.shape[0]
-    if boxes is None:
-        boxes = np.array([[*p.domain()[0], *p.domain()[1]] for p in patches])[patch_of]
-    st = st.copy()
-    dist, foot = np.empty(m), np.empty((m, 3))
-    live = np.arange(m)  # pairs still moving
-    for it in range(NEWTON_STEPS):
-        cur = st[live]
-        nxt, grad = np.empty_like(cur), np.empty_like(cur)
-        f, d = np.empty((live.size, 3)), np.empty(live.size)
-        for pk in np.unique(patch_of[live]):
-            sel = np.flatnonzero(patch_of[live] == pk)
-            idx = live[sel]
-            nxt[sel], grad[sel], f[sel], d[sel] = _newton_step(patches[int(pk)], pts[idx], cur[sel], boxes[idx])
-        if it == 0:
-            dist[live], foot[live] = d, f
-        # backtracking: the step (inside the box: the segment to the clamped Newton point) is halved until
-        # the distance decreases; a pair whose step cannot decrease it has converged
-        todo = np.arange(live.size)
-        accepted = np.zeros(live.size, dtype=bool)
-        for trial in range(2 * BACKTRACK):
-            if trial == BACKTRACK:  # the clamped Newton segment does not descend: the gradient one does
-                nxt[todo] = grad[todo]
-            tp, tf, td = nxt[todo], np.empty((todo.size, 3)), np.empty(todo.size)
-            for pk in np.unique(patch_of[live[todo]]):
-                sel = np.flatnonzero(patch_of[live[todo]] == pk)
-                tf[sel] = patches[int(pk)].evaluate(tp[sel, 0], tp[sel, 1], 0)["points"]
-            td = np.linalg.norm(tf - pts[live[todo]], axis=1)
-            ok = td < dist[live[todo]]
-            w = live[todo[ok]]
-            st[w], dist[w], foot[w] = tp[ok], td[ok], tf[ok]
-            accepted[todo[ok]] = True
-            todo = todo[~ok]
-            if todo.size == 0:
-                break
-            nxt[todo] = 0.5 * (nxt[todo] + cur[todo])
-        moved = np.abs(st[live] - cur).max(axis=1)
-        live = live[accepted & (moved > 1e-15 * np.maximum(1.0, np.abs(cur).max(axis=1)))]
-        if live.size == 0:
-            break
-    best_st, best_foot, best_d = st, foot, dist
-    return best_st, best_foot, best_d
+def _morton(pts: np.ndarray) -> np.ndarray:
+    """The points' order along a Z curve of their bounding box (10 bits a coordinate): neighbours in that
+    order are mostly neighbours in space, so that each point's search starts from a near foot."""
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    q = ((pts - lo) / np.maximum(hi - lo, 1e-300) * 1023.0).astype(np.int64)
+    code = np.zeros(pts.shape[0], dtype=np.int64)
+    for bit in range(10):
+        for axis in range(3):
+            code |= ((q[:, axis] >> bit) & 1) << (3 * bit + axis)
+    return np.argsort(code, kind="stable")
 
 
-def _first(gi: np.ndarray, ci: np.ndarray, key: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
-    """The ``count`` pairs of smallest ``key`` per point (pairs (point ``gi``, leaf ``ci``))."""
-    order = np.lexsort((key, gi))
-    gi, ci = gi[order], ci[order]
-    rank = np.arange(gi.size) - np.searchsorted(gi, gi)
-    take = rank < count
-    return gi[take], ci[take]
+@dataclass(frozen=True)
+class _Flat:
+    """The levels concatenated as the compiled search reads them."""
+
+    lo: np.ndarray
+    hi: np.ndarray
+    sample: np.ndarray
+    off: np.ndarray
+    ns: np.ndarray
 
 
-def _search(h: Hierarchy, patches: tuple[BSplineSurface, ...], pts: np.ndarray, size: float) -> tuple[np.ndarray, ...]:
-    """(patch, st, foot, distance) per point: branch and bound, then Newton from the best leaves."""
+def _flat(h: Hierarchy) -> _Flat:
+    off = np.cumsum([0] + [lv.lo.shape[0] for lv in h.levels]).astype(np.int64)
+    return _Flat(
+        c64(np.concatenate([lv.lo for lv in h.levels])),
+        c64(np.concatenate([lv.hi for lv in h.levels])),
+        c64(np.concatenate([lv.sample for lv in h.levels])),
+        off,
+        np.array([lv.n for lv in h.levels], dtype=np.int64),
+    )
+
+
+def _search(h: Hierarchy, pts: np.ndarray, size: float) -> tuple[np.ndarray, ...]:
+    """(patch, st, foot, distance) per point: the compiled branch and bound, then Newton (``search``)."""
     k = pts.shape[0]
+    f = _flat(h)
     leaf = h.levels[-1]
-    out_patch, out_st = np.zeros(k, dtype=np.int64), np.zeros((k, 2))
-    out_foot, out_d = np.zeros((k, 3)), np.zeros(k)
-    slack = 1e-12 * size
-    for c0 in range(0, k, CHUNK):
-        q = pts[c0 : c0 + CHUNK]
-        gi, ci = _bound(h, q, slack)
-        d = np.linalg.norm(leaf.sample[ci] - q[gi], axis=1)
-        # starts: the surviving leaves whose centre is no farther than any of their 8 neighbours' (the discrete
-        # local minima of the distance: one per basin, however close the basins' minima are)
-        n = leaf.n
-        piece, rest = np.divmod(ci, n * n)
-        a, b = np.divmod(rest, n)
-        start = np.ones(ci.size, dtype=bool)
-        for da in (-1, 0, 1):
-            for db in (-1, 0, 1):
-                na, nb = a + da, b + db
-                inside = (na >= 0) & (na < n) & (nb >= 0) & (nb < n) & ((da != 0) | (db != 0))
-                nbr = piece * n * n + np.clip(na, 0, n - 1) * n + np.clip(nb, 0, n - 1)
-                dn = np.linalg.norm(leaf.sample[nbr] - q[gi], axis=1)
-                start &= ~inside | (d <= dn)
-        lower = _box_distance(q[gi], leaf.lo[ci], leaf.hi[ci])
-        first_gi, first_ci = _first(gi[start], ci[start], d[start], STARTS)
-        patch_of = h.piece_patch[first_ci // (n * n)]
-        st, foot, dist = _newton(patches, q[first_gi], patch_of, leaf.sample_st[first_ci])
-        best = np.full(q.shape[0], np.inf)
-        np.minimum.at(best, first_gi, dist)
-        # second round: every other surviving leaf whose lower bound is below that minimum by more than the
-        # tolerance might hold a smaller one (nearest lower bound first, at most SECOND per point)
-        more = lower < best[gi] * (1.0 - TOLERANCE) - slack
-        more_gi, more_ci = _first(gi[more], ci[more], lower[more], SECOND)
-        more_patch = h.piece_patch[more_ci // (n * n)]
-        st2, foot2, dist2 = _newton(patches, q[more_gi], more_patch, leaf.sample_st[more_ci], leaf.rect[more_ci])
-        gi = np.concatenate([first_gi, more_gi])
-        patch_of = np.concatenate([patch_of, more_patch])
-        st, foot, dist = np.concatenate([st, st2]), np.concatenate([foot, foot2]), np.concatenate([dist, dist2])
-        order = np.lexsort((dist, gi))
-        head = order[np.r_[True, gi[order][1:] != gi[order][:-1]]]
-        # polish: the best foot per point, free in its patch's domain (a foot clamped to a leaf's edge moves on)
-        gh, ph = gi[head], patch_of[head]
-        sh, fh, dh = _newton(patches, q[gh], ph, st[head])
-        better = dh < dist[head]
-        st[head[better]], foot[head[better]], dist[head[better]] = sh[better], fh[better], dh[better]
-        rows = gh + c0
-        out_patch[rows], out_st[rows], out_foot[rows], out_d[rows] = patch_of[head], st[head], foot[head], dist[head]
-    return out_patch, out_st, out_foot, out_d
+    out_patch = np.zeros(k, dtype=np.int64)
+    out = np.zeros((k, 6))
+    stats = np.zeros(3, dtype=np.int64)
+    _pk.search(
+        c64(h.nets), h.degrees, c64(h.piece_rect), c64(h.patch_box), h.piece_patch, h.first, h.grid,
+        f.lo, f.hi, f.sample, f.off, f.ns, c64(leaf.sample_st), c64(leaf.rect),
+        c64(pts), _morton(pts), 1e-12 * size, TOLERANCE, STARTS, NEWTON_STEPS, BACKTRACK,
+        out_patch, out, stats,
+    )  # fmt: skip
+    return out_patch, out[:, :2], out[:, 3:], out[:, 2]
 
 
 def _inverse_affine(surface: Surface, conv: Conversion) -> list[np.ndarray] | None:
@@ -423,7 +339,7 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
     if conv is None or inverse is None:
         return _sampled(surface, pts)
     h = hierarchy if hierarchy is not None else hierarchy_of(conv.patches)
-    patch, st, foot, dist = _search(h, conv.patches, pts, surface.size())
+    patch, st, foot, dist = _search(h, pts, surface.size())
     uv = np.empty((pts.shape[0], 2))
     for k in np.unique(patch):
         sel = patch == k
