@@ -1,4 +1,4 @@
-"""The ``surfbridge`` command: serve | convert | check | examples | op | import | batch | openapi.
+"""The ``surfbridge`` command: serve | convert | check | compare | examples | op | import | batch | openapi.
 
 Every input goes through the HTTP API's own request model (``service.schemas``): the CLI accepts and
 refuses exactly what the API does, and names the refused field the way the API's problem ``field`` does.
@@ -393,6 +393,55 @@ def _cmd_import(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_compare(args: argparse.Namespace) -> int:
+    """``compare SPEC FILE``: as POST /v1/compare; exit 0 when both directions are within the tolerance, 1 when
+    not, 2 on invalid input."""
+    from .routes.compare import artifact_format, compare_job
+    from .schemas import CompareRequest
+    from .settings import Settings
+
+    spec = _read_spec(args.spec)
+    body: dict[str, Any] = dict(spec) if isinstance(spec, dict) and set(spec) == {"model"} else {"surface": spec}
+    if args.tolerance is not None:
+        body["tolerance"] = args.tolerance
+    if args.samples is not None:
+        body["samples"] = args.samples
+    if args.format is not None:
+        body["format"] = args.format
+    req = _validate(CompareRequest, body)
+    try:
+        data = Path(args.file).read_bytes()
+    except OSError as exc:
+        raise InvalidInput(
+            f"cannot read {args.file}: {exc.strerror or exc}", code="unreadable_file", field=("file",)
+        ) from None
+    kwargs = {
+        "surface": req.surface,
+        "model": req.model,
+        "tolerance": req.tolerance,
+        "samples": req.samples,
+        "format": artifact_format(req.format, args.file, data),
+        "data": data,
+        "settings": Settings.from_env(),
+    }
+    out = compare_job(kwargs)
+    if args.json:
+        print(json.dumps({k: v for k, v in out.items() if k != "deviation_map"}, indent=1))
+    else:
+        a, d = out["artifact_to_definition"], out["definition_to_artifact"]
+        print(f"{'PASSED' if out['passed'] else 'FAILED'} at tolerance {out['tolerance']:.6g} ({out['units']})")
+        print(f"  file -> definition: max {a['max']:.6g}  rms {a['rms']:.6g}  points {a['count']}")
+        print(f"  definition -> file: max {d['max']:.6g}  rms {d['rms']:.6g}  points {d['count']}")
+        at = a["at"] if a["max"] >= d["max"] else d["at"]
+        if at:
+            where = at.get("field") or at.get("definition_field") or ""
+            print(f"  largest at {at['point']} ({where})")
+        for f in out["faces"]:
+            if len(out["faces"]) > 1 and not f["passed"]:
+                print(f"  {f['field']}: max {f['max']:.6g} over the tolerance")
+    return EXIT_OK if out["passed"] else EXIT_CHECK_FAILED
+
+
 def _cmd_examples(args: argparse.Namespace) -> int:
     from surfbridge.converters.examples import EXAMPLES, example
 
@@ -662,6 +711,21 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--force", action="store_true", help="run items the report lists as done again")
     b.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     b.set_defaults(func=_cmd_batch)
+
+    cm = sub.add_parser(
+        "compare",
+        help="a surface or a model against a file another system wrote (STEP, IGES, BREP, STL, OBJ, PLY)",
+        description="The deviation both ways between SPEC (a surface, or {\"model\": ...}) and FILE, as POST "
+        "/v1/compare: max, RMS, per face, where the largest lies; exit 0 when within the tolerance, 1 when not.",
+        epilog=EXIT_HELP,
+    )
+    cm.add_argument("spec", metavar="SPEC", help=spec_help)
+    cm.add_argument("file", metavar="FILE", help="the artifact: .step/.stp, .iges/.igs, .brep, .stl, .obj or .ply")
+    cm.add_argument("--tolerance", type=float, default=None, help="absolute (default 1e-6 x the definition's size)")
+    cm.add_argument("--samples", type=int, default=None, help="grid values per direction on each face (default 33)")
+    cm.add_argument("--format", choices=["step", "iges", "brep", "stl", "obj", "ply"], help="default: the extension")
+    cm.add_argument("--json", action="store_true", help="print the figures as JSON (without the deviation map)")
+    cm.set_defaults(func=_cmd_compare)
 
     o = sub.add_parser("openapi", help="write openapi/openapi.json")
     o.add_argument("-o", "--output", default=str(OPENAPI_PATH))

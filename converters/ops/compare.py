@@ -293,7 +293,7 @@ class Closest:
 def _boundary_closest(face: TrimmedFace, local: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Distances from points (in the body's frame) to the face's boundary, and the closest points: the nearest
     segment of the boundary polyline, then a golden-section search of |S(c(t)) - p| along its loop curve over
-    that segment and its two neighbours (``GOLDEN_STEPS`` steps), kept where it is nearer than the polyline."""
+    that segment and its two neighbours (``GOLDEN_STEPS`` steps): the distance to a point of the boundary itself."""
     a, b, _ = face.boundary()
     flat, seg_curve, seg_t0, seg_t1 = face._boundary["curves"]
     k, m = local.shape[0], a.shape[0]
@@ -338,9 +338,8 @@ def _boundary_closest(face: TrimmedFace, local: np.ndarray) -> tuple[np.ndarray,
             x1, x2 = nx1, nx2
         t = 0.5 * (lo + hi)
         d, x = dist(t)
-        better = d < best[rows]
-        best[rows[better]] = d[better]
-        feet[rows[better]] = x[better]
+        best[rows] = d  # a point of the boundary itself (a chord of a concave loop can be nearer than the loop)
+        feet[rows] = x
     return best, feet
 
 
