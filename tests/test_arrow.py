@@ -1,0 +1,315 @@
+"""The array routes' binary edge: Arrow IPC answers and params requests, orjson JSON, include_params, 406.
+
+Every answer is compared with the library's own arrays (``surfbridge.build`` and the surface's evaluate
+methods) bit for bit, read back by pyarrow; binary requests are compared with the JSON request's answer.
+"""
+
+from __future__ import annotations
+
+import glob
+import json
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+import orjson
+import pyarrow as pa
+import pytest
+from fastapi.testclient import TestClient
+
+from surfbridge import build
+from surfbridge.converters import example
+from surfbridge.service.app import create_app
+from surfbridge.service.arrow import ANSWER_KEY, ARROW_STREAM, REQUEST_KEY, negotiate
+from surfbridge.service.settings import Settings
+
+from .conftest import random_nurbs
+
+ARROW = {"Accept": ARROW_STREAM}
+MAX_POINTS = 200_000
+
+
+@pytest.fixture(scope="module")
+def client() -> Iterator[TestClient]:
+    with TestClient(create_app(Settings(workers=1, max_eval_points=MAX_POINTS))) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def spec() -> dict[str, Any]:
+    return random_nurbs(np.random.default_rng(16), 3, 5).to_spec()
+
+
+def _bits(a: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.float64).view(np.uint64)
+
+
+def _same(got: Any, want: np.ndarray) -> None:
+    """Equal bit for bit (not merely close), and not trivially so."""
+    g = np.asarray(got, dtype=np.float64).reshape(want.shape)
+    assert np.array_equal(_bits(g), _bits(want))
+    assert np.ptp(want) > 0
+
+
+def _table(r: Any) -> pa.Table:
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"] == ARROW_STREAM
+    reader = pa.ipc.open_stream(r.content)
+    table = reader.read_all()
+    assert len(table.to_batches()) == 1
+    return table
+
+
+def _vectors(table: pa.Table, name: str) -> np.ndarray:
+    col = table.column(name).combine_chunks()
+    assert col.type == pa.list_(pa.field("item", pa.float64(), nullable=False), 3)
+    return np.asarray(col.flatten().to_numpy()).reshape(-1, 3)
+
+
+def _meta(table: pa.Table) -> dict[str, Any]:
+    out: dict[str, Any] = json.loads(table.schema.metadata[ANSWER_KEY.encode()])
+    return out
+
+
+def _stream(columns: dict[str, pa.Array], request: dict[str, Any] | None, key: str = REQUEST_KEY) -> bytes:
+    meta = {key: orjson.dumps(request)} if request is not None else None
+    schema = pa.schema([pa.field(k, a.type) for k, a in columns.items()], metadata=meta)
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, schema) as w:
+        w.write_batch(pa.record_batch(list(columns.values()), schema=schema))
+    return bytes(sink.getvalue().to_pybytes())
+
+
+def _params_column(uv: np.ndarray) -> pa.Array:
+    return pa.FixedSizeListArray.from_arrays(pa.array(uv.reshape(-1)), uv.shape[1])
+
+
+def _problem(r: Any, code: str, field: str) -> None:
+    assert r.status_code == 422, r.text
+    assert r.headers["content-type"].startswith("application/problem+json")
+    body = r.json()
+    assert (body["code"], body["field"]) == (code, field), body
+
+
+def _library_grid(spec: dict[str, Any], nu: int, nv: int, nder: int, normals: bool) -> dict[str, np.ndarray]:
+    s = build(spec)
+    (u0, u1), (v0, v1) = s.domain()
+    us, vs = np.linspace(u0, u1, nu), np.linspace(v0, v1, nv)
+    res = {k: a.reshape(-1, 3) for k, a in s.evaluate_grid(us, vs, nder, normals, "auto").items()}
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    return {"us": us, "vs": vs, "params": np.stack([uu.ravel(), vv.ravel()], axis=1), **res}
+
+
+def test_grid_json_and_arrow_equal_the_library_bit_for_bit(client: TestClient, spec: dict[str, Any]) -> None:
+    want = _library_grid(spec, 23, 17, 2, True)
+    body = {"surface": spec, "grid": {"nu": 23, "nv": 17}, "derivatives": 2, "normals": True}
+    js = client.post("/v1/evaluate", json=body)
+    assert js.status_code == 200 and js.headers["content-type"] == "application/json"
+    got = js.json()
+    for name in ("points", "du", "dv", "duu", "duv", "dvv", "normals", "params", "us", "vs"):
+        _same(got[name], want[name])
+    assert got["grid"] == {"nu": 23, "nv": 17}
+    table = _table(client.post("/v1/evaluate", json=body, headers=ARROW))
+    assert table.column_names == ["points", "du", "dv", "duu", "duv", "dvv", "normals"]  # no params by default
+    assert table.num_rows == 23 * 17
+    for name in table.column_names:
+        _same(_vectors(table, name), want[name])
+    meta = _meta(table)
+    assert set(meta) == {"grid", "us", "vs"} and meta["grid"] == {"nu": 23, "nv": 17}
+    _same(meta["us"], want["us"])
+    _same(meta["vs"], want["vs"])
+    # the unit normals are unit vectors and orthogonal to both tangents (not merely the library's zeros)
+    n = _vectors(table, "normals")
+    assert np.allclose(np.linalg.norm(n, axis=1), 1.0)
+    assert np.abs(np.einsum("ij,ij->i", n, _vectors(table, "du"))).max() < 1e-9 * np.abs(want["du"]).max()
+
+
+def test_include_params(client: TestClient, spec: dict[str, Any]) -> None:
+    want = _library_grid(spec, 9, 7, 0, False)
+    body: dict[str, Any] = {"surface": spec, "grid": {"nu": 9, "nv": 7}}
+    got = client.post("/v1/evaluate", json={**body, "include_params": False}).json()
+    assert "params" not in got and len(got["us"]) == 9 and len(got["vs"]) == 7
+    # point i * nv + j is at (us[i], vs[j]): the contract that replaces the params list (the scattered
+    # evaluator agrees with the grid evaluator to rounding)
+    s = build(spec)
+    uu, vv = np.meshgrid(got["us"], got["vs"], indexing="ij")
+    scattered = s.evaluate(uu.ravel(), vv.ravel(), 0, False, "auto")["points"]
+    assert np.allclose(got["points"], scattered, rtol=0, atol=1e-13 * np.abs(scattered).max())
+    _same(got["points"], want["points"])
+    table = _table(client.post("/v1/evaluate", json={**body, "include_params": True}, headers=ARROW))
+    assert table.column_names == ["params", "points"]
+    col = table.column("params").combine_chunks()
+    assert col.type.list_size == 2
+    _same(col.flatten().to_numpy().reshape(-1, 2), want["params"])
+    # scattered params are always answered
+    uv = np.random.default_rng(3).uniform(size=(11, 2))
+    table = _table(client.post("/v1/evaluate", json={"surface": spec, "params": uv.tolist()}, headers=ARROW))
+    assert table.column_names == ["params", "points"]
+    assert "grid" not in _meta(table) and "us" not in _meta(table)
+
+
+def test_curvature_columns(client: TestClient) -> None:
+    spec = example("hemisphere_bezier")
+    body = {"surface": spec, "grid": {"nu": 6, "nv": 5}, "curvature": True, "include_params": True}
+    js = client.post("/v1/evaluate", json=body).json()
+    table = _table(client.post("/v1/evaluate", json=body, headers=ARROW))
+    for k in ("gaussian", "mean", "k1", "k2"):
+        col = table.column(f"curvature.{k}").combine_chunks()
+        assert col.type == pa.float64()
+        assert col.to_pylist() == js["curvature"][k]
+    assert table.column("curvature.dir1").to_pylist() == js["curvature"]["dir1"]
+    assert table.column("curvature.status").to_pylist() == js["curvature"]["status"]
+    # a hemisphere of radius r: K = 1/r^2 away from the degenerate poles of its parametrization
+    k = np.array([x for x in js["curvature"]["gaussian"] if x is not None])
+    assert k.size > 0 and np.allclose(k, k[0], rtol=1e-6) and k[0] > 0
+
+
+def test_arrow_and_multipart_requests_equal_the_json_request(client: TestClient, spec: dict[str, Any]) -> None:
+    uv = np.random.default_rng(5).uniform(size=(3001, 2))
+    request = {"surface": spec, "derivatives": 1, "normals": True}
+    js = client.post("/v1/evaluate", json={**request, "params": uv.tolist()})
+    assert js.status_code == 200
+    s = build(spec)
+    want = s.evaluate(uv[:, 0], uv[:, 1], 1, True, "auto")
+    for name in ("points", "du", "dv", "normals"):
+        _same(js.json()[name], want[name])
+    _same(js.json()["params"], uv)
+    stream = _stream({"params": _params_column(uv)}, request)
+    binary = {"Content-Type": ARROW_STREAM}
+    assert client.post("/v1/evaluate", content=stream, headers=binary).content == js.content
+    uv_columns = _stream({"u": pa.array(uv[:, 0]), "v": pa.array(uv[:, 1])}, request)
+    assert client.post("/v1/evaluate", content=uv_columns, headers=binary).content == js.content
+    files = {
+        "request": (None, orjson.dumps(request), "application/json"),
+        "params": ("params.arrows", _stream({"params": _params_column(uv)}, None), ARROW_STREAM),
+    }
+    assert client.post("/v1/evaluate", files=files).content == js.content
+    # both ways binary
+    table = _table(client.post("/v1/evaluate", content=stream, headers={**binary, **ARROW}))
+    _same(table.column("params").combine_chunks().flatten().to_numpy().reshape(-1, 2), uv)
+    for name in ("points", "du", "dv", "normals"):
+        _same(_vectors(table, name), want[name])
+
+
+def test_malformed_binary_requests_are_422_naming_the_field(client: TestClient, spec: dict[str, Any]) -> None:
+    binary = {"Content-Type": ARROW_STREAM}
+    request = {"surface": spec}
+    uv = np.random.default_rng(9).uniform(size=(5, 2))
+
+    def post(content: bytes, headers: dict[str, str] = binary) -> Any:
+        return client.post("/v1/evaluate", content=content, headers=headers)
+
+    _problem(post(b""), "invalid_arrow", "body")
+    _problem(post(b"\xff\x00garbage" * 50), "invalid_arrow", "body")
+    good = _stream({"params": _params_column(uv)}, request)
+    _problem(post(good[: len(good) // 2]), "invalid_arrow", "body")
+    _problem(post(_stream({"params": _params_column(uv)}, None)), "missing_metadata", "request")
+    _problem(post(_stream({"params": _params_column(uv)}, request, key="other")), "missing_metadata", "request")
+    _problem(post(_stream({"x": pa.array(uv[:, 0])}, request)), "missing_column", "params")
+    f32 = pa.FixedSizeListArray.from_arrays(pa.array(uv.reshape(-1), pa.float32()), 2)
+    _problem(post(_stream({"params": f32}, request)), "bad_type", "params")
+    _problem(post(_stream({"params": pa.array(uv[:, 0])}, request)), "bad_type", "params")
+    _problem(
+        post(_stream({"u": pa.array(uv[:, 0]), "v": pa.array(uv[:, 1].astype(np.int64))}, request)),
+        "bad_type",
+        "params",
+    )
+    four = pa.FixedSizeListArray.from_arrays(pa.array(np.zeros(8)), 4)
+    _problem(post(_stream({"params": four}, request)), "bad_type", "params")
+    nulls = pa.array([[0.1, 0.2], None], pa.list_(pa.float64(), 2))
+    _problem(post(_stream({"params": nulls}, request)), "null_value", "params")
+    _problem(post(_stream({"u": pa.array([0.1, None]), "v": pa.array([0.1, 0.2])}, request)), "null_value", "params")
+    bad = uv.copy()
+    bad[3, 1] = np.nan
+    _problem(post(_stream({"params": _params_column(bad)}, request)), "not_finite", "params")
+    bad[3, 1] = np.inf
+    _problem(post(_stream({"params": _params_column(bad)}, request)), "not_finite", "params")
+    _problem(post(_stream({"params": _params_column(np.zeros((0, 2)))}, request)), "empty_array", "params")
+    many = np.full((MAX_POINTS + 1, 2), 0.5)
+    _problem(post(_stream({"params": _params_column(many)}, request)), "too_many_points", "params")
+    _problem(
+        post(_stream({"params": _params_column(uv)}, {**request, "params": uv.tolist()})), "params_twice", "params"
+    )
+    out = post(_stream({"params": _params_column(uv + 5.0)}, request))
+    assert out.status_code == 422 and out.json()["field"] == "params.0"  # outside the domain, as in JSON
+    # the request JSON is validated by the request model: the first error names its field
+    bad_request = post(_stream({"params": _params_column(uv)}, {"surface": {**spec, "u_degree": -1}}))
+    assert bad_request.status_code == 422 and bad_request.json()["field"].startswith("surface")
+    unknown = post(_stream({"params": _params_column(uv)}, {**request, "colour": 1}))
+    assert unknown.status_code == 422 and unknown.json()["field"] == "colour"
+    schema = pa.schema([pa.field("params", pa.list_(pa.float64(), 2))], metadata={REQUEST_KEY: b"{not json"})
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, schema) as w:
+        w.write_batch(pa.record_batch([_params_column(uv)], schema=schema))
+    _problem(post(sink.getvalue().to_pybytes()), "invalid_body", "request")
+    # multipart
+    part = _stream({"params": _params_column(uv)}, None)
+    _problem(client.post("/v1/evaluate", files={"params": ("p", part, ARROW_STREAM)}), "missing_part", "request")
+    _problem(
+        client.post("/v1/evaluate", files={"request": (None, orjson.dumps(request), "application/json")}),
+        "missing_part",
+        "params",
+    )
+    garbage = {"request": (None, orjson.dumps(request), "application/json"), "params": ("p", b"nope", ARROW_STREAM)}
+    _problem(client.post("/v1/evaluate", files=garbage), "invalid_arrow", "params")
+    _problem(post(b"--x\r\n", {"Content-Type": "multipart/form-data"}), "invalid_multipart", "body")
+    _problem(
+        post(b"--x\r\nContent-Disposition: form-data", {"Content-Type": "multipart/form-data; boundary=x"}),
+        "invalid_multipart",
+        "body",
+    )
+    _problem(post(b"no delimiter", {"Content-Type": "multipart/form-data; boundary=x"}), "invalid_multipart", "body")
+
+
+def test_negotiation_and_406(client: TestClient, spec: dict[str, Any]) -> None:
+    assert negotiate(None) == negotiate("*/*") == negotiate("application/json") == negotiate("text/html") == "json"
+    assert negotiate(ARROW_STREAM) == "arrow_only"
+    assert negotiate(f"{ARROW_STREAM}, application/json;q=0.5") == "arrow"
+    assert negotiate(f"{ARROW_STREAM};q=0.4, application/json") == "json"
+    assert negotiate(f"{ARROW_STREAM};q=0, */*") == "json"
+    body = {"surface": spec, "grid": {"nu": 3, "nv": 3}}
+    for accept in ("*/*", f"{ARROW_STREAM};q=0.1, application/json"):
+        assert client.post("/v1/evaluate", json=body, headers={"Accept": accept}).headers["content-type"] == (
+            "application/json"
+        )
+    both = client.post("/v1/evaluate", json=body, headers={"Accept": f"{ARROW_STREAM}, application/json;q=0.9"})
+    assert both.headers["content-type"] == ARROW_STREAM
+    refused = client.post("/v1/convert", json={"surface": spec}, headers=ARROW)
+    assert refused.status_code == 406 and refused.headers["content-type"].startswith("application/problem+json")
+    assert (refused.json()["code"], refused.json()["field"]) == ("not_acceptable", "accept")
+    assert client.post("/v1/convert", json={"surface": spec}, headers={"Accept": f"{ARROW_STREAM}, */*"}).is_success
+
+
+def test_large_answer_through_a_file_and_limits_per_format(client: TestClient, spec: dict[str, Any]) -> None:
+    """A 15 MB Arrow answer goes through a file in memory (``AnswerFile``): equal to the library, nothing left
+    behind; JSON keeps its lower number limit."""
+    before = set(glob.glob("/dev/shm/surfbridge-worker-*-answer-*"))
+    nu, nv = 400, 300
+    want = _library_grid(spec, nu, nv, 1, True)
+    body = {"surface": spec, "grid": {"nu": nu, "nv": nv}, "derivatives": 1, "normals": True}
+    r = client.post("/v1/evaluate", json=body, headers=ARROW)
+    assert int(r.headers["content-length"]) == len(r.content) > 1 << 20
+    table = _table(r)
+    for name in ("points", "du", "dv", "normals"):
+        _same(_vectors(table, name), want[name])
+    assert set(glob.glob("/dev/shm/surfbridge-worker-*-answer-*")) == before
+    js = client.post("/v1/evaluate", json=body)
+    _same(js.json()["normals"], want["normals"])
+    many = {"surface": spec, "grid": {"nu": 450, "nv": 440}, "derivatives": 2, "normals": True}
+    _problem(client.post("/v1/evaluate", json=many), "too_expensive", "grid")
+
+
+def test_orjson_writes_shortest_round_trip_floats() -> None:
+    """The JSON of awkward doubles reads back to the same bits (orjson's shortest round-trip formatting)."""
+    from surfbridge.service.arrow import json_body
+
+    rng = np.random.default_rng(11)
+    a = np.concatenate(
+        [
+            rng.standard_normal(5000) * 10.0 ** rng.integers(-300, 300, 5000),
+            [5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, -0.0, 0.1, 1 / 3],
+        ]
+    ).reshape(-1, 2)
+    back = np.array(orjson.loads(json_body({"points": a}))["points"])
+    assert np.array_equal(_bits(back), _bits(a))
+    assert np.array_equal(_bits(np.array(json.loads(json_body({"points": a}))["points"])), _bits(a))
