@@ -32,8 +32,8 @@ from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
 from surfbridge.converters.core.bspline import BSplineSurface  # noqa: E402
 from surfbridge.converters.examples import example  # noqa: E402
-from surfbridge.converters.kinds import build  # noqa: E402
 from surfbridge.converters.meshing import mesher  # noqa: E402
+from surfbridge.schema import build  # noqa: E402
 
 
 def cases(quick: bool) -> list[tuple[str, list[BSplineSurface], float]]:
@@ -129,18 +129,20 @@ def deviation(
 
 def _face_patches(patches: Sequence[BSplineSurface], m: Any) -> np.ndarray:
     """Patch index of each BRepMesh triangle: the patch that reproduces its face's nodes from their UV."""
-    out = np.empty(m.triangles.shape[0], dtype=np.int64)
-    for f in np.unique(m.face_index):
-        tri = m.triangles[m.face_index == f]
+    face_index = m.metadata["face_index"]
+    uv = np.asarray(m.visual.uv)
+    out = np.empty(m.faces.shape[0], dtype=np.int64)
+    for f in np.unique(face_index):
+        tri = m.faces[face_index == f]
         vid = np.unique(tri)[:50]
         err = []
         for s in patches:
             try:
-                uu, vv = s.check_params(m.uv[vid, 0], m.uv[vid, 1], clamp=True)
+                uu, vv = s.check_params(uv[vid, 0], uv[vid, 1], clamp=True)
                 err.append(float(np.abs(s.derivatives(uu, vv, 0)[:, 0, 0] - m.vertices[vid]).max()))
             except Exception:  # noqa: BLE001 - a patch whose domain does not hold these UVs
                 err.append(np.inf)
-        out[m.face_index == f] = int(np.argmin(err))
+        out[face_index == f] = int(np.argmin(err))
     return out
 
 
@@ -198,27 +200,29 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
             nm, t_n = res, t_n + t
         assert bm is not None and nm is not None
         bpatch = _face_patches(patches, bm)
-        dev_b = deviation(patches, bm.vertices, bm.triangles, bpatch, bm.uv[bm.triangles], lattice)
-        fe_b = mesher.free_edges(bm.triangles)
-        rows.append(_row(case, "brepmesh", defl, t_b, int(bm.triangles.shape[0]), None, dev_b, f"{fe_b[0]}"))
-        dev_n = deviation(patches, nm.vertices, nm.triangles, nm.face_index, nm.corner_uv, lattice)
+        dev_b = deviation(patches, bm.vertices, bm.faces, bpatch, np.asarray(bm.visual.uv)[bm.faces], lattice)
+        fe_b = mesher.free_edges(bm.faces)
+        rows.append(_row(case, "brepmesh", defl, t_b, int(bm.faces.shape[0]), None, dev_b, f"{fe_b[0]}"))
+        dev_n = deviation(patches, nm.vertices, nm.faces, nm.metadata["face_index"], nm.metadata["corner_uv"], lattice)
         rows.append(
             _row(
                 case,
                 "native",
                 defl,
                 t_n,
-                int(nm.triangles.shape[0]),
-                nm.bound,
+                int(nm.faces.shape[0]),
+                nm.metadata["bound"],
                 dev_n,
-                f"{mesher.free_edges(nm.triangles)[0]}",
+                f"{mesher.free_edges(nm.faces)[0]}",
             )
         )
         # the native mesher at BRepMesh's measured deviation: rescale the deflection (chord error ~ deflection)
         scaled = defl * dev_b["closest"] / max(dev_n["closest"], 1e-300) * 0.97
         for _ in range(3):
             nm2, t_n2 = timed(lambda: mesher.mesh_patches(patches, scaled), repeat)  # noqa: B023
-            dev_n2 = deviation(patches, nm2.vertices, nm2.triangles, nm2.face_index, nm2.corner_uv, lattice)
+            dev_n2 = deviation(
+                patches, nm2.vertices, nm2.faces, nm2.metadata["face_index"], nm2.metadata["corner_uv"], lattice
+            )
             if dev_n2["closest"] <= dev_b["closest"]:
                 break
             scaled *= 0.95 * dev_b["closest"] / dev_n2["closest"]
@@ -228,10 +232,10 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
                 "native at brepmesh's measured deviation",
                 scaled,
                 t_n2,
-                int(nm2.triangles.shape[0]),
-                nm2.bound,
+                int(nm2.faces.shape[0]),
+                nm2.metadata["bound"],
                 dev_n2,
-                f"{mesher.free_edges(nm2.triangles)[0]}",
+                f"{mesher.free_edges(nm2.faces)[0]}",
             )
         )
     return rows

@@ -145,11 +145,17 @@ def _brepmesh(built: Any, d: float) -> tuple[Any, list[tuple[int, int, Any, Any,
             k = next((i for i, topo in enumerate(bb.faces) if e.IsPartner(topo)), None)
             owner.append((b, bb.face_of[k] if k is not None else -1))
     parts = []
+    uv = getattr(m.visual, "uv", None)
     for k, (b, f) in enumerate(owner):
-        sel = np.flatnonzero(m.face_index == k)
-        if f >= 0 and sel.size and m.uv is not None:
-            parts.append((b, f, m.uv, m.vertices, m.triangles[sel]))
+        sel = np.flatnonzero(m.metadata["face_index"] == k)
+        if f >= 0 and sel.size and uv is not None:
+            parts.append((b, f, np.asarray(uv), np.asarray(m.vertices), np.asarray(m.faces[sel])))
     return m, parts
+
+
+def _native_parts(nm: Any) -> list[tuple[int, int, Any, Any, Any]]:
+    """(body, face, uv, vertices, triangles) of every face of a ``ModelMesh``."""
+    return [(int(f.metadata["body"]), int(f.metadata["face"]), f.visual.uv, f.vertices, f.faces) for f in nm.faces]
 
 
 def _matched_deflection(model: Any, tol: float | None, d: float, dev_d: float, dev_b: float) -> tuple[float, int]:
@@ -160,7 +166,7 @@ def _matched_deflection(model: Any, tol: float | None, d: float, dev_d: float, d
 
     def dev(x: float) -> float:
         nm = mesh_model(model, x, tolerance=tol)
-        return _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm.faces])
+        return _deviation(model, _native_parts(nm))
 
     lo: tuple[float, float] | None = (d, dev_d) if dev_d <= dev_b else None  # (deflection, deviation) below
     hi: tuple[float, float] | None = None if dev_d <= dev_b else (d, dev_d)  # above
@@ -201,14 +207,14 @@ def run_mesh(deflection: float = 1e-3, repeat: int = 3, files: Path = REALWORLD)
         d = deflection * model.size()
         mesh_model(model, d, tolerance=tol)  # warm: the compiled kernels load
         t_nat, nm = _timed(lambda m=model, dd=d, tt=tol: mesh_model(m, dd, tolerance=tt), repeat)
-        dev_n = _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm.faces])
+        dev_n = _deviation(model, _native_parts(nm))
         built = occt.model_shape(model, tol)
         t_brep, (bm, bparts) = _timed(lambda bb=built, dd=d: _brepmesh(bb, dd), repeat)
         dev_b = _deviation(model, bparts)
         # the native mesher at the deflection whose measured deviation is BRepMesh's (from below)
         d2, steps = _matched_deflection(model, tol, d, dev_n, dev_b)
         t_nat2, nm2 = _timed(lambda m=model, dd=d2, tt=tol: mesh_model(m, dd, tolerance=tt), repeat)
-        dev_n2 = _deviation(model, [(f.body, f.face, f.uv, f.vertices, f.triangles) for f in nm2.faces])
+        dev_n2 = _deviation(model, _native_parts(nm2))
         rows.append(
             {
                 "file": path.name,

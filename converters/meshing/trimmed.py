@@ -713,6 +713,7 @@ def _plan_regions(regions: list[_Region], target: float) -> list[str | None]:
             at += n
     return out
 
+
 def _split_lonely_loops(regions: list[_Region], curves: list[_Curve]) -> None:
     """A grid line (along v, at the middle of its u range) through each loop whose u range holds no grid
     line: then every loop crosses a cell boundary, so it falls into chains from boundary to boundary and
@@ -727,6 +728,7 @@ def _split_lonely_loops(regions: list[_Region], curves: list[_Curve]) -> None:
             lo, hi = float(uv[:, 0].min()), float(uv[:, 0].max())
             if not np.any((r.U > lo) & (r.U < hi)) and hi > lo:
                 r.U = np.unique(np.append(r.U, 0.5 * (lo + hi)))
+
 
 def _lines(breaks: np.ndarray, counts: np.ndarray) -> np.ndarray:
     parts = [breaks[i] + (breaks[i + 1] - breaks[i]) * np.arange(counts[i]) / counts[i] for i in range(counts.size)]

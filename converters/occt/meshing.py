@@ -1,8 +1,9 @@
 """Triangle meshes of shapes by OCCT's BRepMesh, and their STL / OBJ / GLB / PLY bytes (via trimesh).
 
 Meshes are ``trimesh.Trimesh`` (``meshing.mesh.make_mesh``): BRepMesh's nodes and triangles, the
-surface's unit normals at the nodes (``BRepLib_ToolTriangulatedShape.ComputeNormals``: the face's surface
-at each node's (u, v), the triangles' where the surface normal is undefined; reversed on reversed faces),
+surface's unit normals at the nodes (du x dv of the face's surface at each node's (u, v) by
+``BRepGProp_Face.Normal``, in float64, reversed on reversed faces; at degenerate points, poles, OCCT's own
+``BRepLib_ToolTriangulatedShape.ComputeNormals``, the triangles' normals there, stored in float32),
 the nodes' (u, v) as ``visual.uv``, and ``metadata`` ``mesher`` ``"brepmesh"``, ``bound`` None,
 ``linear_deflection``, ``angular_deflection``, ``relative`` and ``face_index``.
 
@@ -18,8 +19,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from OCP.BRepBuilderAPI import BRepBuilderAPI_Copy
+from OCP.BRepGProp import BRepGProp_Face
 from OCP.BRepLib import BRepLib_ToolTriangulatedShape
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
+from OCP.gp import gp_Pnt, gp_Vec
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopExp import TopExp_Explorer
 
@@ -46,6 +49,8 @@ __all__ = [
 MESH_FORMATS = {"stl": "stl", "obj": "obj", "glb": "glb", "ply": "ply"}
 #: BRepMesh hangs at an angular deflection of 1e-3 rad or less (measured, see occt-notes.md).
 MIN_ANGULAR_DEFLECTION = 1e-3
+#: a node whose |du x dv| is below this x the face's median is a degenerate point (a pole).
+_DEGENERATE_NORMAL = 1e-8
 
 
 def _check_deflection(value: Any, name: str, minimum: float) -> float:
@@ -108,29 +113,39 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
             raise KernelError(f"face {index} got no triangulation", code="mesh_failed")
         trsf = loc.Transformation()
         n, m = tri.NbNodes(), tri.NbTriangles()
-        if not tri.HasNormals():
-            compute_normals(face, tri)  # the surface's at the UV nodes (the copy's triangulation)
+        reversed_ = face.Orientation() == TopAbs_REVERSED
         pts = np.empty((n, 3))
-        nrm = np.empty((n, 3))
         for i in range(n):
             p = tri.Node(i + 1).Transformed(trsf)
             pts[i] = (p.X(), p.Y(), p.Z())
-            q = tri.Normal(i + 1).Transformed(trsf)
-            nrm[i] = (q.X(), q.Y(), q.Z())
+        nrm = np.zeros((n, 3))
         if tri.HasUVNodes():
             uv = np.empty((n, 2))
+            # du x dv of the face's surface at each node, in float64 (the face's location applied and its
+            # orientation: reversed on a reversed face)
+            surface, at, du_dv = BRepGProp_Face(face), gp_Pnt(), gp_Vec()
             for i in range(n):
                 w = tri.UVNode(i + 1)
                 uv[i] = (w.X(), w.Y())
+                surface.Normal(uv[i, 0], uv[i, 1], at, du_dv)
+                nrm[i] = (du_dv.X(), du_dv.Y(), du_dv.Z())
             uvs.append(uv)
         else:
             has_uv = False
+        ln = np.linalg.norm(nrm, axis=1)
+        bad = ~(ln > _DEGENERATE_NORMAL * max(float(np.median(ln)), 1e-300))
+        if bad.any():  # a pole, or no UV nodes: OCCT's normals there (the triangles' where the surface's vanishes)
+            if not tri.HasNormals():
+                compute_normals(face, tri)  # on the copy's triangulation; stored in float32
+            for i in np.flatnonzero(bad):
+                q = tri.Normal(int(i) + 1).Transformed(trsf)
+                nrm[i] = (-1.0 if reversed_ else 1.0) * np.array([q.X(), q.Y(), q.Z()])
+            ln = np.linalg.norm(nrm, axis=1)
         t = np.array([tri.Triangle(k + 1).Get() for k in range(m)], dtype=np.int64).reshape(m, 3) - 1
-        if face.Orientation() == TopAbs_REVERSED:
+        if reversed_:
             t = t[:, [0, 2, 1]]
-            nrm = -nrm
         verts.append(pts)
-        nrms.append(nrm / np.linalg.norm(nrm, axis=1)[:, None])
+        nrms.append(nrm / np.where(ln > 0, ln, 1.0)[:, None])
         tris.append(t + offset)
         owner.append(np.full(m, index, dtype=np.int64))
         offset += n
