@@ -275,6 +275,38 @@ def _pt_dist(a: np.ndarray, c: int, px: float, py: float, pz: float) -> float:  
     return np.sqrt(dx * dx + dy * dy + dz * dz)
 
 
+@_FORCE
+def _frame_dist(
+    nets: np.ndarray, c: int, px: float, py: float, pz: float, fx: float, fy: float, fz: float, d: float
+) -> float:  # pragma: no cover - compiled
+    """|p - box| for the box of leaf ``c``'s net in the orthonormal frame whose first axis is (p - f) / d (the
+    normal of the best foot f so far): a lower bound of the distance to the leaf, tight beside that foot."""
+    nx, ny, nz = (px - fx) / d, (py - fy) / d, (pz - fz) / d
+    if abs(nx) < 0.6:  # e1: the normal crossed with the coordinate axis it is farthest from
+        ax, ay, az = 0.0, nz, -ny
+    elif abs(ny) < 0.6:
+        ax, ay, az = -nz, 0.0, nx
+    else:
+        ax, ay, az = ny, -nx, 0.0
+    na = np.sqrt(ax * ax + ay * ay + az * az)
+    ax, ay, az = ax / na, ay / na, az / na
+    bx, by, bz = ny * az - nz * ay, nz * ax - nx * az, nx * ay - ny * ax
+    lo0, lo1, lo2 = np.inf, np.inf, np.inf
+    hi0, hi1, hi2 = -np.inf, -np.inf, -np.inf
+    for i in range(nets.shape[1]):
+        qx, qy, qz = nets[c, i, 0] - px, nets[c, i, 1] - py, nets[c, i, 2] - pz
+        a = qx * nx + qy * ny + qz * nz
+        b = qx * ax + qy * ay + qz * az
+        e = qx * bx + qy * by + qz * bz
+        lo0, hi0 = min(lo0, a), max(hi0, a)
+        lo1, hi1 = min(lo1, b), max(hi1, b)
+        lo2, hi2 = min(lo2, e), max(hi2, e)
+    g0 = max(lo0, -hi0, 0.0)
+    g1 = max(lo1, -hi1, 0.0)
+    g2 = max(lo2, -hi2, 0.0)
+    return np.sqrt(g0 * g0 + g1 * g1 + g2 * g2)
+
+
 @_JIT
 def search(
     nets: np.ndarray,
@@ -291,6 +323,7 @@ def search(
     ns: np.ndarray,
     leaf_st: np.ndarray,
     leaf_rect: np.ndarray,
+    leaf_nets: np.ndarray,
     pts: np.ndarray,
     order: np.ndarray,
     slack: float,
@@ -494,6 +527,9 @@ def search(
             if kept_lb[r] >= bd * (1.0 - tolerance) - slack:
                 break  # sorted: no later leaf can improve either
             c = kept[r]
+            if leaf_nets.shape[0] > 0 and bd > slack:
+                if _frame_dist(leaf_nets, c, px, py, pz, bfx, bfy, bfz, bd) >= bd * (1.0 - tolerance) - slack:
+                    continue  # the net's box in the frame of the best foot's normal is not nearer
             pk = ppatch[c // (leaf_n * leaf_n)]
             s0, s1, t0, t1 = leaf_rect[c, 0], leaf_rect[c, 1], leaf_rect[c, 2], leaf_rect[c, 3]
             ss, tt = leaf_st[c, 0], leaf_st[c, 1]
@@ -621,6 +657,7 @@ def warm() -> None:
         np.ones(1, dtype=np.int64),
         np.array([[0.5, 0.5]]),
         dom.copy(),
+        np.array([[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]]),
         pts,
         zero.copy(),
         1e-12,

@@ -46,6 +46,7 @@ __all__ = [
     "TOP_CELLS",
     "STARTS",
     "TOLERANCE",
+    "LEAF_NET_POLES",
     "NEWTON_STEPS",
     "BACKTRACK",
 ]
@@ -64,6 +65,8 @@ NEWTON_STEPS = 16
 BACKTRACK = 8
 #: Gauss-Newton iterations of the dense-grid search (kinds without an affine exact conversion).
 SAMPLED_STEPS = 80
+#: the leaves' nets are kept (for the second round's rotated-box bound) up to this many poles in all.
+LEAF_NET_POLES = 1 << 21
 #: points per block of the dense-grid search.
 CHUNK = 4096
 
@@ -103,7 +106,8 @@ class Hierarchy:
     ``piece_patch`` (P,) the conversion patch of each piece; ``nets`` (P, pmax+1, qmax+1, 4) their homogeneous
     Bézier nets (zero-padded), ``degrees`` (P, 2), ``piece_rect`` (P, 4) each piece's rectangle and
     ``patch_box`` (patches, 4) each patch's domain (s0, s1, t0, t1); ``first`` (patches,) the first piece of
-    each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major."""
+    each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major; ``leaf_nets`` (leaves, m, 3)
+    the Euclidean net of every leaf (padded with its first pole; empty beyond ``LEAF_NET_POLES``)."""
 
     levels: tuple[Level, ...]
     piece_patch: np.ndarray
@@ -113,6 +117,7 @@ class Hierarchy:
     patch_box: np.ndarray
     first: np.ndarray
     grid: np.ndarray
+    leaf_nets: np.ndarray
 
 
 def _sub_matrices(p: int, n: int) -> np.ndarray:
@@ -170,6 +175,9 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
     for i, (p, q) in enumerate(degrees.tolist()):
         groups.setdefault((p, q), []).append(i)
     levels: list[Level] = []
+    leaves = len(homs) * (n0 << LEVELS) ** 2
+    keep_nets = leaves * pmax * qmax <= LEAF_NET_POLES
+    leaf_nets = np.empty((len(homs), leaves // len(homs) if keep_nets else 0, pmax * qmax if keep_nets else 0, 3))
     for level in range(LEVELS + 1):
         n = n0 << level
         lo, hi = np.empty((len(homs), n * n, 3)), np.empty((len(homs), n * n, 3))
@@ -184,6 +192,10 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
             e = sub[..., :3] / sub[..., 3:]
             lo[members] = e.min(axis=(3, 4)).reshape(len(members), n * n, 3)
             hi[members] = e.max(axis=(3, 4)).reshape(len(members), n * n, 3)
+            if level == LEVELS and keep_nets:  # the leaves' nets, padded with their first pole
+                flat = e.reshape(len(members), n * n, (p + 1) * (q + 1), 3)
+                leaf_nets[members, :, : flat.shape[2]] = flat
+                leaf_nets[members, :, flat.shape[2] :] = flat[:, :, :1]
         frac = (np.arange(n) + 0.5) / n
         fs, ft = (x.ravel() for x in np.meshgrid(frac, frac, indexing="ij"))
         r = piece_rect[:, None, :]
@@ -207,6 +219,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
         patch_box,
         np.array(first, dtype=np.int64),
         np.array(grid, dtype=np.int64),
+        leaf_nets.reshape(-1, leaf_nets.shape[2], 3),
     )
 
 
@@ -254,7 +267,7 @@ def _search(h: Hierarchy, pts: np.ndarray, size: float) -> tuple[np.ndarray, ...
     stats = np.zeros(3, dtype=np.int64)
     _pk.search(
         c64(h.nets), h.degrees, c64(h.piece_rect), c64(h.patch_box), h.piece_patch, h.first, h.grid,
-        f.lo, f.hi, f.sample, f.off, f.ns, c64(leaf.sample_st), c64(leaf.rect),
+        f.lo, f.hi, f.sample, f.off, f.ns, c64(leaf.sample_st), c64(leaf.rect), c64(h.leaf_nets),
         c64(pts), _morton(pts), 1e-12 * size, TOLERANCE, STARTS, NEWTON_STEPS, BACKTRACK,
         out_patch, out, stats,
     )  # fmt: skip
