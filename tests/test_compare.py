@@ -224,7 +224,7 @@ def test_d_mesh_of_a_sphere_against_the_closed_form(fmt: str) -> None:
     data = m.export(file_type=fmt)
     data = data.encode() if isinstance(data, str) else bytes(data)
     out = _job({"surface": {"kind": "sphere", "radius": radius, "center": [0, 0, 0]}}, data, fmt, samples=17)
-    back = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")  # STL holds float32
+    back: Any = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")  # STL holds float32
     v, f = np.asarray(back.vertices, dtype=np.float64), np.asarray(back.faces)
     centroids = v[f].mean(axis=1)
     exact = np.abs(np.linalg.norm(np.concatenate([v, centroids]), axis=1) - radius)

@@ -26,7 +26,8 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from typing import Any
 
 import numpy as np
@@ -173,7 +174,7 @@ class TrimmedFace:
     hi: np.ndarray
     name: str | None = None
     kind: str = ""
-    _boundary: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    _boundary: dict[str, Any] = dataclass_field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
     def of(cls, face_field: str, surface: Surface, loops: Sequence[Any], placement: np.ndarray | None,
