@@ -1898,3 +1898,25 @@ def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, serv
     assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
     assert float(page.get_attribute("#legend", "data-max") or "nan") == max(values)
     assert _script_errors(browser) == []
+
+
+def _glb_has_normals(glb: bytes) -> bool:
+    """Whether every primitive of a GLB carries vertex normals (NORMAL)."""
+    (length,) = struct.unpack("<I", glb[12:16])
+    doc = json.loads(glb[20 : 20 + length])
+    prims = [p for m in doc.get("meshes", []) for p in m["primitives"]]
+    return bool(prims) and all("NORMAL" in p["attributes"] for p in prims)
+
+
+def test_the_mesh_is_shaded_by_the_glbs_own_normals_when_it_has_them(browser: Session, server: str) -> None:
+    """The page keeps fetching GLB; where the export carries the mesher's vertex normals, they shade the mesh
+    (three.js computes its own only for a GLB without)."""
+    page = browser.page
+    _choose(page, "nurbs_wave")
+    deflection = float(page.input_value("#deflection"))
+    body = {"surface": example("nurbs_wave"), "crosscheck": False}
+    body["mesh"] = {"linear_deflection": deflection, "relative": False}
+    status, _, glb = _post(server + "/v1/export/glb", body)
+    assert status == 200
+    want = "file" if _glb_has_normals(glb) else "computed"
+    assert page.get_attribute("#view", "data-mesh-normals") == want

@@ -249,6 +249,15 @@ export class View {
     }
   }
 
+  /**
+   * Which normals shade the meshes: "file" when every mesh has the GLB's own (the mesher's vertex normals, as
+   * GLTFLoader reads NORMAL), "computed" when none has (three.js's from the triangles), else "mixed"; stated
+   * on the container (data-mesh-normals).
+   */
+  noteNormals(fromFile, meshes) {
+    this.container.dataset.meshNormals = fromFile === meshes ? 'file' : fromFile === 0 ? 'computed' : 'mixed';
+  }
+
   /** Replace the shaded mesh by the GLB bytes; returns the triangle count. */
   async setMesh(arrayBuffer) {
     const gltf = await new GLTFLoader().parseAsync(arrayBuffer, '');
@@ -256,12 +265,17 @@ export class View {
     this.mode = 'surface';
     this.picked = null;
     let triangles = 0;
+    let meshes = 0;
+    let fromFile = 0;
     gltf.scene.traverse((o) => {
       if (!o.isMesh) return;
+      meshes += 1;
+      if (o.geometry.getAttribute('normal')) fromFile += 1;
       const geometry = View.worldGeometry(o);
       triangles += View.triangles(geometry);
       this.groups.mesh.add(new THREE.Mesh(geometry, surfaceMaterial()));
     });
+    this.noteNormals(fromFile, meshes);
     this.buildWire();
     this.setMarker(null);
     this.applyColours();
@@ -333,6 +347,7 @@ export class View {
     let faceMeshes = 0;
     let bodyMeshes = 0;
     let count = 0;
+    let fromFile = 0;
     parsed.forEach((gltf, k) => {
       const only = files[k].body;
       const meshes = [];
@@ -363,6 +378,7 @@ export class View {
         if (body === null && bodyNames.length === 1) body = 0; // one body: every mesh is its own
         if (face !== null) faceMeshes += 1;
         if (body !== null) bodyMeshes += 1;
+        if (o.geometry.getAttribute('normal')) fromFile += 1;
         const geometry = View.worldGeometry(o);
         triangles += View.triangles(geometry);
         const mesh = new THREE.Mesh(geometry, surfaceMaterial());
@@ -372,6 +388,7 @@ export class View {
         count += 1;
       }
     });
+    this.noteNormals(fromFile, count);
     this.buildWire();
     this.setMarker(null);
     return { triangles, meshes: count, faceMeshes, bodyMeshes };
