@@ -370,6 +370,7 @@ def search(
     for oi in range(order.shape[0]):
         i = order[oi]
         px, py, pz = pts[i, 0], pts[i, 1], pts[i, 2]
+        free = True  # the best foot was found by a Newton free in its patch
         bd = np.inf  # the best foot found by Newton, and ``ub`` the best distance known (feet and centres)
         bpatch, bs, bt = 0, 0.0, 0.0
         bfx, bfy, bfz = 0.0, 0.0, 0.0
@@ -590,9 +591,19 @@ def search(
                     ev,
                 )
                 stats[1] += 1
+                if res[2] < bd:
+                    free = True
+            elif res[2] < bd:
+                free = False  # a foot clamped to the leaf: polished below
             if res[2] < bd:
                 bd, bpatch, bs, bt, bfx, bfy, bfz = res[2], pk, res[0], res[1], res[3], res[4], res[5]
-        # polish: free in the patch from the best
+        # polish: free in the patch from the best, unless it was found free
+        if free:
+            out_patch[i] = bpatch
+            out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4], out[i, 5] = bs, bt, bd, bfx, bfy, bfz
+            have_prev = True
+            prev_patch, prev_s, prev_t = bpatch, bs, bt
+            continue
         newton(
             nets,
             degs,
