@@ -63,6 +63,7 @@ def make_mesh(
         The mesh; ``vertex_normals`` is ``normals`` (float64, the same values).
     """
     import trimesh  # heavy: loaded on the first mesh
+    from trimesh.visual.material import PBRMaterial
     from trimesh.visual.texture import TextureVisuals
 
     v = np.ascontiguousarray(vertices, dtype=np.float64).reshape(-1, 3)
@@ -75,8 +76,10 @@ def make_mesh(
         meta[key] = value
     visual = None
     if uv is not None or material is not None:
+        # a material of its own even when plain: without one, trimesh would write a default texture image
         visual = TextureVisuals(
-            uv=None if uv is None else np.array(uv, dtype=np.float64).reshape(-1, 2), material=material
+            uv=None if uv is None else np.array(uv, dtype=np.float64).reshape(-1, 2),
+            material=PBRMaterial() if material is None else material,
         )
     tm = trimesh.Trimesh(vertices=v, faces=f, process=False, validate=False, visual=visual, metadata=meta)
     if normals is not None:
@@ -110,6 +113,15 @@ def mesh_file(tm: Trimesh, fmt: str) -> bytes:
     if fmt not in MESH_FORMATS:
         raise ValueError(f"format must be one of {list(MESH_FORMATS)}, got {fmt!r}")
     normals = _has_normals(tm)
+    # the file carries the geometry alone: trimesh would write the metadata (face_index, corner_uv, ...)
+    # into GLB's extras
+    tm = make_mesh(
+        tm.vertices,
+        tm.faces,
+        tm.vertex_normals if normals else None,
+        vertex_uv(tm),
+        getattr(tm.visual, "material", None),
+    )
     if fmt == "obj":
         out: Any = tm.export(file_type="obj", include_normals=normals, include_texture=True)
         # a bare OBJ: no material file travels with the bytes, so no mtllib / usemtl line names one
