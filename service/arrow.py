@@ -57,7 +57,9 @@ __all__ = [
     "FILE_ANSWER_BYTES",
     "EdgeDep",
     "arrow_responses",
+    "arrow_content",
     "arrow_request_body",
+    "route_answer",
 ]
 
 #: the media type of Arrow IPC stream answers and requests.
@@ -168,20 +170,49 @@ def _non_finite(where: str) -> KernelError:
     )
 
 
+def _finite(a: np.ndarray) -> bool:
+    """All finite: min and max propagate NaN and show an infinity (two passes, no temporary array)."""
+    return not a.size or bool(np.isfinite(a.min()) and np.isfinite(a.max()))
+
+
+def _root(a: np.ndarray) -> np.ndarray:
+    while isinstance(a.base, np.ndarray):
+        a = a.base
+    return a
+
+
+def _check_arrays(value: Any) -> None:
+    """Refuse non-finite numbers in the float arrays of ``value`` (a dict of fields). Views that together
+    cover one contiguous array (the kernel's interleaved (points, fields, 3) block) are checked on that
+    array in one pass: reductions over strided views are several times slower."""
+    arrays = [v for v in value.values() if isinstance(v, np.ndarray) and v.dtype.kind == "f"]
+    by_root: dict[int, list[np.ndarray]] = {}
+    for a in arrays:
+        by_root.setdefault(id(_root(a)), []).append(a)
+    for views in by_root.values():
+        root = _root(views[0])
+        if root.flags.c_contiguous and sum(v.nbytes for v in views) == root.nbytes:
+            if not _finite(root.reshape(-1)):
+                raise _non_finite("answer")
+        else:
+            for v in views:
+                if not _finite(v):
+                    raise _non_finite("answer")
+
+
 def _check_finite(value: Any, where: str = "answer") -> Any:
-    """``value`` with its arrays C-contiguous float64 where they were float, refusing non-finite numbers."""
+    """``value``, refusing non-finite numbers (its arrays are checked by ``_check_arrays`` first)."""
     if isinstance(value, np.ndarray):
-        if value.dtype.kind == "f":
-            if not np.isfinite(value).all():
-                raise _non_finite(where)
-            return np.ascontiguousarray(value)
+        if value.dtype.kind == "f" and not _finite(value):
+            raise _non_finite(where)
         return value
     if isinstance(value, float):
         if not np.isfinite(value):
             raise _non_finite(where)
         return value
     if isinstance(value, dict):
-        return {k: _check_finite(v, str(k)) for k, v in value.items()}
+        _check_arrays(value)
+        return {k: v if isinstance(v, np.ndarray) else _check_finite(v, str(k)) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [_check_finite(v, where) for v in value]
     if isinstance(value, np.generic):
@@ -204,7 +235,7 @@ def json_body(payload: Mapping[str, Any]) -> bytes:
         KernelError: ``non_finite_result`` when a number is not finite (orjson would write null).
     """
     checked = _check_finite(dict(payload))
-    return orjson.dumps(checked, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)
+    return orjson.dumps(checked, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)  # _default: strided arrays
 
 
 def _column(name: str, value: Any) -> pa.Array:
@@ -273,19 +304,17 @@ def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool =
         KernelError: ``non_finite_result`` when a number is not finite.
     """
     batch = _batch(payload, columns)
-    mock = pa.MockOutputStream()
-    with pa.ipc.new_stream(mock, batch.schema) as writer:
-        writer.write_batch(batch)
-    size = int(mock.size())
-    if size < FILE_ANSWER_BYTES or not files:
+    if batch.nbytes < FILE_ANSWER_BYTES or not files:
         sink = pa.BufferOutputStream()
         with pa.ipc.new_stream(sink, batch.schema) as writer:
             writer.write_batch(batch)
         return sink.getvalue().to_pybytes()
     path = _answer_path()
     try:
-        with pa.OSFile(path, "wb") as fh, pa.ipc.new_stream(fh, batch.schema) as writer:
-            writer.write_batch(batch)
+        with pa.OSFile(path, "wb") as fh:
+            with pa.ipc.new_stream(fh, batch.schema) as writer:
+                writer.write_batch(batch)
+            size = int(fh.tell())
     except BaseException:
         if os.path.exists(path):
             os.unlink(path)
@@ -483,22 +512,24 @@ EdgeDep = Annotated[Edge, Depends(_no_edge)]
 _BINARY = {"type": "string", "format": "binary"}
 
 
-def arrow_responses(description: str) -> dict[int | str, dict[str, Any]]:
-    """The OpenAPI ``responses`` entry of a route that answers Arrow: its 200 in both media types."""
+def arrow_content() -> dict[str, Any]:
+    """The OpenAPI ``content`` entry of an Arrow answer."""
     return {
-        200: {
-            "description": description,
-            "content": {
-                ARROW_STREAM: {
-                    "schema": {
-                        **_BINARY,
-                        "description": "an Arrow IPC stream, one record batch: a column per array field of the "
-                        "JSON answer (fixed_size_list<double>[k] for (n, k), double for (n,)); the other fields as "
-                        f"JSON in the schema metadata under {ANSWER_KEY!r}",
-                    }
-                }
-            },
-        },
+        ARROW_STREAM: {
+            "schema": {
+                **_BINARY,
+                "description": "an Arrow IPC stream, one record batch: a column per array field of the JSON answer "
+                "(fixed_size_list<double>[k] for (n, k), double for (n,)); the other fields as JSON in the schema "
+                f"metadata under {ANSWER_KEY!r}",
+            }
+        }
+    }
+
+
+def arrow_responses(description: str) -> dict[int | str, dict[str, Any]]:
+    """The OpenAPI ``responses`` entry of a route that answers Arrow: its 200 in both media types, and 406."""
+    return {
+        200: {"description": description, "content": arrow_content()},
         406: {"description": "Arrow was the only acceptable answer type of a route that answers JSON only"},
     }
 
@@ -530,3 +561,57 @@ def arrow_request_body() -> dict[str, Any]:
             }
         }
     }
+
+
+# ---------------------------------------------------------------------------------------------- other array routes
+
+
+def _net_columns(items: list[dict[str, Any]]) -> dict[str, Any]:
+    """Nets (patches or curves) as one ``poles`` column of all their poles concatenated (each net's poles in
+    its own order: i along u outer, then j along v), and a ``weights`` column (1.0 for a non-rational net) when
+    any net is rational; each net keeps everything else and says where its poles are: ``poles_offset`` (first
+    row), ``poles_shape`` ([nu, nv] of a patch, [n] of a curve) and ``rational``."""
+    rows: list[np.ndarray] = []
+    weights: list[np.ndarray] = []
+    rational = False
+    offset = 0
+    nets = []
+    for item in items:
+        poles = np.asarray(item.get("poles", []), dtype=np.float64)
+        shape = list(poles.shape[:-1])
+        flat = poles.reshape(-1, 3)
+        w = item.get("weights")
+        rational = rational or w is not None
+        weights.append(np.ones(len(flat)) if w is None else np.asarray(w, dtype=np.float64).reshape(-1))
+        rows.append(flat)
+        net = {k: v for k, v in item.items() if k not in ("poles", "weights")}
+        net.update(poles_offset=offset, poles_shape=shape, rational=w is not None)
+        nets.append(net)
+        offset += len(flat)
+    out: dict[str, Any] = {"nets": nets, "poles": np.concatenate(rows) if rows else np.zeros((0, 3))}
+    if rational:
+        out["weights"] = np.concatenate(weights)
+    return out
+
+
+def route_answer(path: str, payload: dict[str, Any]) -> tuple[dict[str, Any], tuple[str, ...]]:
+    """A JSON answer of an array route other than ``/v1/evaluate`` as (payload, columns) for ``arrow_body``.
+
+    - ``/v1/crosscheck``: ``deviation_map.u``, ``.v``, ``.points``, ``.deviation`` (no columns without a map);
+    - ``/v1/operations/project``: ``params``, ``points``, ``distances``;
+    - ``/v1/operations/isocurve`` (the curves) and the operations that return nets (``patches``): ``poles``
+      and ``weights`` as in ``_net_columns``, the nets' other fields in the metadata in place of the list.
+    """
+    if path == "/v1/crosscheck":
+        return payload, ("deviation_map.u", "deviation_map.v", "deviation_map.points", "deviation_map.deviation")
+    if path == "/v1/operations/project":
+        return payload, ("params", "points", "distances")
+    key = "curves" if path == "/v1/operations/isocurve" else "patches"
+    items = payload.get(key)
+    if not isinstance(items, list):
+        return payload, ()
+    nets = _net_columns(items)
+    out = {**payload, key: nets["nets"], "poles": nets["poles"]}
+    if "weights" in nets:
+        out["weights"] = nets["weights"]
+    return out, ("poles", "weights")

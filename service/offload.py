@@ -174,12 +174,15 @@ def validation_problem(exc: ValidationError, prefix: tuple[str | int, ...] = ())
 
 
 def _encode(
-    route: APIRoute, result: Any
+    route: APIRoute, result: Any, edge: Edge | None = None
 ) -> tuple[int, str | None, list[tuple[str, str]], bytes | AnswerFile]:  # an Answer
     """The endpoint's return value as (status, media type, headers, body), as FastAPI would send it; an
     ``Encoded`` answer as it is (its body possibly in a file, ``service.arrow.AnswerFile``)."""
     if isinstance(result, Encoded):
         return result.status, result.media_type, [], result.body
+    if edge is not None and edge.arrow and route.path_format in arrow.ARROW_ROUTES and isinstance(result, BaseModel):
+        payload, columns = arrow.route_answer(route.path_format, result.model_dump(mode="json", by_alias=True))
+        return route.status_code or 200, arrow.ARROW_STREAM, [], arrow.arrow_body(payload, columns, edge.files)
     if isinstance(result, Response):
         headers = [
             (k.decode("latin-1"), v.decode("latin-1")) for k, v in result.raw_headers if k.lower() != b"content-length"
@@ -245,11 +248,11 @@ def serve(
                 args[name] = TypeAdapter(hints[name]).validate_python(path_params.get(name))
             except ValidationError as exc:
                 raise validation_problem(exc, (name,)) from None
-    return _encode(route, route.endpoint(**args))
+    return _encode(route, route.endpoint(**args), edge)
 
 
 #: the chunks an answer file is sent in, bytes.
-_CHUNK = 1 << 20
+_CHUNK = 4 << 20
 
 
 def _file_answer(

@@ -313,3 +313,48 @@ def test_orjson_writes_shortest_round_trip_floats() -> None:
     back = np.array(orjson.loads(json_body({"points": a}))["points"])
     assert np.array_equal(_bits(back), _bits(a))
     assert np.array_equal(_bits(np.array(json.loads(json_body({"points": a}))["points"])), _bits(a))
+
+
+@pytest.mark.parametrize(
+    ("path", "extra", "columns"),
+    [
+        ("/v1/operations/split", {"u": 0.5}, ("poles", "weights")),
+        ("/v1/operations/isocurve", {"direction": "u", "at": 0.3}, ("poles", "weights")),
+        ("/v1/operations/project", {"points": [[0, 0, 2], [0.3, 0.1, 0.5], [-2, 1, 0]]}, ("params", "points")),
+        ("/v1/crosscheck", {"samples": 5, "deviation_map": True}, ("deviation_map.points",)),
+    ],
+)
+def test_other_array_routes_answer_arrow_equal_to_json(
+    client: TestClient, path: str, extra: dict[str, Any], columns: tuple[str, ...]
+) -> None:
+    spec = example("hemisphere_bezier")
+    body = {"surface": spec, **extra}
+    js = client.post(path, json=body)
+    assert js.status_code == 200, js.text
+    want = js.json()
+    table = _table(client.post(path, json=body, headers=ARROW))
+    meta = _meta(table)
+    if path == "/v1/crosscheck":
+        dmap = want["deviation_map"]
+        _same(_vectors(table, "deviation_map.points"), np.array(dmap["points"]))
+        for k in ("u", "v", "deviation"):
+            assert np.array_equal(_bits(table.column(f"deviation_map.{k}").to_numpy()), _bits(np.array(dmap[k])))
+        assert meta["passed"] == want["passed"] and "deviation_map" not in meta  # all of it in the columns
+        return
+    if path == "/v1/operations/project":
+        _same(table.column("params").combine_chunks().flatten().to_numpy().reshape(-1, 2), np.array(want["params"]))
+        _same(_vectors(table, "points"), np.array(want["points"]))
+        assert table.column("distances").to_pylist() == want["distances"]
+        assert meta == {"method": want["method"]}
+        return
+    key = "curves" if path.endswith("isocurve") else "patches"
+    poles, weights = _vectors(table, "poles"), table.column("weights").to_numpy()
+    assert len(meta[key]) == len(want[key]) >= 1
+    for net, full in zip(meta[key], want[key], strict=True):
+        lo, shape = net["poles_offset"], net["poles_shape"]
+        n = int(np.prod(shape))
+        _same(poles[lo : lo + n].reshape(*shape, 3), np.array(full["poles"]))
+        if full.get("weights") is not None:
+            assert net["rational"] and np.array_equal(weights[lo : lo + n].reshape(shape), np.array(full["weights"]))
+        rest = {k: v for k, v in net.items() if k not in ("poles_offset", "poles_shape", "rational")}
+        assert rest == {k: v for k, v in full.items() if k not in ("poles", "weights")}

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
+from ..arrow import arrow_responses
 from ..offload import JobRoute
 from ..schemas import ProjectRequest, ProjectResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
@@ -13,7 +14,11 @@ __all__ = ["router"]
 router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
 
-@router.post("/v1/operations/project", tags=["operations"], responses=ERRORS)
+@router.post(
+    "/v1/operations/project",
+    tags=["operations"],
+    responses={**ERRORS, **arrow_responses("params, points and distances as an Arrow IPC stream")},
+)
 def op_project(req: ProjectRequest, s: SettingsDep, pool: PoolDep) -> ProjectResponse:
     """Foot parameters, foot points and distances of points projected onto the surface: the global minimum
     (Bézier-hull bounds on the exact pieces prune, projected Newton finishes, domain boundaries included)."""

@@ -6,6 +6,7 @@ from fastapi import APIRouter
 
 from surfbridge.converters.core.errors import InvalidInput
 
+from ..arrow import arrow_responses
 from ..offload import JobRoute
 from ..schemas import ConvertRequest, ConvertResponse, CrosscheckRequest, CrosscheckResponse, ModelCrosscheckResponse
 from ._common import ERRORS, PoolDep, SettingsDep, job_surface
@@ -22,7 +23,11 @@ def convert(req: ConvertRequest, s: SettingsDep, pool: PoolDep) -> ConvertRespon
     return ConvertResponse.model_validate(out)
 
 
-@router.post("/v1/crosscheck", tags=["geometry"], responses=ERRORS)
+@router.post(
+    "/v1/crosscheck",
+    tags=["geometry"],
+    responses={**ERRORS, **arrow_responses("the report as an Arrow IPC stream: the deviation map's columns")},
+)
 def crosscheck(req: CrosscheckRequest, s: SettingsDep, pool: PoolDep) -> CrosscheckResponse | ModelCrosscheckResponse:
     """Native evaluator vs OCCT on a sample grid (+ operations, + optional STEP round trip); for a model,
     every face inside its loops and every body's sewing, validity, area and volume."""

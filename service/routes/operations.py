@@ -9,6 +9,7 @@ from fastapi import APIRouter
 from fastapi.responses import JSONResponse, Response
 
 from .. import engine
+from ..arrow import arrow_content, arrow_responses
 from ..errors import NotFound
 from ..offload import JobRoute
 from ..pool import Pool
@@ -33,6 +34,12 @@ __all__ = ["router"]
 
 router = APIRouter(route_class=JobRoute)  # JSON routes run in a worker (service.offload)
 
+#: the answers of an operation that returns nets: JSON, or Arrow (``service.arrow.route_answer``).
+NET_RESPONSES = {
+    **ERRORS,
+    **arrow_responses("the nets as an Arrow IPC stream: one poles column of all patches, the rest in the metadata"),
+}
+
 
 def _operation(name: str, req: Any, pool: Pool, settings: Settings, exclude: frozenset[str] = frozenset()) -> Any:
     """Run operation ``name`` on ``req.surface``; the request's other fields (less ``exclude``) are its body."""
@@ -40,26 +47,26 @@ def _operation(name: str, req: Any, pool: Pool, settings: Settings, exclude: fro
     return pool.run("operation", {"op": name, "surface": job_surface(req.surface), "body": body, "settings": settings})
 
 
-@router.post("/v1/operations/split", tags=["operations"], responses=ERRORS)
+@router.post("/v1/operations/split", tags=["operations"], responses=NET_RESPONSES)
 def op_split(req: SplitRequest, s: SettingsDep, pool: PoolDep) -> OperationResponse:
     """Subdivide: a Bézier patch at (u, v) by de Casteljau (corrected SurfaceSplit), a B-spline by knot
     insertion. Checked against the input and OCCT's Segment."""
     return OperationResponse.model_validate(_operation("split", req, pool, s))
 
 
-@router.post("/v1/operations/elevate", tags=["operations"], responses=ERRORS)
+@router.post("/v1/operations/elevate", tags=["operations"], responses=NET_RESPONSES)
 def op_elevate(req: ElevateRequest, s: SettingsDep, pool: PoolDep) -> OperationResponse:
     """Degree elevation, checked against the input and OCCT's IncreaseDegree."""
     return OperationResponse.model_validate(_operation("elevate", req, pool, s))
 
 
-@router.post("/v1/operations/insert-knots", tags=["operations"], responses=ERRORS)
+@router.post("/v1/operations/insert-knots", tags=["operations"], responses=NET_RESPONSES)
 def op_insert(req: InsertKnotsRequest, s: SettingsDep, pool: PoolDep) -> OperationResponse:
     """Knot insertion / refinement (Boehm), checked against the input and OCCT's InsertUKnot/InsertVKnot."""
     return OperationResponse.model_validate(_operation("insert-knots", req, pool, s))
 
 
-@router.post("/v1/operations/extract-bezier", tags=["operations"], responses=ERRORS)
+@router.post("/v1/operations/extract-bezier", tags=["operations"], responses=NET_RESPONSES)
 def op_extract(req: ExtractBezierRequest, s: SettingsDep, pool: PoolDep) -> OperationResponse:
     """Bézier extraction: one patch per knot span, checked against the input and OCCT's Segment."""
     return OperationResponse.model_validate(_operation("extract-bezier", req, pool, s))
@@ -77,9 +84,10 @@ def op_analyze(req: AnalyzeRequest, s: SettingsDep, pool: PoolDep) -> AnalyzeRes
     tags=["operations"],
     responses={
         **ERRORS,
+        **arrow_responses("the curves' poles as an Arrow IPC stream (one poles column, the rest in the metadata)"),
         200: {
-            "content": {"model/step": {}, "model/iges": {}},
-            "description": "the report (JSON), or the curve file when format is step or iges",
+            "content": {"model/step": {}, "model/iges": {}, **arrow_content()},
+            "description": "the report (JSON or, asked for, Arrow), or the curve file when format is step or iges",
         },
     },
     response_model=IsocurveResponse,
