@@ -60,6 +60,7 @@ __all__ = [
     "arrow_content",
     "arrow_request_body",
     "route_answer",
+    "clean_stale_answers",
 ]
 
 #: the media type of Arrow IPC stream answers and requests.
@@ -153,9 +154,39 @@ def _answer_dir() -> str:
     return "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else tempfile.gettempdir()
 
 
+_CLEANED: list[bool] = []
+
+
+def clean_stale_answers(directory: str | None = None) -> list[str]:
+    """Remove answer files whose server is gone (named ``surfbridge-worker-<server pid>-answer-*``); a worker
+    runs this before its first answer file. Returns the removed paths."""
+    from .pool import TEMP_PREFIX, _pid_alive
+
+    base = directory or _answer_dir()
+    removed = []
+    try:
+        names = os.listdir(base)
+    except OSError:  # pragma: no cover - no such directory
+        return removed
+    for name in names:
+        owner, _, rest = name[len(TEMP_PREFIX) :].partition("-")
+        ours = name.startswith(TEMP_PREFIX) and rest.startswith("answer-") and owner.isdigit()
+        if ours and not _pid_alive(int(owner)):
+            path = os.path.join(base, name)
+            try:
+                os.unlink(path)
+            except OSError:  # pragma: no cover - removed meanwhile
+                continue
+            removed.append(path)
+    return removed
+
+
 def _answer_path() -> str:
     from .pool import TEMP_PREFIX
 
+    if not _CLEANED:
+        _CLEANED.append(True)
+        clean_stale_answers()
     return os.path.join(_answer_dir(), f"{TEMP_PREFIX}{os.getppid()}-answer-{secrets.token_hex(8)}")
 
 
@@ -527,10 +558,9 @@ def arrow_content() -> dict[str, Any]:
 
 
 def arrow_responses(description: str) -> dict[int | str, dict[str, Any]]:
-    """The OpenAPI ``responses`` entry of a route that answers Arrow: its 200 in both media types, and 406."""
+    """The OpenAPI ``responses`` entry of a route that answers Arrow: its 200 in both media types."""
     return {
         200: {"description": description, "content": arrow_content()},
-        406: {"description": "Arrow was the only acceptable answer type of a route that answers JSON only"},
     }
 
 

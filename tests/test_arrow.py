@@ -358,3 +358,20 @@ def test_other_array_routes_answer_arrow_equal_to_json(
             assert net["rational"] and np.array_equal(weights[lo : lo + n].reshape(shape), np.array(full["weights"]))
         rest = {k: v for k, v in net.items() if k not in ("poles_offset", "poles_shape", "rational")}
         assert rest == {k: v for k, v in full.items() if k not in ("poles", "weights")}
+
+
+def test_stale_answer_files_are_removed(tmp_path: Any) -> None:
+    """Answer files of a server that is gone are removed; a live server's are kept."""
+    import os
+    import subprocess
+    import sys
+
+    from surfbridge.service.arrow import clean_stale_answers
+
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    dead, live = int(gone.stdout), os.getpid()
+    for pid in (dead, live):
+        (tmp_path / f"surfbridge-worker-{pid}-answer-0123").write_bytes(b"x")
+    (tmp_path / "other-file").write_bytes(b"y")
+    assert clean_stale_answers(str(tmp_path)) == [str(tmp_path / f"surfbridge-worker-{dead}-answer-0123")]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["other-file", f"surfbridge-worker-{live}-answer-0123"]
