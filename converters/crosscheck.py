@@ -33,6 +33,9 @@ __all__ = [
     "FaceFigures",
     "BodyFigures",
     "FIGURE_RTOL",
+    "CURVATURE_RELATIVE_TOLERANCE",
+    "CurvatureComparison",
+    "compare_curvatures",
     "crosscheck_model",
     "trimmed_samples",
 ]
@@ -49,6 +52,13 @@ EXACT_RELATIVE_TOLERANCE = 1e-11
 DERIVATIVE_RELATIVE_TOLERANCE = 1e-9
 #: normal angle tolerance in degrees.
 NORMAL_ANGLE_TOLERANCE_DEG = 1e-6
+#: curvature tolerance: |native - OCCT| relative to the point's curvature scale max(|k1|, |k2|, 1 / size)
+#: (its square for the Gaussian curvature). Native and OCCT both take the curvatures from second derivatives
+#: of the same geometry; measured over the 50 built-in examples: exact conversions
+#: within 7.5e-13 (a T-spline skinning), the curved-knot approximations up to 2.1e-6 (informative there).
+#: 1e-9 leaves three orders of margin (k1 and k2 carry the square root of H² - K, whose rounding grows as
+#: k1 - k2 shrinks; umbilics are compared through K and H only) and sees a curvature wrong in its ninth digit.
+CURVATURE_RELATIVE_TOLERANCE = 1e-9
 #: relative tolerance of a body's area and volume, native against OCCT's ``BRepGProp``. Measured on the 14
 #: real files: native and OCCT areas agree within 1e-9 on 9 of them and 4e-8 on 12; the worst, a file of 133
 #: faces whose faces carry cubic pcurves of 46 spans, within 1.9e-6 (2e-5 on single faces) and 4.7e-5 in
@@ -94,6 +104,28 @@ class Check:
 
 
 @dataclass(frozen=True)
+class CurvatureComparison:
+    """Curvatures native against OCCT's ``GeomLProp_SLProps`` on the check's samples.
+
+    ``max_relative`` maps gaussian, mean, k1, k2 to the largest relative deviation (see
+    ``CURVATURE_RELATIVE_TOLERANCE``) over the ``compared`` samples; ``umbilics`` (k1 = k2 on either side: the
+    principal curvatures are compared through H and K only, the directions are free) and ``degenerate``
+    (no normal on either side: a collapsed edge, a singular map) are counted apart with their ``reasons``
+    (reason -> count). ``flipped``: samples where OCCT's normal is opposite (mean, k1, k2 compared with OCCT's
+    signs and roles swapped)."""
+
+    max_relative: dict[str, float]
+    tolerance: float
+    passed: bool
+    compared: int
+    umbilics: int
+    degenerate: int
+    flipped: int
+    reasons: dict[str, int]
+    informative: bool = False
+
+
+@dataclass(frozen=True)
 class CrosscheckReport:
     """The report of design.md; ``checks`` lists every comparison with its own figure."""
 
@@ -114,6 +146,8 @@ class CrosscheckReport:
     #: per-sample figures when asked for: ``u``, ``v`` (k,), ``points`` (k, 3) native, ``deviation`` (k,)
     #: = |native - OCCT| at each sample (the colour map of a viewer).
     deviation_map: dict[str, Any] | None = None
+    #: curvatures native against OCCT on the samples (None when no OCCT curvature evaluator was given).
+    curvature: CurvatureComparison | None = None
 
     def to_dict(self) -> dict[str, Any]:
         out = asdict(self)
@@ -166,6 +200,7 @@ def crosscheck(
     step_roundtrip: bool = False,
     operations_check: bool = True,
     deviation_map: bool = False,
+    curvatures: Any = None,
 ) -> CrosscheckReport:
     """Compare the native evaluator of ``surface`` with OCCT on its converted patches.
 
@@ -179,6 +214,9 @@ def crosscheck(
         operations_check: also compare numpy's degree elevation, knot insertion and segment
             with OCCT's ``IncreaseDegree``, ``InsertUKnot``/``InsertVKnot`` and ``Segment``.
         deviation_map: also return every sample's parameters, native point and point deviation.
+        curvatures: OCCT's curvature evaluator ``(patch, u, v) -> dict`` (``converters.occt.analysis.curvatures``;
+            default the kernel's own ``curvatures`` if it has one): adds ``compare_curvatures`` as the
+            ``curvature`` figure and its four checks (pass/fail for an exact conversion, informative otherwise).
 
     Returns:
         The report; ``passed`` is the conjunction of every check.
@@ -267,6 +305,23 @@ def crosscheck(
             )
         )
 
+    occt_curvatures = curvatures if curvatures is not None else getattr(kernel, "curvatures", None)
+    curv = None
+    if occt_curvatures is not None:
+        curv = compare_curvatures(surface, conversion, u, v, occt_curvatures)
+        for name, rel in curv.max_relative.items():
+            checks.append(
+                Check(
+                    f"curvature_{name}",
+                    rel,
+                    curv.tolerance,
+                    rel <= curv.tolerance or curv.informative,
+                    f"relative to max(|k1|, |k2|, 1/size){'²' if name == 'gaussian' else ''}, vs GeomLProp_SLProps;"
+                    f" {curv.compared} samples compared, {curv.umbilics} umbilics, {curv.degenerate} degenerate"
+                    + (" (informative: approximate conversion)" if curv.informative else ""),
+                )
+            )
+
     if operations_check:
         checks.extend(_operation_checks(conversion.patches, kernel, tol))
 
@@ -313,6 +368,73 @@ def crosscheck(
             if deviation_map
             else None
         ),
+        curvature=curv,
+    )
+
+
+def compare_curvatures(
+    surface: Surface, conversion: Conversion, u: np.ndarray, v: np.ndarray, occt_curvatures: Any
+) -> CurvatureComparison:
+    """Native curvatures (``ops.curvature``) at (u, v) against OCCT's on the conversion's patches at the mapped
+    parameters (curvature does not depend on the parametrization; only the normal's sense may differ)."""
+    from .ops.curvature import surface_curvature  # the cross-check's only use of ops
+
+    native = surface_curvature(surface, u, v)
+    idx, pu, pv = (np.asarray(a) for a in conversion.param_map(u, v))
+    k = u.size
+    occ: dict[str, np.ndarray] = {
+        "gaussian": np.full(k, np.nan),
+        "mean": np.full(k, np.nan),
+        "k1": np.full(k, np.nan),
+        "k2": np.full(k, np.nan),
+        "normal": np.full((k, 3), np.nan),
+        "umbilic": np.zeros(k, dtype=bool),
+        "defined": np.zeros(k, dtype=bool),
+    }
+    for p in np.unique(idx):
+        sel = np.flatnonzero(idx == p)
+        got = occt_curvatures(conversion.patches[int(p)], pu[sel], pv[sel])
+        for name in occ:
+            occ[name][sel] = got[name]
+    status = np.array(native.status)
+    reasons: dict[str, int] = {}
+    degenerate = (status == "degenerate") | ~occ["defined"] | ~np.all(np.isfinite(occ["normal"]), axis=1)
+    for i in np.flatnonzero(degenerate):
+        why = (
+            native.reason[i].split(":")[0]
+            if status[i] == "degenerate" and native.reason[i]
+            else "OCCT reports the curvature or the normal undefined"
+        )
+        reasons[why] = reasons.get(why, 0) + 1
+    umbilic = ~degenerate & ((status == "umbilic") | occ["umbilic"])
+    if umbilic.any():
+        reasons["umbilic: k1 = k2, compared through K and H"] = int(umbilic.sum())
+    flip = ~degenerate & (np.einsum("ij,ij->i", np.nan_to_num(native.normal), np.nan_to_num(occ["normal"])) < 0.0)
+    mean_o = np.where(flip, -occ["mean"], occ["mean"])
+    k1_o = np.where(flip, -occ["k2"], occ["k1"])
+    k2_o = np.where(flip, -occ["k1"], occ["k2"])
+    scale = np.maximum(np.maximum(np.abs(native.k1), np.abs(native.k2)), 1.0 / max(surface.size(), 1e-300))
+    ok = ~degenerate
+    principal = ok & ~umbilic
+    rel = {
+        "gaussian": np.abs(native.gaussian - occ["gaussian"]) / scale**2,
+        "mean": np.abs(native.mean - mean_o) / scale,
+        "k1": np.abs(native.k1 - k1_o) / scale,
+        "k2": np.abs(native.k2 - k2_o) / scale,
+    }
+    where = {"gaussian": ok, "mean": ok, "k1": principal, "k2": principal}
+    worst = {name: float(r[where[name]].max()) if where[name].any() else 0.0 for name, r in rel.items()}
+    tol = CURVATURE_RELATIVE_TOLERANCE
+    return CurvatureComparison(
+        max_relative=worst,
+        tolerance=tol,
+        passed=all(x <= tol for x in worst.values()),
+        compared=int(ok.sum()),
+        umbilics=int(umbilic.sum()),
+        degenerate=int(degenerate.sum()),
+        flipped=int(flip.sum()),
+        reasons=reasons,
+        informative=not conversion.exact,
     )
 
 

@@ -193,7 +193,11 @@ def check(
     operations: bool = True,
     deviation_map: bool = False,
 ) -> CrosscheckReport:
-    return crosscheck(kernel_ready(surface), _occt(), samples, tolerance, step_roundtrip, operations, deviation_map)
+    from surfbridge.converters.occt.analysis import curvatures  # GeomLProp_SLProps: the curvature comparison
+
+    return crosscheck(
+        kernel_ready(surface), _occt(), samples, tolerance, step_roundtrip, operations, deviation_map, curvatures
+    )
 
 
 def check_model(model: Model, samples: int = 21, tolerance: float | None = None) -> dict[str, Any]:

@@ -27,6 +27,7 @@ __all__ = [
     "CrosscheckRequest",
     "CheckModel",
     "CrosscheckResponse",
+    "CurvatureComparisonModel",
     "MeshOptions",
     "ExportRequest",
     "ImportedFaceModel",
@@ -223,6 +224,21 @@ class DeviationMap(BaseModel):
     deviation: list[float] = Field(description="|native - OCCT| at each sample, model units")
 
 
+class CurvatureComparisonModel(BaseModel):
+    max_relative: dict[str, float] = Field(
+        description="gaussian, mean, k1, k2 -> largest |native - OCCT GeomLProp_SLProps| over the compared samples, "
+        "relative to max(|k1|, |k2|, 1/size) (its square for gaussian)"
+    )
+    tolerance: float = Field(description="the pass/fail bound of every max_relative (1e-9)")
+    passed: bool
+    compared: int = Field(description="samples compared (neither side degenerate)")
+    umbilics: int = Field(description="samples with k1 = k2 on either side: compared through gaussian and mean only")
+    degenerate: int = Field(description="samples without a normal on either side: not compared, see reasons")
+    flipped: int = Field(description="samples where OCCT's normal is opposite (signs and roles of k1, k2 swapped)")
+    reasons: dict[str, int] = Field(description="why samples were counted apart -> how many")
+    informative: bool = Field(description="true for an approximate conversion: reported, not a pass/fail criterion")
+
+
 class CrosscheckResponse(BaseModel):
     passed: bool
     max_point_deviation: float
@@ -239,6 +255,9 @@ class CrosscheckResponse(BaseModel):
     patches: int
     checks: list[CheckModel]
     deviation_map: DeviationMap | None = Field(None, description="per-sample figures, when asked for")
+    curvature: CurvatureComparisonModel | None = Field(
+        None, description="curvatures native against OCCT's GeomLProp_SLProps on the samples (checks curvature_*)"
+    )
 
 
 class FaceCheckModel(BaseModel):

@@ -242,3 +242,89 @@ def test_order_limits_over_http(client: TestClient) -> None:
         "/v1/evaluate", json={"surface": example("curved_knot_tv_9_1"), "params": [[0.5, 0.5]], "derivatives": 3}
     )
     assert r.status_code == 422 and r.json()["code"] == "derivative_order_unavailable", r.text
+
+
+# ------------------------------------------------------------------ the cross-check's curvature comparison
+def _crosscheck(spec: dict[str, Any], curvatures: Any = occt_curvatures) -> Any:
+    from surfbridge.converters import occt
+    from surfbridge.converters.crosscheck import crosscheck
+
+    return crosscheck(build(spec), occt, 15, operations_check=False, curvatures=curvatures)
+
+
+_RATIONAL_BEZIER = {  # a biquadratic rational Bézier with interior weights away from 1 (not a quadric)
+    "kind": "bezier",
+    "poles": [
+        [[0.0, 0.0, 0.0], [0.0, 1.0, 0.4], [0.0, 2.0, 0.0]],
+        [[1.0, 0.0, 0.5], [1.2, 1.1, 1.3], [1.0, 2.0, 0.2]],
+        [[2.0, 0.0, 0.0], [2.0, 1.0, -0.3], [2.0, 2.0, 0.1]],
+    ],
+    "weights": [[1.0, 0.8, 1.0], [1.3, 2.5, 0.7], [1.0, 0.6, 1.0]],
+}
+
+
+@pytest.mark.parametrize(
+    ("name", "spec"),
+    [
+        ("sphere", {"kind": "sphere", "radius": 2.5, "center": [1.0, -2.0, 0.5]}),
+        ("torus", {"kind": "torus", "major_radius": 3.0, "minor_radius": 1.0}),
+        (
+            "cylinder",
+            {"kind": "revolution", "generatrix": {"kind": "bezier_curve", "poles": [[1.7, 0, -1.0], [1.7, 0, 2.0]]}},
+        ),
+        ("rational_bezier", _RATIONAL_BEZIER),
+    ],
+)
+def test_crosscheck_compares_curvatures_with_occt(name: str, spec: dict[str, Any]) -> None:
+    rep = _crosscheck(spec)
+    c = rep.curvature
+    assert c is not None and c.passed and rep.passed, c
+    assert c.tolerance == 1e-9 and not c.informative
+    assert set(c.max_relative) == {"gaussian", "mean", "k1", "k2"}
+    assert max(c.max_relative.values()) < 1e-11, c.max_relative  # measured: rounding, about 1e-14
+    assert c.compared + c.degenerate == rep.samples
+    names = {ch.name for ch in rep.checks}
+    assert {"curvature_gaussian", "curvature_mean", "curvature_k1", "curvature_k2"} <= names
+    if name == "sphere":  # every point of a sphere is an umbilic; the poles of its parametrization have no normal
+        assert c.umbilics == c.compared > 0
+        assert c.degenerate > 0 and any("normal is undefined" in r for r in c.reasons)
+    else:
+        assert c.umbilics == 0 and c.degenerate == 0 and c.compared == rep.samples
+
+
+def test_crosscheck_curvature_closed_forms_on_occt_side() -> None:
+    """What the comparison compares against: OCCT's curvatures of the converted torus are the closed form."""
+    s = build({"kind": "torus", "major_radius": 3.0, "minor_radius": 1.0})
+    conv = s.to_bspline()
+    u, v = s.samples(15)
+    idx, pu, pv = conv.param_map(u, v)
+    pts = s.evaluate(u, v, 0)["points"]
+    cos_v = (np.hypot(pts[:, 0], pts[:, 1]) - 3.0) / 1.0
+    for k in np.unique(idx):
+        sel = np.flatnonzero(idx == k)
+        occ = occt_curvatures(conv.patches[int(k)], pu[sel], pv[sel])
+        assert np.abs(occ["gaussian"] - cos_v[sel] / (3.0 + cos_v[sel])).max() < 1e-12
+
+
+def test_crosscheck_curvature_check_fails_on_a_wrong_curvature() -> None:
+    """An OCCT side whose k1 is off by 1e-7 relative (its ordering kept) fails the check, by that figure."""
+
+    def off(patch: Any, u: np.ndarray, v: np.ndarray) -> dict[str, Any]:
+        got = occt_curvatures(patch, u, v)
+        k1 = got["k1"] + 1e-7 * np.maximum(np.abs(got["k1"]), np.abs(got["k2"]))
+        return {**got, "k1": k1}
+
+    rep = _crosscheck(_RATIONAL_BEZIER, off)
+    c = rep.curvature
+    assert c is not None and not c.passed and not rep.passed
+    assert 0.9e-7 < c.max_relative["k1"] < 1.1e-7, c.max_relative
+    assert c.max_relative["k2"] < 1e-11
+    failed = {ch.name for ch in rep.checks if not ch.passed}
+    assert failed == {"curvature_k1"}, failed
+
+
+def test_crosscheck_curvature_over_http(client: TestClient) -> None:
+    r = client.post("/v1/crosscheck", json={"surface": _RATIONAL_BEZIER, "samples": 9, "operations": False})
+    assert r.status_code == 200, r.text
+    c = r.json()["curvature"]
+    assert c["passed"] and c["compared"] == r.json()["samples"] and max(c["max_relative"].values()) < 1e-11
