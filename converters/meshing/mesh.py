@@ -81,13 +81,14 @@ def make_mesh(
             uv=None if uv is None else np.array(uv, dtype=np.float64).reshape(-1, 2),
             material=PBRMaterial() if material is None else material,
         )
-    tm = trimesh.Trimesh(vertices=v, faces=f, process=False, validate=False, visual=visual, metadata=meta)
+    nrm = None
     if normals is not None:
         nrm = np.array(normals, dtype=np.float64).reshape(-1, 3)
         if nrm.shape != v.shape:
             raise ValueError(f"normals have shape {nrm.shape}, the vertices {v.shape}")
-        tm.vertex_normals = nrm
-    return tm
+    return trimesh.Trimesh(
+        vertices=v, faces=f, vertex_normals=nrm, process=False, validate=False, visual=visual, metadata=meta
+    )
 
 
 def vertex_uv(tm: Trimesh) -> np.ndarray | None:

@@ -133,7 +133,11 @@ class ModelMesh:
             nrms.append(nr / np.where(ln > 0, ln, 1.0)[:, None])
             verts.append(v)
             base += n
-        meta = {"mesher": "native-trimmed", "bound": self.bound, "linear_deflection": self.linear_deflection}
+        meta: dict[str, Any] = {
+            "mesher": "native-trimmed",
+            "bound": self.bound,
+            "linear_deflection": self.linear_deflection,
+        }
         if not verts:
             empty = np.zeros((0, 3), np.int64)
             return make_mesh(np.zeros((0, 3)), empty, None, owner=np.zeros((0, 2), np.int64), **meta)

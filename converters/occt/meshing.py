@@ -137,9 +137,9 @@ def mesh(shape: Any, linear_deflection: float, angular_deflection: float, relati
         if bad.any():  # a pole, or no UV nodes: OCCT's normals there (the triangles' where the surface's vanishes)
             if not tri.HasNormals():
                 compute_normals(face, tri)  # on the copy's triangulation; stored in float32
-            for i in np.flatnonzero(bad):
-                q = tri.Normal(int(i) + 1).Transformed(trsf)
-                nrm[i] = (-1.0 if reversed_ else 1.0) * np.array([q.X(), q.Y(), q.Z()])
+            for j in np.flatnonzero(bad):
+                q = tri.Normal(int(j) + 1).Transformed(trsf)
+                nrm[j] = (-1.0 if reversed_ else 1.0) * np.array([q.X(), q.Y(), q.Z()])
             ln = np.linalg.norm(nrm, axis=1)
         t = np.array([tri.Triangle(k + 1).Get() for k in range(m)], dtype=np.int64).reshape(m, 3) - 1
         if reversed_:
