@@ -1,4 +1,5 @@
-"""The native certified mesher (``mesher``) and its compiled loops (``kernels``).
+"""The native certified mesher (``mesher``), its trimmed-face mesher (``trimmed``), their compiled loops
+(``kernels``) and the one mesh type, ``trimesh.Trimesh`` (``mesh``: the only module here importing trimesh).
 
 Imports ``core`` only.
 """
