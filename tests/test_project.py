@@ -188,6 +188,94 @@ def test_sampled_kinds_and_bad_input() -> None:
     assert (err.value.code, err.value.field) == ("coordinate_too_large", ("points", 0))
 
 
+HIDDEN_LIKE = {
+    "reference": None,  # bench/reference.py: the 20 x 20 bicubic rational NURBS
+    "sphere_octant": example("sphere_octant"),
+    "hemisphere": example("hemisphere"),  # a pole of its parametrization: a collapsed edge
+    "coons": example("coons_bicubic_tv72"),
+    "interpolation": example("interpolation_wavy_bspline"),
+    "torus": example("torus_7"),
+}
+
+
+def _hidden_like(name: str) -> Any:
+    if HIDDEN_LIKE[name] is None:
+        from surfbridge.converters.core.bspline import BSplineSurface
+
+        rng = np.random.default_rng(7)  # the reference surface of bench/reference.py
+        n = 20
+        knots = np.concatenate(([0.0], np.sort(rng.uniform(0.05, 0.95, n - 4)), [1.0]))
+        mults = np.array([4] + [1] * (n - 4) + [4])
+        i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+        poles = np.stack([i / (n - 1), j / (n - 1), 0.1 * np.sin(i) * np.cos(j)], axis=-1)
+        return BSplineSurface(3, 3, knots, mults, knots, mults, poles, rng.uniform(0.5, 2.0, (n, n)))
+    return build(HIDDEN_LIKE[name])
+
+
+def _point_set(s: Any, kind: str, n: int, seed: int) -> np.ndarray:
+    """near: surface points moved by up to 1e-3 x size; on: surface points; boundary: points of the domain's
+    edges moved outward and off the surface; far: 5 to 10 sizes away in random directions."""
+    rng = np.random.default_rng(seed)
+    (u0, u1), (v0, v1) = s.domain()
+    size = s.size()
+    u, v = rng.uniform(u0, u1, n), rng.uniform(v0, v1, n)
+    if kind == "boundary":
+        side = rng.integers(0, 4, n)
+        u = np.where(side == 0, u0, np.where(side == 1, u1, u))
+        v = np.where(side == 2, v0, np.where(side == 3, v1, v))
+    base = s.evaluate(u, v, 0)["points"]
+    d = rng.normal(size=(n, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    if kind == "on":
+        return base
+    if kind == "near":
+        return base + d * rng.uniform(0.0, 1e-3 * size, (n, 1))
+    if kind == "boundary":
+        return base + d * rng.uniform(0.0, 0.2 * size, (n, 1))
+    return base.mean(axis=0) + d * rng.uniform(5.0, 10.0, (n, 1)) * size
+
+
+@pytest.mark.parametrize("kind", ["near", "on", "boundary", "far"])
+@pytest.mark.parametrize("name", list(HIDDEN_LIKE))
+def test_hidden_like_point_sets_match_dense_search(name: str, kind: str) -> None:
+    s = _hidden_like(name)
+    pts = _point_set(s, kind, 150, 21)
+    r = project(s, pts)
+    assert r.method == "bezier_bounds"
+    dense = _dense(s, pts)
+    excess = r.distances - dense * (1 + RTOL) - 1e-12 * s.size()
+    worst = int(np.argmax(excess))
+    assert excess[worst] <= 0.0, (pts[worst], r.distances[worst], dense[worst])
+    _consistent(s, pts, r)
+    if kind == "on":
+        assert r.distances.max() < 1e-9 * s.size(), r.distances.max()
+
+
+def test_points_equidistant_to_two_sheets() -> None:
+    """A U-shaped channel, symmetric in x: a point of the symmetry plane has two feet at one distance; the answer
+    is one of them, its mirror image answers the same distance, and dense search finds nothing nearer."""
+    channel = {
+        "kind": "bezier",
+        "poles": [
+            [[-1.0, 0.0, 1.0], [-1.0, 2.0, 1.0]],
+            [[-1.0, 0.0, -1.0], [-1.0, 2.0, -1.0]],
+            [[1.0, 0.0, -1.0], [1.0, 2.0, -1.0]],
+            [[1.0, 0.0, 1.0], [1.0, 2.0, 1.0]],
+        ],
+    }
+    s = build(channel)
+    rng = np.random.default_rng(5)
+    pts = np.stack([np.zeros(200), rng.uniform(0.2, 1.8, 200), rng.uniform(0.2, 0.9, 200)], axis=1)
+    pts[:20, 0] = 1e-9  # just off the plane: the nearer sheet must win
+    r = project(s, pts)
+    mirror = project(s, pts * np.array([-1.0, 1.0, 1.0]))
+    assert np.abs(r.distances - mirror.distances).max() < 1e-12
+    dense = _dense(s, pts)
+    assert np.all(r.distances <= dense * (1 + RTOL) + 1e-12)
+    _consistent(s, pts, r)
+    assert np.all(r.points[:20, 0] >= 0.0) or np.all(np.abs(r.points[:20, 0]) < 1e-6), r.points[:20]
+
+
 @pytest.mark.xfail(strict=True, reason="kinds without an affine exact conversion are searched from a grid, not bounded")
 def test_sampled_kinds_are_global() -> None:
     s = build(example("triangular_cubic"))

@@ -534,8 +534,10 @@ def search(
             pk = ppatch[c // (leaf_n * leaf_n)]
             s0, s1, t0, t1 = leaf_rect[c, 0], leaf_rect[c, 1], leaf_rect[c, 2], leaf_rect[c, 3]
             ss, tt = leaf_st[c, 0], leaf_st[c, 1]
-            if pk == bpatch:  # from the leaf's point nearest the best foot, where its part of that basin ends
-                ss, tt = min(max(bs, s0), s1), min(max(bt, t0), t1)
+            cs, ct = min(max(bs, s0), s1), min(max(bt, t0), t1)
+            if pk == bpatch and abs(cs - bs) <= s1 - s0 and abs(ct - bt) <= t1 - t0:
+                # a leaf beside the best foot: from its point nearest that foot, where its part of the basin ends
+                ss, tt = cs, ct
             newton(
                 nets,
                 degs,

@@ -219,7 +219,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
         patch_box,
         np.array(first, dtype=np.int64),
         np.array(grid, dtype=np.int64),
-        leaf_nets.reshape(-1, leaf_nets.shape[2], 3),
+        leaf_nets.reshape(-1, leaf_nets.shape[2], 3) if keep_nets else np.zeros((0, 1, 3)),
     )
 
 
