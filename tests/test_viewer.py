@@ -1296,8 +1296,10 @@ def test_picking_a_surface_point_shows_its_parameters_point_deviation_and_curvat
             assert uv in grid["params"]
             page.route("**/v1/operations/project", project)
         picked = _pick_point(page, x, y)
-        assert picked["(u, v) from"] == "projected (v1/operations/project)"
+        # a GLB with its uvs (TEXCOORD_0) gives the mesh's own (u, v); else the projection's
+        assert picked["(u, v) from"] in ("the mesh's own (u, v)", "projected (v1/operations/project)")
         uv = [float(picked["u"]), float(picked["v"])]
+        assert 0.0 <= uv[0] <= 1.0 and 0.0 <= uv[1] <= 1.0
         xyz = np.array([float(picked[c]) for c in "xyz"])
         # the point shown is the surface's at the (u, v) shown, on the unit sphere
         ref = _evaluate(server, {"surface": spec, "params": [uv]})["points"][0]
