@@ -43,8 +43,10 @@ class Settings:
     max_arrow_response_values: int = 16_000_000
     #: evaluation work of one request: points x (p+1)(q+1) x derivative terms -> 422 too_expensive.
     max_eval_work: int = 500_000_000
-    #: points of one /v1/operations/project request (measured: about 0.2-0.8 ms a point on this 2-core
-    #: machine under load, so 20,000 points stay well inside the job deadline).
+    #: points of one /v1/operations/project request (measured, bench/project.py: 13-150 µs a point wall-clock on
+    #: this 2-core machine under load, 8-36 µs CPU; but a point at a focal point of the surface, such as a
+    #: sphere's centre, keeps every leaf and costs about 50 ms: the limit stays where 20,000 typical points take
+    #: a few seconds, and a request of focal points meets the job deadline, 504).
     max_project_points: int = 20_000
     #: /v1/compare: grid values per direction on each face (the definition's, and a B-rep artifact's).
     max_compare_samples: int = 129
