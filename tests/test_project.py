@@ -169,11 +169,12 @@ def test_far_points_reach_the_boundary() -> None:
 
 
 def test_sampled_kinds_and_bad_input() -> None:
-    s = build(example("triangular_cubic"))
+    s = build(example("curved_knot_tv_9_1"))  # an approximate conversion: searched from the dense grid
     pts = _queries(s, 100, 2, 0.5)
     r = project(s, pts)
     assert r.method == "sampled"
     _consistent(s, pts, r)
+    s = build(example("triangular_cubic"))
     with pytest.raises(InvalidInput, match="points must have 3 coordinates") as err:
         project(s, np.zeros((3, 2)))
     assert err.value.code == "bad_shape"
@@ -276,11 +277,16 @@ def test_points_equidistant_to_two_sheets() -> None:
     assert np.all(r.points[:20, 0] >= 0.0) or np.all(np.abs(r.points[:20, 0]) < 1e-6), r.points[:20]
 
 
-@pytest.mark.xfail(strict=True, reason="kinds without an affine exact conversion are searched from a grid, not bounded")
-def test_sampled_kinds_are_global() -> None:
-    s = build(example("triangular_cubic"))
+@pytest.mark.parametrize("name", ["triangular_cubic", "triangular_octant_quartic", "triangular_convexity_counterexample"])  # noqa: E501
+def test_triangular_kinds_are_global(name: str) -> None:
+    """Triangles are searched on their exact conversion (a collapsed square), the feet carried back to
+    barycentric parameters; formerly searched from a grid only (a strict xfail)."""
+    s = build(example(name))
     pts = _queries(s, 100, 2, 0.5)
-    assert np.all(project(s, pts).distances <= _dense(s, pts) * (1 + RTOL) + 1e-12)
+    r = project(s, pts)
+    assert r.method == "bezier_bounds"
+    assert np.all(r.distances <= _dense(s, pts) * (1 + RTOL) + 1e-12)
+    _consistent(s, pts, r)
 
 
 def test_over_http(client: TestClient) -> None:

@@ -19,8 +19,13 @@ one), the search runs on the exact Bézier pieces of the conversion (Piegl & Til
    Newton free in its patch's domain, is the answer.
 
 The leaf holding the global minimiser always survives step 2; a Newton start descends, so the answer is
-never farther than the best leaf centre. Kinds without such a conversion (triangular, curved-knot,
-approximate conversions) are searched from a dense grid of their own parameters (``method == "sampled"``).
+never farther than the best leaf centre. An exact conversion whose map is not affine (a triangular patch on
+its collapsed square) is searched the same way on its patches, and each foot is carried back to the
+construction's parameters by the dense-grid search of the foot itself (distance 0 there: the global minimum;
+checked within 1e-9 x size, else that point keeps the dense-grid answer and ``method`` says "sampled").
+Approximate conversions (curved knots, approximated skinning) stay searched from a 65 x 65 grid of their own
+parameters, 4 nearest starts then Gauss-Newton (``method == "sampled"``): the exact surface differs from its
+conversion by the conversion's error, so bounds on the conversion do not bound the construction.
 """
 
 from __future__ import annotations
@@ -33,6 +38,7 @@ import numpy as np
 from ..core import _project_kernels as _pk
 from ..core._kernels import c64
 from ..core.bspline import BSplineSurface
+from ..core.errors import InvalidInput
 from ..core.operations import _saturate, clamp
 from ..core.surface import Conversion, Surface
 from ..core.validate import check_points
@@ -326,6 +332,28 @@ def _sampled(surface: Surface, pts: np.ndarray) -> Projection:
     return Projection(best, foot, np.linalg.norm(foot - pts, axis=1), "sampled")
 
 
+def _recovered(surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.ndarray) -> Projection:
+    """The construction's parameters of feet found on its exact conversion: each foot F is projected onto the
+    construction by the dense-grid search, where the distance 0 at F is the global minimum, so the parameters
+    reached carry F (checked: within 1e-9 x size); a point whose foot is not recovered keeps the dense-grid
+    search's own answer (when nearer than the recovered one)."""
+    back = _sampled(surface, foot)
+    at = surface.evaluate(back.params[:, 0], back.params[:, 1], 0)["points"]
+    d = np.linalg.norm(at - pts, axis=1)
+    lost = np.linalg.norm(at - foot, axis=1) > 1e-9 * surface.size()
+    params, points, distances = back.params.copy(), at, d
+    if lost.any():
+        alone = _sampled(surface, pts[lost])
+        idx = np.flatnonzero(lost)
+        nearer = alone.distances < d[lost]
+        params[idx[nearer]], points[idx[nearer]], distances[idx[nearer]] = (
+            alone.params[nearer],
+            alone.points[nearer],
+            alone.distances[nearer],
+        )
+    return Projection(params, points, distances, "bezier_bounds" if not lost.any() else "sampled")
+
+
 def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -> Projection:
     """Closest points on ``surface`` to each of ``points`` (k, 3): the global minimum of the distance over the
     whole parameter domain, boundaries included (the search is described in the module's docstring).
@@ -345,14 +373,19 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
     pts = check_points(points, ("points",), ndim=1)
     if pts.shape[0] == 0:
         return Projection(np.zeros((0, 2)), np.zeros((0, 3)), np.zeros(0), "bezier_bounds")
-    conv = surface.to_bspline() if surface.tensor_domain else None
+    try:
+        conv = surface.to_bspline()
+    except InvalidInput:
+        conv = None
     inverse = None
     if conv is not None and conv.exact and conv.jacobian is None and conv.inverse_jacobian is None:
         inverse = _inverse_affine(surface, conv)
-    if conv is None or inverse is None:
+    if conv is None or not conv.exact:
         return _sampled(surface, pts)
     h = hierarchy if hierarchy is not None else hierarchy_of(conv.patches)
     patch, st, foot, dist = _search(h, pts, surface.size())
+    if inverse is None:  # an exact conversion whose map is not affine (a triangle on a collapsed square)
+        return _recovered(surface, pts, foot, dist)
     uv = np.empty((pts.shape[0], 2))
     for k in np.unique(patch):
         sel = patch == k
