@@ -1800,11 +1800,16 @@ def test_the_page_reads_its_evaluations_from_arrow_streams(browser: Session, ser
         r.fulfill(status=200, body=_arrow_answer(answer), headers={"Content-Type": ARROW})
 
     def no_projection(r: Any) -> None:
-        problem = {"title": "Unavailable", "status": 503, "code": "unavailable", "detail": "no projection here"}
-        r.fulfill(status=503, body=json.dumps(problem), headers={"Content-Type": "application/problem+json"})
+        problem = {"title": "Invalid input", "status": 422, "code": "too_expensive", "detail": "no projection here"}
+        r.fulfill(status=422, body=json.dumps(problem), headers={"Content-Type": "application/problem+json"})
+
+    def without_uvs(r: Any) -> None:
+        resp = r.fetch()
+        r.fulfill(response=resp, body=_glb_without_uvs(resp.body()))
 
     page.route("**/v1/evaluate", arrow)
     page.route("**/v1/operations/project", no_projection)
+    page.route("**/v1/export/glb", without_uvs)
     try:
         # a multi-patch surface: its iso lines and its 8 patches' boundaries are drawn from Arrow grids
         _choose(page, "sphere_octants")
@@ -1826,16 +1831,18 @@ def test_the_page_reads_its_evaluations_from_arrow_streams(browser: Session, ser
         assert float(page.get_attribute("#legend", "data-min") or "nan") == min(means)
         assert float(page.get_attribute("#legend", "data-max") or "nan") == max(means)
         _map(page, "deviation")
-        # picking: the mesh's own (u, v) where the GLB carries them, else (no projection here) the nearest grid
-        # point's, from the grid answer's us and vs
+        # picking on a mesh without uvs and no projection: (u, v) is the nearest grid point's, from the grid
+        # answer's us and vs (the Arrow grid has no params column)
         x, y = _view_point(page)
         picked = _pick_point(page, x, y)
+        assert picked["(u, v) from"].startswith("nearest of the")
         uv = [float(picked["u"]), float(picked["v"])]
         spec = example("nurbs_wave")
-        if picked["(u, v) from"].startswith("nearest of the"):
-            assert uv in _evaluate(server, {"surface": spec, "grid": {"nu": 65, "nv": 65}})["params"]
-        else:
-            assert picked["(u, v) from"] == "the mesh's own (u, v)"
+        grid = _evaluate(server, {"surface": spec, "grid": {"nu": 65, "nv": 65}})
+        assert uv in grid["params"]
+        # ... the grid point nearest the clicked mesh point (the marker is where the mesh was hit)
+        points = np.asarray(grid["points"])
+        assert np.abs(points[grid["params"].index(uv)] - [float(picked[c]) for c in "xyz"]).max() < 1e-8
         want = _evaluate(server, {"surface": spec, "params": [uv], "curvature": True})
         for c, got in zip("xyz", want["points"][0], strict=True):
             assert float(picked[c]) == pytest.approx(got, rel=1e-9, abs=1e-12)
@@ -1850,8 +1857,27 @@ def test_the_page_reads_its_evaluations_from_arrow_streams(browser: Session, ser
     finally:
         page.unroute("**/v1/evaluate", arrow)
         page.unroute("**/v1/operations/project", no_projection)
+        page.unroute("**/v1/export/glb", without_uvs)
         _lines_back(page)
     assert _script_errors(browser) == []
+
+
+def _glb_without_uvs(glb: bytes) -> bytes:
+    """A GLB with its TEXCOORD_0 attributes dropped (as exports without uvs were): the JSON chunk rewritten."""
+    (length,) = struct.unpack("<I", glb[12:16])
+    doc = json.loads(glb[20 : 20 + length])
+    for mesh in doc.get("meshes", []):
+        for prim in mesh["primitives"]:
+            prim["attributes"].pop("TEXCOORD_0", None)
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    rest = glb[20 + length :]
+    return (
+        struct.pack("<III", 0x46546C67, 2, 20 + len(text) + len(rest))
+        + struct.pack("<II", len(text), 0x4E4F534A)
+        + text
+        + rest
+    )
 
 
 def _fmt4(x: float) -> str:
@@ -1922,3 +1948,31 @@ def test_the_mesh_is_shaded_by_the_glbs_own_normals_when_it_has_them(browser: Se
     assert status == 200
     want = "file" if _glb_has_normals(glb) else "computed"
     assert page.get_attribute("#view", "data-mesh-normals") == want
+
+
+def test_a_service_answering_json_to_the_arrow_request_is_read_the_same(browser: Session, server: str) -> None:
+    """A service without the binary path (JSON whatever the Accept): the page reads the JSON answers into the
+    same columns, and draws the same lines and maps."""
+    page = browser.page
+    asked: list[str] = []
+
+    def as_json(r: Any) -> None:
+        asked.append(r.request.headers.get("accept", ""))
+        r.continue_(headers={**r.request.headers, "accept": "application/json"})
+
+    page.route("**/v1/evaluate", as_json)
+    try:
+        _choose(page, "sphere_octants")
+        assert _near(_pixels(page.locator("#view canvas").screenshot()), BOUNDARY, 30).sum() > 200
+        _choose(page, "nurbs_wave")
+        _map(page, "gaussian")
+        assert page.get_attribute("body", "data-map-state") == "ready", page.inner_text("#legend-note")
+        body = {"surface": example("nurbs_wave"), "grid": {"nu": 65, "nv": 65}, "curvature": True}
+        values = [k for k in _evaluate(server, body)["curvature"]["gaussian"] if k is not None]
+        assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
+        assert float(page.get_attribute("#legend", "data-max") or "nan") == max(values)
+    finally:
+        page.unroute("**/v1/evaluate", as_json)
+        _map(page, "deviation")
+    assert len(asked) >= 11 and set(asked) == {ARROW}
+    assert _script_errors(browser) == []
