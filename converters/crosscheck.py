@@ -400,11 +400,8 @@ def compare_curvatures(
     reasons: dict[str, int] = {}
     degenerate = (status == "degenerate") | ~occ["defined"] | ~np.all(np.isfinite(occ["normal"]), axis=1)
     for i in np.flatnonzero(degenerate):
-        why = (
-            native.reason[i].split(":")[0]
-            if status[i] == "degenerate" and native.reason[i]
-            else "OCCT reports the curvature or the normal undefined"
-        )
+        own = native.reason[i] if status[i] == "degenerate" else None
+        why = own.split(":")[0] if own else "OCCT reports the curvature or the normal undefined"
         reasons[why] = reasons.get(why, 0) + 1
     umbilic = ~degenerate & ((status == "umbilic") | occ["umbilic"])
     if umbilic.any():
