@@ -205,17 +205,13 @@ def test_sphere_octant_normals_are_radial_the_pole_included() -> None:
     sign = float(np.sign(np.einsum("ij,ij->i", m.vertex_normals, radial)).mean())
     assert abs(sign) == 1.0
     expected = sign * radial
-    # regular vertices: du x dv, the closed form to rounding; at the pole (du x dv = 0) the fan's normal
+    # regular vertices: du x dv, the closed form to rounding; at the pole (du x dv = 0) its limit from inside
     (patch,) = patches
     _, regular = surface_normals(patch, vertex_uv(m))
-    ok = regular > 1e-8
-    assert (~ok).sum() <= 1
-    assert np.abs(m.vertex_normals[ok] - expected[ok]).max() <= 1e-12
-    # the pole, where du x dv vanishes: the area-weighted normal of its fan (a quarter turn of triangles),
-    # the sphere's within the fan's tilt (measured 0.014 at this deflection)
-    assert np.abs(m.vertex_normals[~ok] - expected[~ok]).max(initial=0.0) <= 0.02
+    assert (regular <= 1e-8).sum() == 1
+    assert np.abs(m.vertex_normals - expected).max() <= 1e-12
     assert_files_carry(m, np.asarray(m.vertex_normals), vertex_uv(m))
-    assert np.abs(read_back(occt.mesh_bytes(m, "glb"), "glb").vertex_normals[ok] - expected[ok]).max() <= FILE_TOL
+    assert np.abs(read_back(occt.mesh_bytes(m, "glb"), "glb").vertex_normals - expected).max() <= FILE_TOL
 
 
 @pytest.mark.parametrize("rational", [True, False])
@@ -362,10 +358,13 @@ def test_export_over_http_carries_the_sphere_normals(client: TestClient, mesher_
         radial = (np.asarray(back.vertices) - center) / radius
         cos = np.einsum("ij,ij->i", back.vertex_normals, radial)
         assert np.all(cos > 0), fmt  # outward
-        # every vertex's normal is the sphere's (float32 / 8 decimals), but at the poles (where du x dv
-        # vanishes: their fans' area-weighted normals, BRepMesh's and the native mesher's alike)
+        # every vertex's normal is the sphere's (float32 / 8 decimals); BRepMesh's poles (where du x dv
+        # vanishes) take OCCT's own normals there, its triangles' (a handful of vertices)
         err = np.linalg.norm(back.vertex_normals - radial, axis=1)
-        assert np.sort(err)[-9] <= 1e-6 and err.max() <= 0.02, (fmt, np.sort(err)[-9:])
+        if mesher_name == "native":
+            assert err.max() <= FILE_TOL, (fmt, err.max())
+        else:
+            assert np.sort(err)[-17] <= FILE_TOL and err.max() <= 0.05, (fmt, np.sort(err)[-17:])
         if fmt == "glb":
             (attrs,) = glb_attributes(r.content).values()
             assert np.abs(attrs["NORMAL"] - back.vertex_normals).max() <= 1e-7

@@ -595,7 +595,8 @@ def mesh_patches(
     Returns:
         The mesh (``meshing.mesh.make_mesh``): ``faces`` counter-clockwise along du x dv; ``vertex_normals``
         the unit surface normals du x dv / |du x dv| at the vertices (where the parametrization is
-        degenerate, at poles, the area-weighted normals of the vertex's triangles); ``visual.uv`` each
+        degenerate, at poles, the limit of du x dv from inside the patch, or where that vanishes too
+        the area-weighted normals of the vertex's triangles); ``visual.uv`` each
         vertex's parameters on its patch (a welded vertex keeps one patch's). ``metadata``: ``mesher``
         ``"native"``; ``bound`` (<= ``linear_deflection``), the certified deviation: every mesh point
         lies within it of the surface point with the same parameters (hence of the surface), and every
@@ -835,14 +836,18 @@ def mesh_patches(
         tris = new_index[tris]
         xyz, uv = xyz[used], uv[used]
         nrm, nscale = nrm[used], nscale[used]
+        v_patch = v_patch[used]
     ln = np.linalg.norm(nrm, axis=1)
     bad = ~(ln > 1e-8 * nscale)
-    if bad.any():  # degenerate parametrization (poles): the area-weighted triangle normals
+    if bad.any():  # degenerate parametrization (poles): the limit normal, else the area-weighted triangles'
         acc = np.zeros_like(nrm)
         for c in range(3):
             for corner in range(3):
                 acc[:, c] += np.bincount(tris[:, corner], weights=fn[:, c], minlength=xyz.shape[0])
-        nrm[bad] = acc[bad]
+        at = np.flatnonzero(bad)
+        for k in np.unique(v_patch[at]):
+            sel = at[v_patch[at] == k]
+            nrm[sel] = _pole_normals(patches[int(k)], uv[sel], acc[sel])
     ln = np.linalg.norm(nrm, axis=1)
     vnormals = nrm / np.where(ln > 0, ln, 1.0)[:, None]
     return make_mesh(
@@ -857,6 +862,31 @@ def mesh_patches(
         face_index=pp[tri_piece].astype(np.int64),
         corner_uv=corner_uv,
     )
+
+
+def _pole_normals(s: BSplineSurface, uv: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    """Normals at points of a domain edge where du x dv vanishes: the limit of du x dv from inside.
+
+    Where dv = 0 along an edge u = u0 (a pole row), dv ~ (u - u0) duv, so du x dv tends to the direction of
+    ±du x duv (+ when u0 is the domain's lower end); where du = 0 along v = v0, to ±duv x dv. A point where
+    that limit vanishes too, or leaves the side of ``fallback`` (the triangles' area-weighted normal) by
+    more than 60°, keeps ``fallback``.
+    """
+    d = s.derivatives(np.ascontiguousarray(uv[:, 0]), np.ascontiguousarray(uv[:, 1]), 2)
+    su, sv, suv = d[:, 1, 0], d[:, 0, 1], d[:, 1, 1]
+    (u0, u1), (v0, v1) = s.domain()
+    side_u = np.where(np.abs(uv[:, 0] - u1) < np.abs(uv[:, 0] - u0), -1.0, 1.0)[:, None]
+    side_v = np.where(np.abs(uv[:, 1] - v1) < np.abs(uv[:, 1] - v0), -1.0, 1.0)[:, None]
+    dv_gone = (np.linalg.norm(sv, axis=1) <= np.linalg.norm(su, axis=1))[:, None]
+    lim = np.where(dv_gone, side_u * np.cross(su, suv), side_v * np.cross(suv, sv))
+    ln = np.linalg.norm(lim, axis=1)
+    lf = np.linalg.norm(fallback, axis=1)
+    scale = np.linalg.norm(su, axis=1) * np.linalg.norm(suv, axis=1) + np.linalg.norm(sv, axis=1) * np.linalg.norm(
+        suv, axis=1
+    )
+    agree = np.einsum("ij,ij->i", lim, fallback) > 0.5 * ln * lf
+    use = (ln > 1e-8 * scale) & agree
+    return np.where(use[:, None], lim / np.where(ln > 0, ln, 1.0)[:, None], fallback)
 
 
 def warm_up() -> None:

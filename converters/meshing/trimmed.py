@@ -52,7 +52,15 @@ from ..core.model import Face, Loop, Model, affine_patch_map, signed_area
 from ..core.surface import identity_map
 from . import kernels
 from .mesh import make_mesh, vertex_uv
-from .mesher import _ABS_MARGIN, DEFAULT_MAX_TRIANGLES, _check_budget, _check_deflection, _subdivision, plan_each
+from .mesher import (
+    _ABS_MARGIN,
+    DEFAULT_MAX_TRIANGLES,
+    _check_budget,
+    _check_deflection,
+    _pole_normals,
+    _subdivision,
+    plan_each,
+)
 
 if TYPE_CHECKING:
     from .mesh import Trimesh
@@ -1185,12 +1193,12 @@ def _mesh_region(
     ln = np.linalg.norm(nrm[:, :3], axis=1)
     bad = ~(ln > 1e-8 * nrm[:, 3])
     normals = nrm[:, :3].copy()
-    if bad.any():
+    if bad.any():  # a pole: the limit of du x dv from inside the patch, else the triangles' normal
         acc = np.zeros_like(normals)
         for c in range(3):
             for k in range(3):
                 acc[:, c] += np.bincount(tri[:, k], weights=fn[:, c], minlength=uv.shape[0])
-        normals[bad] = acc[bad]
+        normals[bad] = _pole_normals(r.patch, uv[bad], acc[bad])
     ln = np.linalg.norm(normals, axis=1)
     normals = normals / np.where(ln > 0, ln, 1.0)[:, None]
     if r.flip:
