@@ -163,7 +163,7 @@ def clean_stale_answers(directory: str | None = None) -> list[str]:
     from .pool import TEMP_PREFIX, _pid_alive
 
     base = directory or _answer_dir()
-    removed = []
+    removed: list[str] = []
     try:
         names = os.listdir(base)
     except OSError:  # pragma: no cover - no such directory

@@ -159,9 +159,12 @@ def test_curvature_columns(client: TestClient) -> None:
         assert col.to_pylist() == js["curvature"][k]
     assert table.column("curvature.dir1").to_pylist() == js["curvature"]["dir1"]
     assert table.column("curvature.status").to_pylist() == js["curvature"]["status"]
-    # a hemisphere of radius r: K = 1/r^2 away from the degenerate poles of its parametrization
-    k = np.array([x for x in js["curvature"]["gaussian"] if x is not None])
-    assert k.size > 0 and np.allclose(k, k[0], rtol=1e-6) and k[0] > 0
+    # a hemisphere of radius r about the origin: K = 1/r^2 away from the degenerate poles of its parametrization
+    gauss = np.array([np.nan if x is None else x for x in js["curvature"]["gaussian"]])
+    radius = np.linalg.norm(np.array(js["points"]), axis=1)
+    ok = np.isfinite(gauss)
+    assert ok.sum() >= 10 and np.allclose(radius, radius[0], rtol=1e-12)
+    assert np.allclose(gauss[ok], 1.0 / radius[ok] ** 2, rtol=1e-9)
 
 
 def test_arrow_and_multipart_requests_equal_the_json_request(client: TestClient, spec: dict[str, Any]) -> None:
