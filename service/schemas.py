@@ -433,9 +433,11 @@ class ProjectResponse(BaseModel):
     points: list[list[float]] = Field(description="foot points on the surface")
     distances: list[float] = Field(description="|point - foot|, the global minimum over the domain")
     method: Literal["bezier_bounds", "sampled"] = Field(
-        description='"bezier_bounds": pruned by the hull bounds of the exact Bézier pieces; "sampled": searched '
-        "from a dense grid of the construction's parameters (kinds without an affine exact conversion)"
+        description='"bezier_bounds": pruned by the hull bounds of the exact Bézier pieces (every kind with an exact '
+        'conversion, triangles included); "sampled": searched from a dense grid of the construction\'s parameters '
+        "(approximate conversions: curved knots, approximated skinning), see reason"
     )
+    reason: str | None = Field(None, description='for "sampled": why, and the resolution that search guarantees')
 
 
 class CompareRequest(_Model):

@@ -172,7 +172,7 @@ def test_sampled_kinds_and_bad_input() -> None:
     s = build(example("curved_knot_tv_9_1"))  # an approximate conversion: searched from the dense grid
     pts = _queries(s, 100, 2, 0.5)
     r = project(s, pts)
-    assert r.method == "sampled"
+    assert r.method == "sampled" and r.reason is not None and "65 x 65" in r.reason
     _consistent(s, pts, r)
     s = build(example("triangular_cubic"))
     with pytest.raises(InvalidInput, match="points must have 3 coordinates") as err:
@@ -296,7 +296,11 @@ def test_over_http(client: TestClient) -> None:
     out = r.json()
     assert np.allclose(out["distances"], [2.0, 1.0], atol=1e-12)
     assert np.allclose(out["points"], [[0, 0, 1], [1, 0, 0]], atol=1e-9)
-    assert len(out["params"]) == 2 and out["method"] == "bezier_bounds"
+    assert len(out["params"]) == 2 and out["method"] == "bezier_bounds" and out["reason"] is None
+    body = {"surface": example("curved_knot_tv_9_1"), "points": [[0.0, 0.0, 0.0]]}
+    curved = client.post("/v1/operations/project", json=body)
+    assert curved.status_code == 200, curved.text
+    assert curved.json()["method"] == "sampled" and "grid" in curved.json()["reason"]
 
 
 def test_bad_input_over_http(client: TestClient) -> None:

@@ -52,6 +52,7 @@ __all__ = [
     "TOP_CELLS",
     "STARTS",
     "TOLERANCE",
+    "SAMPLED_REASON",
     "LEAF_NET_POLES",
     "NEWTON_STEPS",
     "BACKTRACK",
@@ -69,6 +70,12 @@ TOLERANCE = 1e-10
 NEWTON_STEPS = 16
 #: halvings of a Newton step that does not decrease the distance (then as many of the gradient step).
 BACKTRACK = 8
+#: what a "sampled" answer says of itself.
+SAMPLED_REASON = (
+    "no exact conversion to bound: searched from a 65 x 65 grid of the construction's own parameters (the 4 "
+    "nearest grid points per query, then Gauss-Newton clamped to the domain); a local minimum is possible "
+    "where the distance has another basin narrower than the grid's spacing, 1/64 of the domain"
+)
 #: Gauss-Newton iterations of the dense-grid search (kinds without an affine exact conversion).
 SAMPLED_STEPS = 80
 #: the leaves' nets are kept (for the second round's rotated-box bound) up to this many poles in all.
@@ -86,9 +93,17 @@ class Projection:
     points: np.ndarray
     distances: np.ndarray
     method: str
+    #: why the search is "sampled" and what that guarantees (None for "bezier_bounds").
+    reason: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"params": self.params, "points": self.points, "distances": self.distances, "method": self.method}
+        return {
+            "params": self.params,
+            "points": self.points,
+            "distances": self.distances,
+            "method": self.method,
+            "reason": self.reason,
+        }
 
 
 @dataclass(frozen=True)
@@ -329,7 +344,7 @@ def _sampled(surface: Surface, pts: np.ndarray) -> Projection:
         det = np.maximum(e * g - f * f, 1e-300)
         u, v = surface.check_params(u - (g * gu_ - f * gv_) / det, v - (e * gv_ - f * gu_) / det, clamp=True)
     foot = surface.evaluate(best[:, 0], best[:, 1], 0)["points"]
-    return Projection(best, foot, np.linalg.norm(foot - pts, axis=1), "sampled")
+    return Projection(best, foot, np.linalg.norm(foot - pts, axis=1), "sampled", SAMPLED_REASON)
 
 
 def _recovered(surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.ndarray) -> Projection:
@@ -351,7 +366,10 @@ def _recovered(surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.nda
             alone.points[nearer],
             alone.distances[nearer],
         )
-    return Projection(params, points, distances, "bezier_bounds" if not lost.any() else "sampled")
+    if not lost.any():
+        return Projection(params, points, distances, "bezier_bounds")
+    why = f"{int(lost.sum())} feet of the exact conversion not carried back to the construction's parameters: "
+    return Projection(params, points, distances, "sampled", why + SAMPLED_REASON)
 
 
 def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -> Projection:
