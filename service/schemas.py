@@ -434,10 +434,14 @@ class ProjectResponse(BaseModel):
     distances: list[float] = Field(description="|point - foot|, the global minimum over the domain")
     method: Literal["bezier_bounds", "sampled"] = Field(
         description='"bezier_bounds": pruned by the hull bounds of the exact Bézier pieces (every kind with an exact '
-        'conversion, triangles included); "sampled": searched from a dense grid of the construction\'s parameters '
-        "(approximate conversions: curved knots, approximated skinning), see reason"
+        'conversion, triangles included, and approximate conversions within 1e-6 x size, see reason); "sampled": '
+        "searched from a dense grid of the construction's parameters, see reason"
     )
-    reason: str | None = Field(None, description='for "sampled": why, and the resolution that search guarantees')
+    reason: str | None = Field(
+        None,
+        description='why a search is "sampled" and what its grid guarantees, or the error within which an '
+        "approximate conversion's bounds hold; null for an exact conversion",
+    )
 
 
 class CompareRequest(_Model):

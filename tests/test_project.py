@@ -168,8 +168,22 @@ def test_far_points_reach_the_boundary() -> None:
     assert r.distances[0] <= _dense(s, far[None])[0] * (1 + RTOL)
 
 
-def test_sampled_kinds_and_bad_input() -> None:
-    s = build(example("curved_knot_tv_9_1"))  # an approximate conversion: searched from the dense grid
+@pytest.mark.parametrize("name", ["curved_knot_tv_9_2", "curved_knot_crease"])
+def test_approximate_conversions_are_global(name: str) -> None:
+    """Bounded on the approximation (error 1.3e-9 and 1.7e-10 here), polished on the construction's evaluator."""
+    s = build(example(name))
+    pts = np.concatenate([_queries(s, 200, 2, 0.5), _point_set(s, "boundary", 100, 3)])
+    r = project(s, pts)
+    assert r.method == "bezier_bounds" and r.reason is not None and "approximate conversion" in r.reason
+    assert np.all(r.distances <= _dense(s, pts) * (1 + RTOL) + 1e-12)
+    _consistent(s, pts, r)
+
+
+def test_sampled_kinds_and_bad_input(monkeypatch: pytest.MonkeyPatch) -> None:
+    from surfbridge.converters.ops import project as module
+
+    monkeypatch.setattr(module, "APPROXIMATE_LIMIT", 0.0)  # an approximation too coarse to bound: the grid
+    s = build(example("curved_knot_tv_9_1"))
     pts = _queries(s, 100, 2, 0.5)
     r = project(s, pts)
     assert r.method == "sampled" and r.reason is not None and "65 x 65" in r.reason
@@ -300,7 +314,7 @@ def test_over_http(client: TestClient) -> None:
     body = {"surface": example("curved_knot_tv_9_1"), "points": [[0.0, 0.0, 0.0]]}
     curved = client.post("/v1/operations/project", json=body)
     assert curved.status_code == 200, curved.text
-    assert curved.json()["method"] == "sampled" and "grid" in curved.json()["reason"]
+    assert curved.json()["method"] == "bezier_bounds" and "approximate conversion" in curved.json()["reason"]
 
 
 def test_bad_input_over_http(client: TestClient) -> None:

@@ -23,9 +23,11 @@ never farther than the best leaf centre. An exact conversion whose map is not af
 its collapsed square) is searched the same way on its patches, and each foot is carried back to the
 construction's parameters by the dense-grid search of the foot itself (distance 0 there: the global minimum;
 checked within 1e-9 x size, else that point keeps the dense-grid answer and ``method`` says "sampled").
-Approximate conversions (curved knots, approximated skinning) stay searched from a 65 x 65 grid of their own
-parameters, 4 nearest starts then Gauss-Newton (``method == "sampled"``): the exact surface differs from its
-conversion by the conversion's error, so bounds on the conversion do not bound the construction.
+An approximate conversion (curved knots) within ``APPROXIMATE_LIMIT`` x size is searched the same way on its
+B-spline, the feet carried back likewise and polished by Gauss-Newton on the construction's own evaluator:
+global within the conversion's error (the answer's ``reason`` says so, with the error). Without a conversion,
+or with a coarser one, the search starts from a 65 x 65 grid of the construction's own parameters, 4 nearest
+starts then Gauss-Newton (``method == "sampled"``, ``reason`` = ``SAMPLED_REASON``): not guaranteed global.
 """
 
 from __future__ import annotations
@@ -53,6 +55,7 @@ __all__ = [
     "STARTS",
     "TOLERANCE",
     "SAMPLED_REASON",
+    "APPROXIMATE_LIMIT",
     "LEAF_NET_POLES",
     "NEWTON_STEPS",
     "BACKTRACK",
@@ -70,6 +73,8 @@ TOLERANCE = 1e-10
 NEWTON_STEPS = 16
 #: halvings of a Newton step that does not decrease the distance (then as many of the gradient step).
 BACKTRACK = 8
+#: approximate conversions within this error (relative to the surface's size) are searched on the conversion.
+APPROXIMATE_LIMIT = 1e-6
 #: what a "sampled" answer says of itself.
 SAMPLED_REASON = (
     "no exact conversion to bound: searched from a 65 x 65 grid of the construction's own parameters (the 4 "
@@ -347,16 +352,41 @@ def _sampled(surface: Surface, pts: np.ndarray) -> Projection:
     return Projection(best, foot, np.linalg.norm(foot - pts, axis=1), "sampled", SAMPLED_REASON)
 
 
-def _recovered(surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.ndarray) -> Projection:
+def _polish(surface: Surface, pts: np.ndarray, uv: np.ndarray, steps: int = 12) -> tuple[np.ndarray, ...]:
+    """Gauss-Newton on the construction's own evaluator from ``uv``, clamped to the domain, keeping the best
+    point met (never farther than the start): (params, points, distances)."""
+    u, v = uv[:, 0].copy(), uv[:, 1].copy()
+    best_uv, best_pt = uv.copy(), surface.evaluate(u, v, 0)["points"]
+    best_d = np.linalg.norm(best_pt - pts, axis=1)
+    for _ in range(steps):
+        r = surface.evaluate(u, v, 1)
+        diff = r["points"] - pts
+        d = np.linalg.norm(diff, axis=1)
+        better = d < best_d
+        best_uv[better] = np.stack([u[better], v[better]], axis=1)
+        best_pt[better], best_d[better] = r["points"][better], d[better]
+        a, b = np.einsum("ij,ij->i", diff, r["du"]), np.einsum("ij,ij->i", diff, r["dv"])
+        e, f, g = (np.einsum("ij,ij->i", x, y) for x, y in ((r["du"], r["du"]), (r["du"], r["dv"]), (r["dv"], r["dv"])))
+        det = np.maximum(e * g - f * f, 1e-300)
+        u, v = surface.check_params(u - (g * a - f * b) / det, v - (e * b - f * a) / det, clamp=True)
+    return best_uv, best_pt, best_d
+
+
+def _recovered(
+    surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.ndarray, error: float = 0.0
+) -> Projection:
     """The construction's parameters of feet found on its exact conversion: each foot F is projected onto the
     construction by the dense-grid search, where the distance 0 at F is the global minimum, so the parameters
     reached carry F (checked: within 1e-9 x size); a point whose foot is not recovered keeps the dense-grid
     search's own answer (when nearer than the recovered one)."""
     back = _sampled(surface, foot)
     at = surface.evaluate(back.params[:, 0], back.params[:, 1], 0)["points"]
-    d = np.linalg.norm(at - pts, axis=1)
-    lost = np.linalg.norm(at - foot, axis=1) > 1e-9 * surface.size()
-    params, points, distances = back.params.copy(), at, d
+    lost = np.linalg.norm(at - foot, axis=1) > max(1e-9 * surface.size(), 10.0 * error)
+    if error > 0.0:  # the approximation's foot is within its error of the surface: polish on the construction
+        params, points, distances = _polish(surface, pts, back.params)
+    else:
+        params, points, distances = back.params.copy(), at, np.linalg.norm(at - pts, axis=1)
+    d = distances
     if lost.any():
         alone = _sampled(surface, pts[lost])
         idx = np.flatnonzero(lost)
@@ -367,6 +397,12 @@ def _recovered(surface: Surface, pts: np.ndarray, foot: np.ndarray, dist: np.nda
             alone.distances[nearer],
         )
     if not lost.any():
+        if error > 0.0:
+            why = (
+                f"approximate conversion (error {error:.3g}): bounded on its exact B-spline, the feet carried back "
+                "and polished by Gauss-Newton on the construction's own evaluator: global within that error"
+            )
+            return Projection(params, points, distances, "bezier_bounds", why)
         return Projection(params, points, distances, "bezier_bounds")
     why = f"{int(lost.sum())} feet of the exact conversion not carried back to the construction's parameters: "
     return Projection(params, points, distances, "sampled", why + SAMPLED_REASON)
@@ -398,10 +434,12 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
     inverse = None
     if conv is not None and conv.exact and conv.jacobian is None and conv.inverse_jacobian is None:
         inverse = _inverse_affine(surface, conv)
-    if conv is None or not conv.exact:
+    if conv is None or not np.isfinite(conv.max_error) or conv.max_error > APPROXIMATE_LIMIT * surface.size():
         return _sampled(surface, pts)
     h = hierarchy if hierarchy is not None else hierarchy_of(conv.patches)
     patch, st, foot, dist = _search(h, pts, surface.size())
+    if not conv.exact:  # bounded on the approximation, carried back and polished on the construction's evaluator
+        return _recovered(surface, pts, foot, dist, conv.max_error)
     if inverse is None:  # an exact conversion whose map is not affine (a triangle on a collapsed square)
         return _recovered(surface, pts, foot, dist)
     uv = np.empty((pts.shape[0], 2))
