@@ -27,11 +27,11 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import logging
 import time
 from collections import deque
 from collections.abc import AsyncIterator
 from dataclasses import dataclass
-from typing import Any
 
 import orjson
 from fastapi import APIRouter, Request
@@ -49,6 +49,7 @@ from ..settings import Settings
 __all__ = ["router", "BATCH_OPS", "BATCH_MEDIA_TYPES", "batch_ops", "BatchOp"]
 
 router = APIRouter()
+log = logging.getLogger("surfbridge")
 
 #: the media types a batch body may be sent as (parameters such as ``charset`` are ignored).
 BATCH_MEDIA_TYPES = ("application/x-ndjson", "application/jsonl", "application/json-lines", "application/ndjson")
@@ -160,9 +161,7 @@ def _parse(raw: bytes, settings: Settings) -> list[_Item]:
             continue
         parsed += 1
         if not isinstance(value, dict):
-            items.append(
-                _Item(i, None, refused=_refusal(i, "an item is a JSON object {op, body}", "invalid_item", ()))
-            )
+            items.append(_Item(i, None, refused=_refusal(i, "an item is a JSON object {op, body}", "invalid_item", ())))
             continue
         op = value.get("op")
         if not isinstance(op, str) or op not in ops:
@@ -226,6 +225,17 @@ def _answer_body(media_type: str | None, headers: list[tuple[str, str]], content
 async def _run_item(
     request: Request, item: _Item, gate: asyncio.Semaphore, deadline: float, settings: Settings
 ) -> bytes:
+    """One item's result line; never raises (but for cancellation): an unexpected error is its 500 line."""
+    try:
+        return await _answer_item(request, item, gate, deadline, settings)
+    except Exception as exc:  # noqa: BLE001 - the last net: one item never ends the stream of the others
+        log.error("batch item %s (%s) failed: %s", item.index, item.op, type(exc).__name__, exc_info=exc)
+        return _line(item.index, item.op, *_problem_body(exc))
+
+
+async def _answer_item(
+    request: Request, item: _Item, gate: asyncio.Semaphore, deadline: float, settings: Settings
+) -> bytes:
     if item.refused is not None:
         return _line(item.index, item.op, *_problem_body(item.refused))
     assert item.op is not None and item.body is not None
@@ -252,7 +262,7 @@ async def _run_item(
             except PoolBusy as exc:  # other requests hold every worker: not this item's fault, try again
                 await asyncio.sleep(max(0.1, float(exc.retry_after or 1)))
                 continue
-            except Exception as exc:  # noqa: BLE001 - every error of an item is answered in place
+            except SurfbridgeError as exc:  # every error of an item is answered in place
                 return _line(item.index, item.op, *_problem_body(exc))
             return _line(item.index, item.op, status, _answer_body(media_type, headers, content))
 
