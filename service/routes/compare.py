@@ -73,6 +73,18 @@ def artifact_format(given: str | None, filename: str, data: bytes) -> str:
     return sniff_artifact(data)
 
 
+def _request_schema() -> dict[str, Any]:
+    """The ``request`` part's schema: ``CompareRequest``, its surface and model types referring to the
+    document's components (every one of them is there already: the other routes' requests use them)."""
+    schema = CompareRequest.model_json_schema(ref_template="#/components/schemas/{model}")
+    schema.pop("$defs", None)
+    schema["description"] = (
+        "the CompareRequest object, sent as a JSON part (a string field or a file of type application/json): "
+        "surface or model, tolerance?, samples?, format?"
+    )
+    return schema
+
+
 def _too_many(count: int, limit: int, what: str, where: str) -> InvalidInput:
     return InvalidInput(
         f"{what}: {count} points to measure, over the limit of {limit} (max_compare_points); "
@@ -172,11 +184,7 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
                     "schema": {
                         "type": "object",
                         "properties": {
-                            "request": {
-                                "type": "string",
-                                "description": "the CompareRequest object as JSON: surface or model, tolerance?, "
-                                "samples?, format?",
-                            },
+                            "request": _request_schema(),
                             "file": {
                                 "type": "string",
                                 "format": "binary",
@@ -184,7 +192,8 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
                             },
                         },
                         "required": ["request", "file"],
-                    }
+                    },
+                    "encoding": {"request": {"contentType": "application/json"}},
                 }
             },
         }
