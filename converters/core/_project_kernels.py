@@ -405,12 +405,15 @@ def search(
             bd, bpatch, bs, bt, bfx, bfy, bfz = res[2], prev_patch, res[0], res[1], res[3], res[4], res[5]
         ub = bd
         # top level: every cell's centre bounds the minimum from above
-        for c in range(ntop):
-            ub = min(ub, _pt_dist(sample, c, px, py, pz))
+        if not have_prev:  # no foot yet: every top centre first (with a foot, only the kept cells' centres)
+            for c in range(ntop):
+                ub = min(ub, _pt_dist(sample, c, px, py, pz))
         nk = 0
         sp = 0
         for c in range(ntop - 1, -1, -1):
             if _box_dist(lo, hi, c, px, py, pz) <= ub + slack:
+                if have_prev:
+                    ub = min(ub, _pt_dist(sample, c, px, py, pz))
                 stack_l[sp] = 0
                 stack_c[sp] = c
                 sp += 1
