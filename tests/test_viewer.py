@@ -1892,8 +1892,8 @@ def _fmt4(x: float) -> str:
 
 
 def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, server: str) -> None:
-    """Against the service itself: each v1/evaluate of the page asked for Arrow and was answered Arrow, and the
-    curvature map's range is the JSON answer's, bit for bit."""
+    """Against the service itself: each v1/evaluate and surface v1/crosscheck of the page asked for Arrow and was
+    answered Arrow, the curvature map's range is the JSON answer's, bit for bit, and the report the JSON's."""
     probe = urllib.request.Request(
         server + "/v1/evaluate",
         data=json.dumps({"surface": example("twist_net"), "params": [[0.5, 0.5]]}).encode(),
@@ -1906,9 +1906,14 @@ def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, serv
     page = browser.page
     seen: list[tuple[str, str, int]] = []
 
+    checks: list[tuple[str, str, int]] = []
+
     def on_response(resp: Any) -> None:
+        got = (resp.request.headers.get("accept", ""), resp.headers.get("content-type", ""), resp.status)
         if resp.url == server + "/v1/evaluate":
-            seen.append((resp.request.headers.get("accept", ""), resp.headers.get("content-type", ""), resp.status))
+            seen.append(got)
+        elif resp.url == server + "/v1/crosscheck":
+            checks.append(got)
 
     page.on("response", on_response)
     try:
@@ -1921,6 +1926,13 @@ def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, serv
         _map(page, "deviation")
     assert len(seen) >= 11, seen  # two iso grids, eight boundary grids, the curvature grid
     assert all(a == ARROW and t.startswith(ARROW) and s == 200 for a, t, s in seen), seen
+    # the surfaces' cross-checks (their deviation maps) too
+    assert len(checks) == 2 and all(a == ARROW and t.startswith(ARROW) and s == 200 for a, t, s in checks), checks
+    report = _crosscheck(server, "nurbs_wave")
+    assert float(page.inner_text("[data-figure='max point deviation']")) == pytest.approx(
+        report["max_point_deviation"], rel=5e-3
+    )
+    assert int(page.inner_text("[data-figure='samples']")) == report["samples"]
     body = {"surface": example("nurbs_wave"), "grid": {"nu": 65, "nv": 65}, "curvature": True}
     values = [k for k in _evaluate(server, body)["curvature"]["gaussian"] if k is not None]
     assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
@@ -1951,8 +1963,8 @@ def test_the_mesh_is_shaded_by_the_glbs_own_normals_when_it_has_them(browser: Se
 
 
 def test_a_service_answering_json_to_the_arrow_request_is_read_the_same(browser: Session, server: str) -> None:
-    """A service without the binary path (JSON whatever the Accept): the page reads the JSON answers into the
-    same columns, and draws the same lines and maps."""
+    """A service without the binary path (JSON whatever the Accept): the page reads the JSON evaluations and
+    cross-checks into the same columns, and draws the same lines and maps."""
     page = browser.page
     asked: list[str] = []
 
@@ -1961,6 +1973,7 @@ def test_a_service_answering_json_to_the_arrow_request_is_read_the_same(browser:
         r.continue_(headers={**r.request.headers, "accept": "application/json"})
 
     page.route("**/v1/evaluate", as_json)
+    page.route("**/v1/crosscheck", as_json)
     try:
         _choose(page, "sphere_octants")
         assert _near(_pixels(page.locator("#view canvas").screenshot()), BOUNDARY, 30).sum() > 200
@@ -1971,8 +1984,17 @@ def test_a_service_answering_json_to_the_arrow_request_is_read_the_same(browser:
         values = [k for k in _evaluate(server, body)["curvature"]["gaussian"] if k is not None]
         assert float(page.get_attribute("#legend", "data-min") or "nan") == min(values)
         assert float(page.get_attribute("#legend", "data-max") or "nan") == max(values)
+        # the deviation map and the report from the JSON cross-check
+        _map(page, "deviation")
+        report = _crosscheck(server, "nurbs_wave")
+        legend_max = float(page.inner_text("#legend-max"))
+        assert legend_max == pytest.approx(max(report["deviation_map"]["deviation"]), rel=5e-3)
+        assert int(page.inner_text("[data-figure='samples']")) == report["samples"]
+        assert page.get_attribute("#legend", "data-over") == "0"
     finally:
         page.unroute("**/v1/evaluate", as_json)
-        _map(page, "deviation")
-    assert len(asked) >= 11 and set(asked) == {ARROW}
+        page.unroute("**/v1/crosscheck", as_json)
+        if page.get_attribute("body", "data-map") != "deviation":
+            _map(page, "deviation")
+    assert len(asked) >= 13 and set(asked) == {ARROW}
     assert _script_errors(browser) == []

@@ -268,7 +268,30 @@ function showToleranceLegend(deviation, tolerance, title, what) {
 }
 
 function toleranceColours(deviation, tolerance) {
-  return deviation.map((d) => deviationRGB(d, tolerance));
+  return Array.from(deviation, (d) => deviationRGB(d, tolerance));
+}
+
+/** Numbers as a Float64Array (a column as it is; a JSON list copied, null as NaN). */
+const floats = (a) => (ArrayBuffer.isView(a) ? a : Float64Array.from(a, (x) => (typeof x === 'number' ? x : NaN)));
+
+/**
+ * A surface's cross-check through the binary path: {report, map}. `report` is the answer without its map's
+ * arrays; `map` the deviation map as flat columns {points (x, y, z in turn), deviation, u, v} (Float64Array),
+ * or null. A JSON answer (a service without the binary path) is read into the same shape.
+ */
+async function crosscheckSurface(surface) {
+  const out = await postArrow('v1/crosscheck', { surface, deviation_map: true, operations: false });
+  const report = out.meta;
+  const raw = out.columns.deviation_map || report.deviation_map;
+  const map = raw && raw.points
+    ? {
+        points: ArrayBuffer.isView(raw.points) ? raw.points : Float64Array.from(raw.points.flat()),
+        deviation: floats(raw.deviation),
+        u: raw.u ? floats(raw.u) : null,
+        v: raw.v ? floats(raw.v) : null,
+      }
+    : null;
+  return { report, map };
 }
 
 // ---------------------------------------------------------------- maps: deviation, curvature, zebra, comparison
@@ -497,15 +520,16 @@ function nearestGridParams(p) {
 function nearestSample(p) {
   const c = state.check;
   if (!c || !c.points) return null;
+  const xyz = c.points;
   let best = -1;
   let bestD = Infinity;
-  c.points.forEach((q, k) => {
-    const d = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 + (q[2] - p[2]) ** 2;
+  for (let k = 0; 3 * k < xyz.length; k += 1) {
+    const d = (xyz[3 * k] - p[0]) ** 2 + (xyz[3 * k + 1] - p[1]) ** 2 + (xyz[3 * k + 2] - p[2]) ** 2;
     if (d < bestD) {
       bestD = d;
       best = k;
     }
-  });
+  }
   if (best < 0) return null;
   return { deviation: c.deviation[best], u: c.u ? c.u[best] : null, v: c.v ? c.v[best] : null };
 }
@@ -703,7 +727,7 @@ async function show(surface, { fit = true } = {}) {
   $('pick').hidden = true;
   const [conv, check, iso] = await Promise.allSettled([
     postJSON('v1/convert', { surface }),
-    postJSON('v1/crosscheck', { surface, deviation_map: true, operations: false }),
+    crosscheckSurface(surface),
     evaluate({ surface, grid: { nu: ISO_GRID, nv: ISO_GRID } }),
   ]);
   const failures = [conv, check, iso].filter((r) => r.status === 'rejected').map((r) => r.reason);
@@ -715,9 +739,10 @@ async function show(surface, { fit = true } = {}) {
   clearCompare();
   view.setMarker(null);
   if (check.status === 'fulfilled') {
-    state.size = check.value.size;
-    showReport(check.value);
-    state.check = { ...check.value.deviation_map, tolerance: check.value.tolerance };
+    const { report, map } = check.value;
+    state.size = report.size;
+    showReport(report);
+    state.check = map ? { ...map, tolerance: report.tolerance } : null;
   }
   let mesh = null;
   if (!failures.length) {
