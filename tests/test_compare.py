@@ -350,3 +350,40 @@ def test_artifact_read_names_faces_and_keeps_the_trim() -> None:
     assert sorted(len(f.loops) for f in art.faces.faces) == [1, 2]
     got = art.faces.closest(centre)  # the file's rim: OCCT's pcurve of the circle, within its edge tolerance
     assert got.distances == pytest.approx([0.75, np.hypot(0.75, 0.4)], rel=1e-3) and got.on_boundary.all()
+
+
+def test_iges_artifact_and_a_plain_string_request_part(client: TestClient) -> None:
+    spec = example("nurbs_wave")
+    iges = engine.export(engine.build_surface(spec), "iges", Settings(), run_check=False).data
+    # curl -F 'request={...}' sends a plain form field, the viewer a JSON blob: both are read
+    r = client.post("/v1/compare", files={"file": ("wave.igs", iges)}, data={"request": json.dumps({"surface": spec})})
+    assert r.status_code == 200, r.text
+    out = r.json()
+    assert out["passed"] and out["max"] < 1e-12 * out["size"] and out["artifact"]["format"] == "iges"
+
+
+@pytest.mark.parametrize("fmt", ["stl", "ply"])
+def test_d_trimmed_model_against_its_certified_mesh(fmt: str) -> None:
+    """The native mesher certifies every mesh point within its bound of the surface and every surface point
+    within it of the mesh: both directions' maxima are within the bound, and well above rounding."""
+    spec = _model(_moved(_plane(), 1, 1, 0.5), _shifted(_plane(), 3.0))
+    ex = engine.export_model(engine.build_model(spec), fmt, Settings(), mesh={"linear_deflection": 0.01},
+                             run_check=False)
+    bound = float(ex.headers["X-Surfbridge-Mesh-Bound"])
+    out = _job({"model": spec}, ex.data, fmt, samples=33)
+    for key in ("artifact_to_definition", "definition_to_artifact"):
+        assert 0.05 * bound < out[key]["max"] <= bound * (1 + 1e-6), key
+    # no sample of the holed face in its hole, no mesh point there either (it would be 0.75 from the rim)
+    assert out["faces"][0]["max"] <= bound * (1 + 1e-6)
+    assert out["artifact"]["triangles"] == int(ex.headers["X-Surfbridge-Triangles"])
+
+
+def test_the_route_through_a_worker_process() -> None:
+    spec = _plane()
+    with TestClient(create_app(Settings(workers=1, cheap_workers=0, startup_timeout=120, queue_timeout=120))) as c:
+        r = _post(c, {"surface": spec, "samples": 31}, _step(_moved(spec, 1, 1, 3e-3)))
+        assert r.status_code == 200, r.text
+        assert r.json()["artifact_to_definition"]["max"] == pytest.approx(3e-3 * (4 / 9) ** 2, rel=1e-9)
+        broken = b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=A((;\nENDSEC;\nEND-ISO-10303-21;\n"
+        r = _post(c, {"surface": spec}, broken)
+        assert r.status_code == 422 and r.json()["code"] == "malformed_step" and r.json()["field"] == "file"
