@@ -348,7 +348,8 @@ def test_other_array_routes_answer_arrow_equal_to_json(
         _same(table.column("params").combine_chunks().flatten().to_numpy().reshape(-1, 2), np.array(want["params"]))
         _same(_vectors(table, "points"), np.array(want["points"]))
         assert table.column("distances").to_pylist() == want["distances"]
-        assert meta == {"method": want["method"]}
+        assert meta == {k: v for k, v in want.items() if k not in ("params", "points", "distances")}
+        assert meta["method"] == want["method"]
         return
     key = "curves" if path.endswith("isocurve") else "patches"
     poles, weights = _vectors(table, "poles"), table.column("weights").to_numpy()
