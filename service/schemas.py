@@ -135,7 +135,8 @@ class EvaluateRequest(_Model):
     include_params: bool | None = Field(
         None,
         description="grid answers: also the full params list (nu x nv pairs) besides us and vs; null (default): "
-        "true for JSON answers, false for Arrow answers. Scattered params are always answered.",
+        "true for JSON answers, false for Arrow answers. Scattered params are always answered, and so are the "
+        "params of the grids of triangular kinds (not a tensor grid: no us, vs).",
     )
 
 
