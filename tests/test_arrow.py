@@ -379,3 +379,17 @@ def test_stale_answer_files_are_removed(tmp_path: Any) -> None:
     (tmp_path / "other-file").write_bytes(b"y")
     assert clean_stale_answers(str(tmp_path)) == [str(tmp_path / f"surfbridge-worker-{dead}-answer-0123")]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["other-file", f"surfbridge-worker-{live}-answer-0123"]
+
+
+def test_triangular_grid_always_answers_its_params(client: TestClient) -> None:
+    """A triangular kind's grid is no tensor grid (no us, vs): its params stay in the Arrow answer, equal to the
+    library's grid, and its points to the library's evaluation there."""
+    from surfbridge.converters.constructions.triangular import EXAMPLES
+
+    spec = EXAMPLES["triangular_cubic"][1]()
+    s = build(spec)
+    gu, gv = s.grid(7, 6)
+    table = _table(client.post("/v1/evaluate", json={"surface": spec, "grid": {"nu": 7, "nv": 6}}, headers=ARROW))
+    assert table.column_names == ["params", "points"] and "us" not in _meta(table)
+    _same(table.column("params").combine_chunks().flatten().to_numpy().reshape(-1, 2), np.stack([gu, gv], axis=1))
+    _same(_vectors(table, "points"), s.evaluate(gu, gv, 0, False, "auto")["points"])
