@@ -59,6 +59,8 @@ __all__ = [
 CLUSTER = 32
 #: polyline points per knot span and degree of a loop curve (the trim test and the boundary distance).
 BOUNDARY_SAMPLES = 24
+#: grid values per direction of the points giving ``TrimmedFaces.closest`` its first upper bounds.
+UPPER_SAMPLES = 5
 #: golden-section steps refining a boundary distance along its loop curve (0.618^60: 3e-13 of the bracket).
 GOLDEN_STEPS = 60
 #: a foot within this x the domain's diagonal of a loop polyline is on the face.
@@ -355,6 +357,23 @@ class TrimmedFaces:
         """The largest chord error of the faces' boundary polylines met so far (0.0 when none was needed)."""
         return max((f._boundary["segments"][2] for f in self.faces if "segments" in f._boundary), default=0.0)
 
+    def _upper(self, pts: np.ndarray) -> np.ndarray:
+        """An upper bound of each point's distance to the faces: the distance to the nearest of a few points on
+        them (``UPPER_SAMPLES`` x ``UPPER_SAMPLES`` per face inside its loops, and along its loops), so that a
+        face whose box lies farther is never projected onto."""
+        coarse = sample_faces(self, UPPER_SAMPLES).points
+        q2 = np.einsum("ij,ij->i", coarse, coarse)
+        out = np.empty(pts.shape[0])
+        step = max(1, PAIR_BLOCK // max(1, coarse.shape[0]))
+        for s in range(0, pts.shape[0], step):
+            p = pts[s : s + step]
+            d2 = np.einsum("ij,ij->i", p, p)[:, None] - 2.0 * (p @ coarse.T) + q2[None, :]
+            j = np.argmin(d2, axis=1)
+            out[s : s + step] = np.linalg.norm(p - coarse[j], axis=1)  # exact, not the expanded square
+        lo = np.min([f.lo for f in self.faces], axis=0)
+        hi = np.max([f.hi for f in self.faces], axis=0)
+        return out * (1.0 + 1e-9) + 1e-9 * float(np.linalg.norm(hi - lo))  # over the boxes' rounding
+
     def closest(self, points: np.ndarray) -> Closest:
         """The closest point of the faces to each point (k, 3): the global foot on each face's surface when it
         lies inside the face's loops, else the closest point of the face's boundary; the nearest face wins.
@@ -372,9 +391,10 @@ class TrimmedFaces:
         hi = np.stack([f.hi for f in self.faces])
         lower = np.concatenate([_box_distance(pts[s : s + 4096], lo, hi) for s in range(0, k, 4096)])
         order = np.argsort(lower.min(axis=0), kind="stable")
+        upper = self._upper(pts) if len(self.faces) > 1 else np.full(k, np.inf)
         for fi in order:
             face = self.faces[int(fi)]
-            sel = np.flatnonzero(lower[:, fi] < best)
+            sel = np.flatnonzero((lower[:, fi] <= upper) & (lower[:, fi] < best))
             if sel.size == 0:
                 continue
             local = _unplaced(pts[sel], face.placement)
