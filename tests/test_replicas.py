@@ -2,17 +2,21 @@
 
 - ``/healthz`` answers while the pool's only worker is still starting; ``/readyz`` is 503 until it has
   started and 200 after (a worker held in its warm-up by a flag file: no timing involved);
-- ``/metrics`` counts requests by route template and status and problems by code, and reads the pool.
+- ``/metrics`` counts requests by route template and status and problems by code, and reads the pool;
+- 3 replicas behind HAProxy (``examples/replicas/haproxy.cfg``) lose no request when one is killed under load
+  (``bench/replicas.py`` is the harness; it measures the same).
 """
 
 from __future__ import annotations
 
 import os
 import re
+import sys
 import time
 from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
 from fastapi.testclient import TestClient
 
@@ -102,3 +106,48 @@ def test_metrics_count_requests_by_route_template_and_problems_by_code() -> None
         assert _sample(text, "surfbridge_problems_total", code=refused) == 1.0, text
         # the raw paths never become labels
         assert "torus_7" not in text and "/no/such/path" not in text
+
+
+def _replicas_harness() -> Any:
+    """``bench/replicas.py`` (the replicas, haproxy and the load client), loaded by path: one harness for the
+    measurement and the test."""
+    import importlib.util
+
+    path = Path(__file__).resolve().parents[1] / "bench" / "replicas.py"
+    spec = importlib.util.spec_from_file_location("surfbridge_bench_replicas", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.slow
+def test_three_replicas_behind_haproxy_lose_no_request_when_one_is_killed(tmp_path: Path) -> None:
+    """3 replicas behind Debian's haproxy (examples/replicas/haproxy.cfg), 8 client threads sending 360
+    evaluations, one replica SIGKILLed after a third of them: every request answered 200 with the library's
+    points, and the killed replica is really gone."""
+    import shutil
+
+    if shutil.which("haproxy") is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("haproxy is missing under CI=true (.ci/haproxy-deps.sh installs it)")
+        pytest.skip("haproxy is not installed (.ci/haproxy-deps.sh installs Debian's package)")
+    bench = _replicas_harness()
+    requests = 360
+    with bench.replicas(tmp_path / "logs", workers=1) as r:
+        killed: dict[str, int] = {}
+
+        def progress(done: int) -> None:
+            if done >= requests // 3 and not killed:
+                killed["pid"] = r.kill(0)
+                killed["at"] = done
+
+        result = bench.load(r.base, requests, 8, progress)
+        assert killed, "the replica was never killed"
+        assert r.procs[r.ports[0]].returncode == -9  # SIGKILL, not a clean stop
+        survivors = [httpx.get(f"http://127.0.0.1:{p}/readyz", timeout=5).status_code for p in r.ports[1:]]
+    assert result.failed == [], result.failed[:5]
+    assert result.wrong == [], result.wrong[:5]
+    assert result.requests == requests and killed["at"] < requests  # requests kept coming after the kill
+    assert survivors == [200, 200]
