@@ -64,7 +64,7 @@ def make_pool(settings: Settings) -> Pool:
     compiles them into their cache in its warm-up (first run on a machine: 25-60 s) or loads them, and the
     other workers start once it is ready and load the cache (``PoolConfig.first_alone``). Until then
     ``/readyz`` answers 503 and jobs wait for a worker up to their deadline (``WorkerPool``'s *Bounded
-    waits*). Inline (workers = 0), the kernels are compiled or loaded here, before the pool is answered.
+    waits*), or up to ``first_start_wait`` while no worker has been ready yet. Inline (workers = 0), the kernels are compiled or loaded here, before the pool is answered.
     """
     if settings.workers <= 0:
         converters.warm()
@@ -80,6 +80,7 @@ def make_pool(settings: Settings) -> Pool:
         queue_timeout=settings.queue_timeout,
         startup_timeout=settings.startup_timeout,
         first_alone=True,
+        first_start_wait=settings.first_start_wait,
     )
     return WorkerPool(jobs.run, config, jobs.warm_up)
 

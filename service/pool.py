@@ -146,6 +146,9 @@ class PoolConfig:
     #: compiles the kernels into their cache (its warm-up) and the others load them, instead of every worker
     #: compiling the same kernels at once. The pool's constructor never waits either way.
     first_alone: bool = False
+    #: seconds a job may wait for a worker while none has ever been ready (a fresh pool compiling the kernels on
+    #: a fresh machine), when longer than its deadline: requests sent before readiness are served, not refused.
+    first_start_wait: float = 0.0
 
 
 #: the prefix of every worker's temporary directory: ``surfbridge-worker-<server pid>-<random>``.
@@ -435,6 +438,8 @@ class WorkerPool:
         self._lanes = {"any": max(1, self.config.workers), "cheap": max(0, self.config.cheap_workers)}
         #: workers of each lane started and not yet ready (or given up)
         self._starting = dict.fromkeys(self._lanes, 0)
+        #: a worker of each lane has been ready once (until then jobs may wait ``first_start_wait``)
+        self._ever_ready = dict.fromkeys(self._lanes, False)
         # the threads that carry jobs to workers (one per worker at most is busy) and start workers
         self._executor = ThreadPoolExecutor(max_workers=sum(self._lanes.values()) + 2, thread_name_prefix="pool")
         self.stats = {"jobs": 0, "timeouts": 0, "crashes": 0, "recycled": 0, "retries": 0, "busy": 0}
@@ -480,6 +485,7 @@ class WorkerPool:
                 if self._await_start(w):
                     with self._lock:
                         self._starting[lane] -= 1
+                        self._ever_ready[lane] = True
                         idle_old = retire if retire is not None and retire in self._idle else None
                         if idle_old is not None:
                             self._idle.remove(idle_old)
@@ -606,8 +612,11 @@ class WorkerPool:
         limit = self.config.queue_timeout
         with self._lock:
             starting = self._starting["any"] + (self._starting["cheap"] if cheap else 0)
+            never = not self._ever_ready["any"] and not (cheap and self._ever_ready["cheap"])
         if starting:
             limit = max(limit, deadline)
+            if never:  # a fresh pool: no worker has been ready yet (the kernels compiling on a fresh machine)
+                limit = max(limit, self.config.first_start_wait)
         return limit - waited
 
     def _acquire(self, cheap: bool, deadline: float) -> _Worker:

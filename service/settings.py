@@ -86,6 +86,8 @@ class Settings:
     #: a worker's start-up window, seconds: extended while the starting worker is alive and uses CPU time; one
     #: that used none through a whole window (hung) is killed and started again.
     startup_timeout: float = 60.0
+    #: seconds a request sent before any worker was ready (a fresh start compiling the kernels) may wait for one.
+    first_start_wait: float = 600.0
     #: a request's headers must arrive within this many seconds (the connection is closed beyond).
     header_timeout: float = 10.0
     #: a request's body must arrive within this many seconds (408 body_timeout beyond).
@@ -244,6 +246,12 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
         "a worker's start-up window, seconds: extended while the starting worker is alive and uses CPU time "
         "(slow, not stuck); one that used no CPU time through a whole window is killed and started again",
         "-",
+    ),
+    "first_start_wait": (
+        "seconds a request sent before the first worker is ready (a fresh machine compiles the kernels: minutes "
+        "on a loaded 2-core machine) waits for it, when longer than `job_timeout`; the job's own deadline then "
+        "counts the job alone",
+        "503 service_busy (Retry-After)",
     ),
     "header_timeout": ("seconds for a request's headers to arrive; the connection is closed beyond", "-"),
     "body_timeout": ("seconds for a request's body to arrive", "408 body_timeout"),
