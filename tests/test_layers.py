@@ -1,8 +1,8 @@
 """The layer rules: which folder may import what, and an import graph without cycles.
 
 - ``converters`` (outside ``occt/``) imports numpy and the standard library only; numba only in the
-  two compiled-kernel modules (``core/_kernels.py``, ``meshing/kernels.py``), trimesh only in the one
-  module of the mesh type (``meshing/mesh.py``).
+  compiled-kernel modules (``core/_kernels.py``, ``core/_project_kernels.py``, ``meshing/kernels.py``),
+  trimesh only in the one module of the mesh type (``meshing/mesh.py``).
 - Only ``converters/occt/`` imports OCP, build123d or cadquery.
 - The folders of ``converters`` are floors: a module imports only its own floor or lower ones, and
   no two modules import each other, directly or round a circle (lazy imports in functions count).
@@ -22,15 +22,17 @@ PACKAGES = {
     "surfbridge.service": ROOT / "service",
 }
 ALLOWED = {"numpy", "surfbridge", "__future__"} | set(sys.stdlib_module_names)
-KERNEL_MODULES = {"converters/core/_kernels.py", "converters/meshing/kernels.py"}
+KERNEL_MODULES = {"converters/core/_kernels.py", "converters/core/_project_kernels.py", "converters/meshing/kernels.py"}
 #: the mesh type (trimesh.Trimesh) is made and written in this module alone
 MESH_TYPE_MODULE = "converters/meshing/mesh.py"
 #: converters' floors, lowest first: each may import its own floor and those below it
+#: (the cross-check stands with the operations: it compares curvatures (``ops.curvature``) and runs
+#: operations round trips, and only the operations' floor and the top import it)
 FLOORS = [
     {"core"},
-    {"constructions", "crosscheck", "meshing", "examples"},
+    {"constructions", "meshing", "examples"},
     {"occt", "kinds"},
-    {"ops"},
+    {"ops", "crosscheck"},
     {"__init__"},
 ]
 
