@@ -101,14 +101,20 @@ function emptyColumns(meta) {
   return { meta, columns: {}, widths: {}, rows: 0 };
 }
 
+const isPlain = (x) => x !== null && typeof x === 'object' && !Array.isArray(x) && !ArrayBuffer.isView(x);
+
+/** Set obj's value at a dotted path ("curvature.gaussian"), making the objects on the way. */
 function setPath(obj, path, value) {
   const parts = path.split('.');
   let o = obj;
-  for (const p of parts.slice(0, -1)) o = o[p] && typeof o[p] === 'object' && !ArrayBuffer.isView(o[p]) && !Array.isArray(o[p]) ? o[p] : (o[p] = {});
+  for (const p of parts.slice(0, -1)) o = isPlain(o[p]) ? o[p] : (o[p] = {});
   o[parts[parts.length - 1]] = value;
 }
 
-/** The flat numbers of a vector (a numeric or fixed-size-list column), NaN at its null rows, and its width. */
+/**
+ * The flat numbers of a vector (a numeric or fixed-size-list column of `width` numbers a row), NaN at its null
+ * rows and values: the Arrow buffer itself (no copy) for one chunk of float64 without nulls, else a copy.
+ */
 function flatNumbers(vector, width) {
   const chunks = [];
   let direct = true; // one chunk of float64 without nulls: its values are shown without a copy
@@ -186,7 +192,6 @@ export function columnsFromArrow(bytes) {
   return out;
 }
 
-const isPlain = (x) => x !== null && typeof x === 'object' && !Array.isArray(x);
 const isNumberRows = (a) =>
   a.every((x) => x === null || typeof x === 'number' || (Array.isArray(x) && x.every((y) => typeof y === 'number')));
 
