@@ -387,3 +387,27 @@ def test_the_route_through_a_worker_process() -> None:
         broken = b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=A((;\nENDSEC;\nEND-ISO-10303-21;\n"
         r = _post(c, {"surface": spec}, broken)
         assert r.status_code == 422 and r.json()["code"] == "malformed_step" and r.json()["field"] == "file"
+
+
+def test_d_hemisphere_against_its_coarse_stl_with_trimesh_as_the_oracle() -> None:
+    """The unit hemisphere against its own STL meshed coarsely: file -> definition by the closed form
+    (| 1 - |p| | at the vertices and centroids), definition -> file sample by sample against trimesh's own
+    closest point on every triangle (brute force)."""
+    spec = example("hemisphere_bezier")
+    s = engine.build_surface(spec)
+    stl = engine.export(s, "stl", Settings(), mesh={"linear_deflection": 0.02}, run_check=False).data
+    out = _job({"surface": spec}, stl, "stl", samples=33)
+    mesh: Any = trimesh.load(io.BytesIO(stl), file_type="stl", process=False, force="mesh")
+    probes = np.concatenate([np.asarray(mesh.vertices), np.asarray(mesh.triangles_center)])
+    closed = np.abs(1.0 - np.linalg.norm(probes, axis=1))
+    assert out["artifact_to_definition"]["max"] == pytest.approx(closed.max(), rel=1e-9, abs=1e-15)
+    grid = np.asarray(out["deviation_map"]["points"])
+    assert grid.shape == (33 * 33, 3)
+    assert np.allclose(np.linalg.norm(grid, axis=1), 1.0, atol=1e-14)  # the samples are on the hemisphere
+    tris = np.asarray(mesh.triangles)
+    pairs = trimesh.triangles.closest_point(
+        np.repeat(tris[None], len(grid), 0).reshape(-1, 3, 3), np.repeat(grid, len(tris), 0)
+    )
+    brute = np.linalg.norm(pairs - np.repeat(grid, len(tris), 0), axis=1).reshape(len(grid), len(tris)).min(axis=1)
+    assert np.asarray(out["deviation_map"]["deviation"]) == pytest.approx(brute, abs=1e-12)
+    assert out["definition_to_artifact"]["max"] <= 0.02 and out["definition_to_artifact"]["max"] > 1e-4
