@@ -64,7 +64,8 @@ def make_pool(settings: Settings) -> Pool:
     compiles them into their cache in its warm-up (first run on a machine: 25-60 s) or loads them, and the
     other workers start once it is ready and load the cache (``PoolConfig.first_alone``). Until then
     ``/readyz`` answers 503 and jobs wait for a worker up to their deadline (``WorkerPool``'s *Bounded
-    waits*), or up to ``first_start_wait`` while no worker has been ready yet. Inline (workers = 0), the kernels are compiled or loaded here, before the pool is answered.
+    waits*), or up to ``first_start_wait`` while no worker has been ready yet. Inline (workers = 0), the
+    kernels are compiled or loaded here, before the pool is answered.
     """
     if settings.workers <= 0:
         converters.warm()
