@@ -21,7 +21,6 @@ import trimesh
 from fastapi.testclient import TestClient
 
 from surfbridge.converters import example, occt
-from surfbridge.converters.occt.compare import read_artifact
 from surfbridge.converters.ops import compare as cmp
 from surfbridge.service import engine
 from surfbridge.service.app import create_app
@@ -345,7 +344,7 @@ def test_artifact_read_names_faces_and_keeps_the_trim() -> None:
     got = cmp.faces_of_model(engine.build_model(spec)).closest(centre)
     assert got.distances == pytest.approx([0.75, np.hypot(0.75, 0.4)], rel=1e-12) and got.on_boundary.all()
     assert got.faces.tolist() == [0, 0]
-    art = read_artifact(_model_step(spec), "step")
+    art = cmp.read_artifact(_model_step(spec), "step")
     assert [f.field for f in art.faces.faces] == ["artifact.bodies.0.faces.0", "artifact.bodies.0.faces.1"]
     assert sorted(len(f.loops) for f in art.faces.faces) == [1, 2]
     got = art.faces.closest(centre)  # the file's rim: OCCT's pcurve of the circle, within its edge tolerance

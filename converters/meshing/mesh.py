@@ -32,7 +32,7 @@ import numpy as np
 if TYPE_CHECKING:
     from trimesh import Trimesh as Trimesh  # re-exported for the meshers' annotations
 
-__all__ = ["MESHERS", "MESH_FORMATS", "make_mesh", "mesh_file", "vertex_uv"]
+__all__ = ["MESHERS", "MESH_FORMATS", "make_mesh", "mesh_file", "vertex_uv", "read_mesh_arrays"]
 
 #: the values of ``metadata["mesher"]``.
 MESHERS = ("native", "native-trimmed", "brepmesh")
@@ -141,3 +141,25 @@ def mesh_file(tm: Trimesh, fmt: str) -> bytes:
     if isinstance(out, io.BytesIO):  # pragma: no cover - older trimesh
         return out.getvalue()
     return bytes(out)
+
+
+def read_mesh_arrays(data: bytes, fmt: str) -> tuple[np.ndarray, np.ndarray]:
+    """The vertices ((n, 3) float64) and triangles ((m, 3) int64) of an STL, OBJ or PLY file written by any
+    system, read by trimesh without processing (nothing merged, reordered or dropped).
+
+    Raises:
+        InvalidInput: ``bad_file`` naming ``file`` when trimesh cannot read the bytes as that format.
+    """
+    import trimesh
+
+    from ..core.errors import InvalidInput
+
+    try:
+        mesh = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds on malformed files
+        raise InvalidInput(
+            f"the upload is not a readable {fmt.upper()} mesh ({type(exc).__name__})", code="bad_file", field=("file",)
+        ) from exc
+    vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64).reshape(-1, 3)
+    faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    return vertices, faces

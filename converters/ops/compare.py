@@ -18,13 +18,13 @@ Distance to a triangle mesh (``TriangleMesh.closest``): exact point-to-triangle 
 closest-point regions), the triangles grouped in clusters of ``CLUSTER`` along a Morton order, clusters pruned
 by their bounding boxes against the best distance found so far.
 
-Pure numpy: the artifact arrives here already read (``converters.occt.compare`` reads B-rep files,
-``read_mesh`` meshes).
+The distances are numpy alone; the artifact is read by the importer (``read_artifact``: B-rep files, OCCT loaded
+on first use) or by the mesh module (``read_mesh``: trimesh's readers).
 """
 
 from __future__ import annotations
 
-import io
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
@@ -38,6 +38,8 @@ from ..core.surface import Surface
 from .project import project
 
 __all__ = [
+    "BrepArtifact",
+    "read_artifact",
     "CLUSTER",
     "BOUNDARY_SAMPLES",
     "MESH_FORMATS",
@@ -593,20 +595,13 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             ``not_finite``, ``coordinate_too_large``, ``too_many_points`` (vertices + triangles over
             ``max_points``, checked before any distance).
     """
-    import trimesh
-
     from ..core import limits
+    from ..meshing.mesh import read_mesh_arrays
 
     if fmt not in MESH_FORMATS:
         raise InvalidInput(f"mesh format must be one of {', '.join(MESH_FORMATS)}, got {fmt!r}",
                            code="unknown_format", field=("format",))
-    try:
-        mesh = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds on malformed files
-        raise InvalidInput(f"the upload is not a readable {fmt.upper()} mesh ({type(exc).__name__})",
-                           code="bad_file", field=("file",)) from exc
-    vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64).reshape(-1, 3)
-    faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    vertices, faces = read_mesh_arrays(data, fmt)
     if vertices.size == 0 or faces.size == 0:
         raise InvalidInput(f"the {fmt.upper()} file holds no triangle", code="bad_file", field=("file",))
     if vertices.shape[0] + faces.shape[0] > max_points:
@@ -624,6 +619,56 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
         raise InvalidInput(f"a triangle refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file",
                            field=("file",))
     return TriangleMesh.of(vertices, faces)
+
+
+# ----------------------------------------------------------------- B-rep artifacts
+# A STEP, IGES or BREP file is read by the importer (``occt.model_read.read_model``: STEPControl / IGESControl /
+# BRepTools through XCAF, every face's surface as an exact B-spline, converted by ``BRepBuilderAPI_NurbsConvert``
+# when it was not one, which is exact except for offset surfaces, and its wires as loops of pcurves in the
+# surface's own (u, v)). The comparison samples each face on a grid of those parameters inside its loops (and
+# along its loops) and measures distances to the faces by global projection with the trim test, so that both
+# directions treat the artifact's trimming exactly as the definition's.
+@dataclass(frozen=True)
+class BrepArtifact:
+    """A B-rep file as a distance target: ``faces`` (named ``artifact.bodies.<b>.faces.<f>``) and ``info``
+    (format, bodies, faces, source surface types, converted and failed faces, OCCT's warnings, tolerance)."""
+
+    faces: TrimmedFaces
+    info: dict[str, Any]
+
+
+def read_artifact(data: bytes, fmt: str) -> BrepArtifact:
+    """Read a STEP, IGES or BREP file (already layout-checked by ``service.uploads``) as trimmed faces.
+
+    Raises:
+        InvalidInput: ``bad_file`` when OCCT reads no face (``read_model``'s refusals).
+    """
+    from ..occt.model_read import read_model  # OCCT: loaded only for a B-rep artifact
+
+    imported = read_model(data, fmt)
+    model = imported.model
+    faces: list[TrimmedFace] = []
+    for b, f, face in model.faces():
+        faces.append(_trimmed(f"artifact.bodies.{b}.faces.{f}", face, model.bodies[b].placement))
+    types = Counter(info.source_type for info in imported.faces)
+    approximated = [
+        f"artifact.bodies.{info.body}.faces.{info.face}"
+        for info in imported.faces
+        if info.converted and "Offset" in info.source_type
+    ]
+    info = {
+        "format": fmt,
+        "kind": "brep",
+        "bodies": len(model.bodies),
+        "faces": len(faces),
+        "source_types": dict(sorted(types.items())),
+        "converted_faces": sum(1 for i in imported.faces if i.converted),
+        "approximated_faces": approximated,
+        "failed_faces": list(imported.failed_faces),
+        "warnings": list(imported.warnings)[:50],
+        "tolerance": float(imported.tolerance),
+    }
+    return BrepArtifact(TrimmedFaces(tuple(faces)), info)
 
 
 # ----------------------------------------------------------------- figures
@@ -688,7 +733,7 @@ def compare(
 
     Args:
         definition: the definition's faces (``faces_of_surface`` or ``faces_of_model``).
-        artifact: the artifact's trimmed faces (read by ``converters.occt.compare``) or its triangles.
+        artifact: the artifact's trimmed faces (read by ``read_artifact``) or its triangles.
         samples: grid values per direction on each face of the definition (and of a B-rep artifact).
         tolerance: absolute; None: ``DEFAULT_RELATIVE_TOLERANCE`` x ``size``.
         size: the definition's size (bounding-box diagonal of its control points).

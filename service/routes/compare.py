@@ -148,9 +148,7 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
         }
     else:
         fmt = check_upload(data, fmt, UploadLimits.from_settings(settings))
-        from surfbridge.converters.occt.compare import read_artifact
-
-        brep = read_artifact(data, fmt)
+        brep = cmp.read_artifact(data, fmt)
         artifact, info = brep.faces, brep.info
         count = cmp.sample_count(artifact, samples)
         if count > settings.max_compare_points:
