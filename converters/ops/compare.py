@@ -11,8 +11,10 @@ Both directions are distances from points to a target:
 Distance to a trimmed face (``TrimmedFaces.closest``): the global foot on the face's untrimmed surface
 (``converters.ops.project.project``, branch and bound on the exact Bézier pieces); when the foot lies inside
 the face's loops that is the distance; otherwise the distance to the face's boundary, a polyline through the
-loops mapped onto the surface (its measured chord error is reported as ``boundary_chord``). Faces are pruned
-by the bounding boxes of their control points (a lower bound of every distance to the face).
+loops mapped onto the surface (its measured chord error is reported as ``boundary_chord``). Each point visits
+the faces by the distance to the bounding box of their control points (a lower bound of every distance to the
+face), nearest first, and stops at the first box no nearer than its best distance so far; each face's search
+structure is built once per surface object (``project.prepared``).
 
 Distance to a triangle mesh (``TriangleMesh.closest``): exact point-to-triangle distances (Ericson's
 closest-point regions), the triangles grouped in clusters of ``CLUSTER`` along a Morton order, clusters pruned
@@ -286,6 +288,7 @@ class Closest:
         faces: (k,) index of the target's face (or triangle, for a mesh) holding the foot.
         params: (k, 2) the foot's parameters on that face (NaN for a mesh).
         on_boundary: (k,) True where the foot is on the face's boundary (the untrimmed foot was outside).
+        visits: (k,) faces each point was measured against (None for a mesh).
     """
 
     distances: np.ndarray
@@ -293,6 +296,7 @@ class Closest:
     faces: np.ndarray
     params: np.ndarray
     on_boundary: np.ndarray
+    visits: np.ndarray | None = None
 
 
 def _boundary_closest(face: TrimmedFace, local: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -379,7 +383,8 @@ class TrimmedFaces:
     def closest(self, points: np.ndarray) -> Closest:
         """The closest point of the faces to each point (k, 3): the global foot on each face's surface when it
         lies inside the face's loops, else the closest point of the face's boundary; the nearest face wins.
-        Faces whose control-point box is farther than the best distance so far are skipped."""
+        Each point visits the faces nearest control-point box first and stops at the first box that is not
+        nearer than its best distance so far (a box bounds every distance to its face from below)."""
         pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         k = pts.shape[0]
         best = np.full(k, np.inf)
@@ -392,38 +397,53 @@ class TrimmedFaces:
         lo = np.stack([f.lo for f in self.faces])
         hi = np.stack([f.hi for f in self.faces])
         lower = np.concatenate([_box_distance(pts[s : s + 4096], lo, hi) for s in range(0, k, 4096)])
-        order = np.argsort(lower.min(axis=0), kind="stable")
         upper = self._upper(pts) if len(self.faces) > 1 else np.full(k, np.inf)
-        for fi in order:
-            face = self.faces[int(fi)]
-            sel = np.flatnonzero((lower[:, fi] <= upper) & (lower[:, fi] < best))
-            if sel.size == 0:
-                continue
-            local = _unplaced(pts[sel], face.placement)
-            pr = project(face.surface, local)
-            d, foot, uv = np.asarray(pr.distances), np.asarray(pr.points), np.asarray(pr.params)
-            hit = np.zeros(sel.size, dtype=bool)
-            on_edge = np.zeros(sel.size, dtype=bool)
-            better = d < best[sel]  # the untrimmed distance bounds the face's from below
-            if face.trimmed and better.any():
-                out = np.flatnonzero(better)
-                outside = out[~face.inside(uv[out])]
-                if outside.size:
-                    outside = outside[~face.on_loops(uv[outside])]
-                if outside.size:
-                    db, fb = _boundary_closest(face, local[outside])
-                    d = d.copy()
-                    foot = foot.copy()
-                    d[outside], foot[outside] = db, fb
-                    on_edge[outside] = True
-            hit = d < best[sel]
-            idx = sel[hit]
-            best[idx] = d[hit]
-            feet[idx] = _placed(foot[hit], face.placement)
-            which[idx] = fi
-            params[idx] = uv[hit]
-            edge[idx] = on_edge[hit]
-        return Closest(best, feet, which, params, edge)
+        # per point, the faces nearest box first: round r visits each point's r-th face while that face's box is
+        # nearer than the best distance so far (and than the sampled upper bound); a point whose r-th box is not
+        # nearer is done, as every later box is farther still
+        rank = np.argsort(lower, axis=1, kind="stable")
+        rows = np.arange(k)
+        active = np.ones(k, dtype=bool)
+        visits = np.zeros(k, dtype=np.int64)
+        for r in range(len(self.faces)):
+            fr = rank[:, r]
+            lr = lower[rows, fr]
+            active &= (lr <= upper) & (lr < best)
+            now = np.flatnonzero(active)
+            if now.size == 0:
+                break
+            visits[now] += 1
+            for fi in np.unique(fr[now]):
+                self._visit(int(fi), now[fr[now] == fi], pts, best, feet, which, params, edge)
+        return Closest(best, feet, which, params, edge, visits)
+
+    def _visit(self, fi: int, sel: np.ndarray, pts: np.ndarray, best: np.ndarray, feet: np.ndarray,
+               which: np.ndarray, params: np.ndarray, edge: np.ndarray) -> None:
+        """The distances of points ``pts[sel]`` to face ``fi``; the nearer ones update the answers in place."""
+        face = self.faces[fi]
+        local = _unplaced(pts[sel], face.placement)
+        pr = project(face.surface, local)
+        d, foot, uv = np.asarray(pr.distances), np.asarray(pr.points), np.asarray(pr.params)
+        on_edge = np.zeros(sel.size, dtype=bool)
+        better = d < best[sel]  # the untrimmed distance bounds the face's from below
+        if face.trimmed and better.any():
+            out = np.flatnonzero(better)
+            outside = out[~face.inside(uv[out])]
+            if outside.size:
+                outside = outside[~face.on_loops(uv[outside])]
+            if outside.size:
+                db, fb = _boundary_closest(face, local[outside])
+                d = d.copy()
+                foot = foot.copy()
+                d[outside], foot[outside] = db, fb
+                on_edge[outside] = True
+        hit = d < best[sel]
+        idx = sel[hit]
+        best[idx] = d[hit]
+        feet[idx] = _placed(foot[hit], face.placement)
+        which[idx] = fi
+        params[idx] = uv[hit]
+        edge[idx] = on_edge[hit]
 
 
 def faces_of_model(model: Model) -> TrimmedFaces:

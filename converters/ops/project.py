@@ -32,6 +32,9 @@ starts then Gauss-Newton (``method == "sampled"``, ``reason`` = ``SAMPLED_REASON
 
 from __future__ import annotations
 
+import threading
+import weakref
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
 
@@ -48,8 +51,11 @@ from ..core.validate import check_points
 __all__ = [
     "Projection",
     "Hierarchy",
+    "Prepared",
     "project",
     "hierarchy_of",
+    "prepared",
+    "PREPARED_CACHE",
     "LEVELS",
     "TOP_CELLS",
     "STARTS",
@@ -87,6 +93,8 @@ SAMPLED_STEPS = 80
 LEAF_NET_POLES = 1 << 21
 #: points per block of the dense-grid search.
 CHUNK = 4096
+#: surfaces whose conversion and cell hierarchy are kept per process (least recently used dropped beyond).
+PREPARED_CACHE = 512
 
 
 @dataclass(frozen=True)
@@ -283,10 +291,10 @@ def _flat(h: Hierarchy) -> _Flat:
     )
 
 
-def _search(h: Hierarchy, pts: np.ndarray, size: float) -> tuple[np.ndarray, ...]:
+def _search(h: Hierarchy, pts: np.ndarray, size: float, f: _Flat | None = None) -> tuple[np.ndarray, ...]:
     """(patch, st, foot, distance) per point: the compiled branch and bound, then Newton (``search``)."""
     k = pts.shape[0]
-    f = _flat(h)
+    f = f if f is not None else _flat(h)
     leaf = h.levels[-1]
     out_patch = np.zeros(k, dtype=np.int64)
     out = np.zeros((k, 6))
@@ -408,6 +416,75 @@ def _recovered(
     return Projection(params, points, distances, "sampled", why + SAMPLED_REASON)
 
 
+@dataclass(frozen=True)
+class Prepared:
+    """What ``project`` derives from a surface before any point: its conversion (None when it has none),
+    the inverse of its affine per-patch maps (None when not affine), and, when the conversion is searched,
+    its cell hierarchy and the levels concatenated as the compiled search reads them."""
+
+    conv: Conversion | None
+    inverse: list[np.ndarray] | None
+    hierarchy: Hierarchy | None
+    flat: _Flat | None
+    size: float
+
+
+_CACHE: OrderedDict[int, tuple[weakref.ref[Surface], Prepared]] = OrderedDict()
+_CACHE_LOCK = threading.Lock()
+
+
+def _prepare(surface: Surface) -> Prepared:
+    try:
+        conv = surface.to_bspline()
+    except InvalidInput:
+        conv = None
+    inverse = None
+    if conv is not None and conv.exact and conv.jacobian is None and conv.inverse_jacobian is None:
+        inverse = _inverse_affine(surface, conv)
+    size = float(surface.size())
+    if conv is None or not np.isfinite(conv.max_error) or conv.max_error > APPROXIMATE_LIMIT * size:
+        return Prepared(conv, inverse, None, None, size)
+    h = hierarchy_of(conv.patches)
+    return Prepared(conv, inverse, h, _flat(h), size)
+
+
+def prepared(surface: Surface) -> Prepared:
+    """The surface's ``Prepared`` search, built once per surface object and process: kept in a least
+    recently used table of ``PREPARED_CACHE`` entries keyed by the object's identity and checked by a weak
+    reference (an entry whose surface was collected is dropped, never reused by a new object at the same
+    address). Surfaces are frozen, so what is derived from one stays valid while it lives."""
+    key = id(surface)
+    with _CACHE_LOCK:
+        hit = _CACHE.get(key)
+        if hit is not None and hit[0]() is surface:
+            _CACHE.move_to_end(key)
+            return hit[1]
+    out = _prepare(surface)
+    try:
+        ref: weakref.ref[Surface] = weakref.ref(surface, lambda r, key=key, forget=_forget: forget(key, r))
+    except TypeError:  # a surface that cannot be weakly referenced is not cached
+        return out
+    with _CACHE_LOCK:
+        _CACHE[key] = (ref, out)
+        _CACHE.move_to_end(key)
+        while len(_CACHE) > PREPARED_CACHE:
+            _CACHE.popitem(last=False)
+    return out
+
+
+def _forget(
+    key: int,
+    ref: weakref.ref[Surface],
+    cache: OrderedDict[int, tuple[weakref.ref[Surface], Prepared]] = _CACHE,
+    lock: threading.Lock = _CACHE_LOCK,
+) -> None:
+    """Drop the entry of a collected surface (the table bound at definition: safe at interpreter exit)."""
+    with lock:
+        hit = cache.get(key)
+        if hit is not None and hit[0] is ref:
+            del cache[key]
+
+
 def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -> Projection:
     """Closest points on ``surface`` to each of ``points`` (k, 3): the global minimum of the distance over the
     whole parameter domain, boundaries included (the search is described in the module's docstring).
@@ -415,7 +492,8 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
     Args:
         surface: any construction.
         points: (k, 3) finite query points.
-        hierarchy: a precomputed ``hierarchy_of(conversion patches)`` for repeated queries on one surface.
+        hierarchy: a precomputed ``hierarchy_of(conversion patches)``; by default the surface's own, built
+            on its first projection and kept (``prepared``).
 
     Raises:
         InvalidInput: ``bad_shape``, ``ragged_array``, ``not_finite`` or ``coordinate_too_large`` naming
@@ -427,17 +505,14 @@ def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -
     pts = check_points(points, ("points",), ndim=1)
     if pts.shape[0] == 0:
         return Projection(np.zeros((0, 2)), np.zeros((0, 3)), np.zeros(0), "bezier_bounds")
-    try:
-        conv = surface.to_bspline()
-    except InvalidInput:
-        conv = None
-    inverse = None
-    if conv is not None and conv.exact and conv.jacobian is None and conv.inverse_jacobian is None:
-        inverse = _inverse_affine(surface, conv)
-    if conv is None or not np.isfinite(conv.max_error) or conv.max_error > APPROXIMATE_LIMIT * surface.size():
+    prep = prepared(surface)
+    conv, inverse = prep.conv, prep.inverse
+    if conv is None or prep.hierarchy is None:
         return _sampled(surface, pts)
-    h = hierarchy if hierarchy is not None else hierarchy_of(conv.patches)
-    patch, st, foot, dist = _search(h, pts, surface.size())
+    if hierarchy is not None:
+        patch, st, foot, dist = _search(hierarchy, pts, prep.size)
+    else:
+        patch, st, foot, dist = _search(prep.hierarchy, pts, prep.size, prep.flat)
     if not conv.exact:  # bounded on the approximation, carried back and polished on the construction's evaluator
         return _recovered(surface, pts, foot, dist, conv.max_error)
     if inverse is None:  # an exact conversion whose map is not affine (a triangle on a collapsed square)
