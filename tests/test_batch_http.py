@@ -175,7 +175,7 @@ def test_bad_lines_and_bad_items_are_answered_in_place(client: TestClient) -> No
 
 
 def test_the_operations_are_the_json_geometry_routes() -> None:
-    ops = batch_ops()
+    ops = batch_ops(create_app(Settings(workers=0)).routes)
     assert {"evaluate", "convert", "crosscheck", "operations/split", "operations/project"} <= set(ops)
     assert {f"export/{f}" for f in ("step", "iges", "brep", "stl", "obj", "glb", "ply")} <= set(ops)
     assert not {"import", "ffd/mesh", "batch", "healthz"} & set(ops)

@@ -2,7 +2,7 @@
 
 The body is JSON Lines (``application/x-ndjson`` or ``application/jsonl``): one ``{"op": ..., "body": {...}}``
 object per line; blank lines are skipped. ``op`` names a JSON geometry route by its path after ``/v1/``
-(``BATCH_OPS``: ``evaluate``, ``convert``, ``crosscheck``, ``export/step`` ... ``export/ply``,
+(``batch_ops``: ``evaluate``, ``convert``, ``crosscheck``, ``export/step`` ... ``export/ply``,
 ``operations/split`` ...); ``body`` is exactly that route's request body. Uploads (``import``, ``ffd/mesh``)
 are not batch operations: they take files, not JSON.
 
@@ -30,13 +30,14 @@ import base64
 import logging
 import time
 from collections import deque
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Iterable
 from dataclasses import dataclass
 
 import orjson
 from fastapi import APIRouter, Request
 from fastapi.responses import StreamingResponse
 from fastapi.routing import APIRoute
+from starlette.routing import BaseRoute
 
 from surfbridge.converters.core.errors import InvalidInput, KernelError, SurfbridgeError
 
@@ -46,7 +47,7 @@ from ..pool import PoolBusy
 from ..schemas import BatchItem, BatchResult
 from ..settings import Settings
 
-__all__ = ["router", "BATCH_OPS", "BATCH_MEDIA_TYPES", "batch_ops", "BatchOp"]
+__all__ = ["router", "BATCH_MEDIA_TYPES", "batch_ops", "BatchOp"]
 
 router = APIRouter()
 log = logging.getLogger("surfbridge")
@@ -89,30 +90,31 @@ def _path_values(route: APIRoute) -> list[dict[str, str]]:
     return out
 
 
-def batch_ops() -> dict[str, BatchOp]:
-    """Every JSON geometry route (``service.offload``'s offloaded routes) by its batch name: its path after
-    ``/v1/`` with the path parameters filled in (``export/step``)."""
-    from . import ROUTERS
-
+def batch_ops(routes: Iterable[BaseRoute]) -> dict[str, BatchOp]:
+    """Every JSON geometry route of ``routes`` (an app's: ``service.offload``'s offloaded routes) by its batch
+    name: its path after ``/v1/`` with the path parameters filled in (``export/step``)."""
     ops: dict[str, BatchOp] = {}
-    for r in ROUTERS:
-        for route in r.routes:
-            if not isinstance(route, APIRoute) or not _offloadable(route):
-                continue
-            for values in _path_values(route):
-                path = route.path_format.format(**values)
-                ops[path.removeprefix("/v1/")] = BatchOp(route_key(route), route.path_format, tuple(values.items()))
+    for route in routes:
+        included = getattr(route, "original_router", None)  # an included router (FastAPI keeps it whole)
+        if included is not None:
+            ops.update(batch_ops(included.routes))
+            continue
+        if not isinstance(route, APIRoute) or not _offloadable(route):
+            continue
+        for values in _path_values(route):
+            path = route.path_format.format(**values)
+            ops[path.removeprefix("/v1/")] = BatchOp(route_key(route), route.path_format, tuple(values.items()))
     return ops
 
 
-#: the batch operations, in the routes' order (computed once, when the routers are complete).
-BATCH_OPS: dict[str, BatchOp] = {}
-
-
-def _ops() -> dict[str, BatchOp]:
-    if not BATCH_OPS:
-        BATCH_OPS.update(batch_ops())
-    return BATCH_OPS
+def _ops(request: Request) -> dict[str, BatchOp]:
+    """The app's batch operations, computed once per app (its routes are complete once it serves)."""
+    known = getattr(request.app.state, "batch_ops", None)
+    if isinstance(known, dict):
+        return known
+    ops = batch_ops(request.app.routes)
+    request.app.state.batch_ops = ops
+    return ops
 
 
 # ---------------------------------------------------------------------------------------------- the items
@@ -132,7 +134,7 @@ def _refusal(index: int, message: str, code: str, field: tuple[str | int, ...]) 
     return InvalidInput(message, code=code, field=("items", index, *field))
 
 
-def _parse(raw: bytes, settings: Settings) -> list[_Item]:
+def _parse(raw: bytes, settings: Settings, ops: dict[str, BatchOp]) -> list[_Item]:
     """Split the body into items (in a thread: JSON parsing holds the GIL, never the event loop's turn).
 
     Raises:
@@ -152,7 +154,6 @@ def _parse(raw: bytes, settings: Settings) -> list[_Item]:
         )
     items: list[_Item] = []
     parsed = 0
-    ops = _ops()
     for i, line in enumerate(lines):
         try:
             value = orjson.loads(line)
@@ -239,7 +240,7 @@ async def _answer_item(
     if item.refused is not None:
         return _line(item.index, item.op, *_problem_body(item.refused))
     assert item.op is not None and item.body is not None
-    op = _ops()[item.op]
+    op = _ops(request)[item.op]
     pool = request.app.state.pool
     async with gate:
         while True:
@@ -365,5 +366,5 @@ async def batch(request: Request) -> StreamingResponse:
         raise RequestInvalid(
             f"the batch body is not UTF-8 (byte offset {exc.start})", code="invalid_body", field=("body",)
         ) from None
-    items = await asyncio.to_thread(_parse, text, settings)
+    items = await asyncio.to_thread(_parse, text, settings, _ops(request))
     return StreamingResponse(_stream(request, items, settings), media_type=NDJSON)
