@@ -127,6 +127,83 @@ def test_sphere_closed_form() -> None:
     _consistent(s, pts, r)
 
 
+@pytest.mark.parametrize("spec", [
+    {"kind": "sphere", "radius": 2.0, "center": [0.5, -1.0, 2.0]},
+    example("sphere_octant"),
+])
+def test_focal_point_sphere_centre_is_the_radius(spec: dict[str, Any]) -> None:
+    """At a sphere's centre every point of the surface is a minimum: the distance is R, the foot any point
+    of the sphere; near the centre (within 1e-7 R) the closed form R - rho holds within the search's relative
+    tolerance (``TOLERANCE``: a leaf that could improve by less is not searched)."""
+    s = build(spec)
+    radius = float(s.to_spec()["radius"])
+    centre = np.asarray(s.to_spec().get("center", [0.0, 0.0, 0.0]), dtype=np.float64)
+    rng = np.random.default_rng(12)
+    near = np.abs(rng.normal(size=(40, 3))) * 1e-7 * radius  # toward the octant (x, y, z > 0): feet inside it
+    pts = np.concatenate([centre[None], centre[None], centre + near])
+    r = project(s, pts)
+    assert r.method == "bezier_bounds"
+    expect = radius - np.linalg.norm(pts - centre, axis=1)
+    assert np.abs(r.distances[:2] - radius).max() < 1e-12 * radius, r.distances[:2]
+    assert np.abs(r.distances - expect).max() < RTOL * radius, np.abs(r.distances - expect).max()
+    assert np.all(r.distances >= expect - 1e-12 * radius)
+    assert np.abs(np.linalg.norm(r.points - centre, axis=1) - radius).max() < 1e-12 * radius
+    _consistent(s, pts, r)
+
+
+def test_focal_points_on_the_torus_axis() -> None:
+    """On the axis of a torus every point of a circle is a foot: the distance is hypot(R, z) - r."""
+    big, small = 3.0, 1.0
+    s = build({"kind": "torus", "major_radius": big, "minor_radius": small})
+    z = np.linspace(-2.0, 2.0, 21)
+    pts = np.c_[np.zeros_like(z), np.zeros_like(z), z]
+    r = project(s, pts)
+    expect = np.hypot(big, z) - small
+    assert np.abs(r.distances - expect).max() < 1e-9 * big, np.abs(r.distances - expect).max()
+    _consistent(s, pts, r)
+
+
+@pytest.mark.parametrize("name", ["random_nurbs_1", "sphere", "torus"])
+def test_square_bound_is_below_every_leaf_point_and_exact_at_a_sphere_centre(name: str) -> None:
+    """The leaves' squared-distance bound (``_square_bound``) against the leaf's surface on a 9 x 9 grid: never
+    above the sampled minimum (points near the leaf and at the surface's size from it), and not a trivial bound
+    (for the far points within 5 % of it); at a sphere's centre it is R²."""
+    from surfbridge.converters.core import _project_kernels as pk
+    from surfbridge.converters.ops.project import prepared
+
+    s = build(SPECS[name])
+    prep = prepared(s)
+    h = prep.hierarchy
+    assert h is not None and prep.conv is not None and h.leaf_nets.shape[0] > 0
+    leaf = h.levels[-1]
+    per = leaf.n * leaf.n
+    rng = np.random.default_rng(5)
+    pmax, qmax = h.nets.shape[1], h.nets.shape[2]
+    num, den = np.empty((2 * pmax - 1, 2 * qmax - 1)), np.empty((2 * pmax - 1, 2 * qmax - 1))
+    d = np.empty((pmax * qmax, 4))
+    gaps: list[float] = []
+    far: list[float] = []
+    for c in rng.choice(h.leaf_nets.shape[0], 60, replace=False):
+        piece = int(c) // per
+        p, q = (int(x) for x in h.degrees[piece])
+        s0, s1, t0, t1 = leaf.rect[c]
+        ss, tt = (x.ravel() for x in np.meshgrid(np.linspace(s0, s1, 9), np.linspace(t0, t1, 9), indexing="ij"))
+        on = prep.conv.patches[int(h.piece_patch[piece])].evaluate(ss, tt, 0)["points"]
+        for kind, pt in (("near", leaf.sample[c] + rng.normal(size=3) * 0.05 * s.size()),
+                         ("far", leaf.sample[c] + rng.normal(size=3) * s.size())):
+            bound = pk._square_bound(h.leaf_nets, int(c), p, q, *pt, num, den, d)
+            sampled = float((np.linalg.norm(on - pt, axis=1) ** 2).min())
+            assert bound <= sampled * (1 + 1e-12), (c, pt, bound, sampled)
+            (gaps if kind == "near" else far).append(1.0 - bound / sampled)
+    assert max(far) < 0.05, max(far)  # near points may lie in the leaf's hull: a bound 0 is right there
+    if name == "sphere":
+        radius = float(SPECS[name]["radius"])
+        for c in range(0, h.leaf_nets.shape[0], 97):
+            p, q = (int(x) for x in h.degrees[c // per])
+            bound = pk._square_bound(h.leaf_nets, c, p, q, 0.0, 0.0, 0.0, num, den, d)
+            assert abs(bound - radius**2) <= 1e-12 * radius**2, (c, bound)
+
+
 def test_torus_closed_form() -> None:
     big, small = 3.0, 1.0
     s = build({"kind": "torus", "major_radius": big, "minor_radius": small})

@@ -307,6 +307,62 @@ def _frame_dist(
     return np.sqrt(g0 * g0 + g1 * g1 + g2 * g2)
 
 
+@_FORCE
+def _square_bound(
+    nets: np.ndarray, c: int, p: int, q: int, px: float, py: float, pz: float, num: np.ndarray, den: np.ndarray,
+    d: np.ndarray,
+) -> float:  # pragma: no cover - compiled
+    """A lower bound of |S - p|² over leaf ``c`` (``nets[c]``: (p+1)(q+1) rows of x, y, z, weight): with X the
+    homogeneous numerator and W the weight, |S - p|² = N / W² where N = |X - pW|² and W² are Bézier polynomials
+    of degree (2p, 2q) whose coefficients are sums of products of the net's (the binomial normalisation is
+    common to both and cancels); W² > 0 has positive coefficients, so N / W² is a weighted mean of the
+    coefficients' ratios and their minimum bounds it from below. Exact where N is a multiple of W² (the centre
+    of a sphere: every ratio is R²), convergent as h² under subdivision. Each coefficient is lowered by its
+    rounding bound. ``num``, ``den`` (2p+1, 2q+1) and ``d`` ((p+1)(q+1), 4) scratch."""
+    m = (p + 1) * (q + 1)
+    for r in range(m):
+        w = nets[c, r, 3]
+        d[r, 0] = w * (nets[c, r, 0] - px)
+        d[r, 1] = w * (nets[c, r, 1] - py)
+        d[r, 2] = w * (nets[c, r, 2] - pz)
+        d[r, 3] = w
+    for k in range(2 * p + 1):
+        for l in range(2 * q + 1):
+            num[k, l] = 0.0
+            den[k, l] = 0.0
+    for i in range(p + 1):
+        for i2 in range(p + 1):
+            fi = _BINOM[p, i] * _BINOM[p, i2]
+            for j in range(q + 1):
+                a = i * (q + 1) + j
+                for j2 in range(q + 1):
+                    b = i2 * (q + 1) + j2
+                    f = fi * _BINOM[q, j] * _BINOM[q, j2]
+                    num[i + i2, j + j2] += f * (d[a, 0] * d[b, 0] + d[a, 1] * d[b, 1] + d[a, 2] * d[b, 2])
+                    den[i + i2, j + j2] += f * d[a, 3] * d[b, 3]
+    # rounding: a coefficient sums C(2p, k) C(2q, l) (Vandermonde) weighted products of terms at most the
+    # largest |d|² each, each product and sum rounded (at most 2m + 4 roundings of 2^-53 on a path)
+    big = 0.0
+    for r in range(m):
+        big = max(big, d[r, 0] * d[r, 0] + d[r, 1] * d[r, 1] + d[r, 2] * d[r, 2])
+    err = (2 * m + 4) * 1.2e-16 * big
+    out = np.inf
+    for k in range(2 * p + 1):
+        for l in range(2 * q + 1):
+            if den[k, l] <= 0.0:
+                return 0.0  # not a positive weight function: no bound
+            out = min(out, (num[k, l] - err * _BINOM[2 * p, k] * _BINOM[2 * q, l]) / den[k, l])
+    return max(out, 0.0)
+
+
+#: binomial coefficients up to degree 63 (the squared distance of a leaf of degree up to 31).
+_BINOM = np.zeros((64, 64))
+for _n in range(64):
+    _BINOM[_n, 0] = 1.0
+    for _k in range(1, _n + 1):
+        _BINOM[_n, _k] = _BINOM[_n - 1, _k - 1] + (_BINOM[_n - 1, _k] if _k < _n else 0.0)
+
+
 @_JIT
 def search(
     nets: np.ndarray,
@@ -336,15 +392,17 @@ def search(
     stats: np.ndarray,
 ) -> None:  # pragma: no cover - compiled
     """For each point ``pts[order[i]]``: the global closest point, ``out`` (k, 6) = (s, t, distance, foot) in
-    the patch ``out_patch`` (k,). ``stats`` (3,) counts (leaves kept, Newton runs, second-round runs).
+    the patch ``out_patch`` (k,). ``stats`` (4,) counts (leaves kept, Newton runs, second-round runs, leaves
+    dropped by the squared-distance bound ``_square_bound``).
 
     Per point: an upper bound from Newton at the previous point's foot (the points come spatially sorted), a
     depth-first branch and bound over the levels (children nearest first; a cell is kept while its box is no
     farther than the best distance known + ``slack``; every visited cell's centre lowers that distance), Newton
     free in the patch from the kept leaves that are discrete local minima of the centre distance (nearest
     first, at most ``starts``), then Newton clamped to each kept leaf whose box is nearer than the best by
-    more than ``tolerance`` (relative) + ``slack`` (starting at the leaf point nearest the best foot when they
-    share a patch), and a final free Newton from the best."""
+    more than ``tolerance`` (relative) + ``slack`` and whose rotated box (``_frame_dist``) and squared-distance
+    bound (``_square_bound``) are too (starting at the leaf point nearest the best foot when they share a
+    patch), and a final free Newton from the best."""
     nlev = ns.shape[0]
     leaf_n = ns[nlev - 1]
     leaf_off = off[nlev - 1]
@@ -364,6 +422,9 @@ def search(
     cand = np.empty(nleaf, dtype=np.int64)
     child_lb = np.empty(4)
     child_c = np.empty(4, dtype=np.int64)
+    sq_num = np.empty((2 * nets.shape[1] - 1, 2 * nets.shape[2] - 1))
+    sq_den = np.empty_like(sq_num)
+    sq_d = np.empty((nets.shape[1] * nets.shape[2], 4))
     have_prev = False
     prev_patch, prev_s, prev_t = 0, 0.0, 0.0
     ntop = off[1]
@@ -521,19 +582,30 @@ def search(
             if kept_lb[r] < bd * (1.0 - tolerance) - slack:
                 cand[nc] = r
                 nc += 1
+        if nc > 32:  # many leaves (a focal point, a point far away): sorted once, not by selection
+            ordered = cand[:nc][np.argsort(kept_lb[cand[:nc]], kind="mergesort")]
+            cand[:nc] = ordered
         for sidx in range(nc):
-            j = sidx
-            for r in range(sidx + 1, nc):
-                if kept_lb[cand[r]] < kept_lb[cand[j]]:
-                    j = r
-            cand[sidx], cand[j] = cand[j], cand[sidx]
+            if nc <= 32:
+                j = sidx
+                for r in range(sidx + 1, nc):
+                    if kept_lb[cand[r]] < kept_lb[cand[j]]:
+                        j = r
+                cand[sidx], cand[j] = cand[j], cand[sidx]
             r = cand[sidx]
             if kept_lb[r] >= bd * (1.0 - tolerance) - slack:
                 break  # sorted: no later leaf can improve either
             c = kept[r]
             if leaf_nets.shape[0] > 0 and bd > slack:
-                if _frame_dist(leaf_nets, c, px, py, pz, bfx, bfy, bfz, bd) >= bd * (1.0 - tolerance) - slack:
+                thr = bd * (1.0 - tolerance) - slack
+                if _frame_dist(leaf_nets, c, px, py, pz, bfx, bfy, bfz, bd) >= thr:
                     continue  # the net's box in the frame of the best foot's normal is not nearer
+                piece = c // (leaf_n * leaf_n)
+                dp, dq = degs[piece, 0], degs[piece, 1]
+                if thr > 0.0 and dp <= 31 and dq <= 31:
+                    if _square_bound(leaf_nets, c, dp, dq, px, py, pz, sq_num, sq_den, sq_d) >= thr * thr:
+                        stats[3] += 1
+                        continue  # the Bernstein bound of the squared distance: not nearer either
             pk = ppatch[c // (leaf_n * leaf_n)]
             s0, s1, t0, t1 = leaf_rect[c, 0], leaf_rect[c, 1], leaf_rect[c, 2], leaf_rect[c, 3]
             ss, tt = leaf_st[c, 0], leaf_st[c, 1]
@@ -673,7 +745,7 @@ def warm() -> None:
         np.ones(1, dtype=np.int64),
         np.array([[0.5, 0.5]]),
         dom.copy(),
-        np.array([[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]]]),
+        np.array([[[0.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0], [1.0, 1.0, 0.0, 1.0]]]),
         pts,
         zero.copy(),
         1e-12,
@@ -683,5 +755,5 @@ def warm() -> None:
         8,
         np.empty(1, dtype=np.int64),
         out,
-        np.zeros(3, dtype=np.int64),
+        np.zeros(4, dtype=np.int64),
     )

@@ -140,8 +140,9 @@ class Hierarchy:
     ``piece_patch`` (P,) the conversion patch of each piece; ``nets`` (P, pmax+1, qmax+1, 4) their homogeneous
     Bézier nets (zero-padded), ``degrees`` (P, 2), ``piece_rect`` (P, 4) each piece's rectangle and
     ``patch_box`` (patches, 4) each patch's domain (s0, s1, t0, t1); ``first`` (patches,) the first piece of
-    each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major; ``leaf_nets`` (leaves, m, 3)
-    the Euclidean net of every leaf (padded with its first pole; empty beyond ``LEAF_NET_POLES``)."""
+    each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major; ``leaf_nets`` (leaves, m, 4)
+    the net of every leaf, Euclidean poles and their weights, row-major over its (p+1) x (q+1) poles (padded
+    with its first pole; empty beyond ``LEAF_NET_POLES``)."""
 
     levels: tuple[Level, ...]
     piece_patch: np.ndarray
@@ -211,7 +212,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
     levels: list[Level] = []
     leaves = len(homs) * (n0 << LEVELS) ** 2
     keep_nets = leaves * pmax * qmax <= LEAF_NET_POLES
-    leaf_nets = np.empty((len(homs), leaves // len(homs) if keep_nets else 0, pmax * qmax if keep_nets else 0, 3))
+    leaf_nets = np.empty((len(homs), leaves // len(homs) if keep_nets else 0, pmax * qmax if keep_nets else 0, 4))
     for level in range(LEVELS + 1):
         n = n0 << level
         lo, hi = np.empty((len(homs), n * n, 3)), np.empty((len(homs), n * n, 3))
@@ -227,7 +228,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
             lo[members] = e.min(axis=(3, 4)).reshape(len(members), n * n, 3)
             hi[members] = e.max(axis=(3, 4)).reshape(len(members), n * n, 3)
             if level == LEVELS and keep_nets:  # the leaves' nets, padded with their first pole
-                flat = e.reshape(len(members), n * n, (p + 1) * (q + 1), 3)
+                flat = np.concatenate([e, sub[..., 3:]], axis=-1).reshape(len(members), n * n, (p + 1) * (q + 1), 4)
                 leaf_nets[members, :, : flat.shape[2]] = flat
                 leaf_nets[members, :, flat.shape[2] :] = flat[:, :, :1]
         frac = (np.arange(n) + 0.5) / n
@@ -253,7 +254,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
         patch_box,
         np.array(first, dtype=np.int64),
         np.array(grid, dtype=np.int64),
-        leaf_nets.reshape(-1, leaf_nets.shape[2], 3) if keep_nets else np.zeros((0, 1, 3)),
+        leaf_nets.reshape(-1, leaf_nets.shape[2], 4) if keep_nets else np.zeros((0, 1, 4)),
     )
 
 
@@ -298,7 +299,7 @@ def _search(h: Hierarchy, pts: np.ndarray, size: float, f: _Flat | None = None) 
     leaf = h.levels[-1]
     out_patch = np.zeros(k, dtype=np.int64)
     out = np.zeros((k, 6))
-    stats = np.zeros(3, dtype=np.int64)
+    stats = np.zeros(4, dtype=np.int64)
     _pk.search(
         c64(h.nets), h.degrees, c64(h.piece_rect), c64(h.patch_box), h.piece_patch, h.first, h.grid,
         f.lo, f.hi, f.sample, f.off, f.ns, c64(leaf.sample_st), c64(leaf.rect), c64(h.leaf_nets),
