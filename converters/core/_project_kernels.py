@@ -380,6 +380,8 @@ def search(
     leaf_st: np.ndarray,
     leaf_rect: np.ndarray,
     leaf_nets: np.ndarray,
+    top_nets: np.ndarray,
+    top_st: np.ndarray,
     pts: np.ndarray,
     order: np.ndarray,
     slack: float,
@@ -478,6 +480,24 @@ def search(
                 stack_l[sp] = 0
                 stack_c[sp] = c
                 sp += 1
+        # most top cells not pruned by their boxes (a focal point, a point far away): by the squared-distance
+        # bound too; the best top centre then gets a Newton start of its own, below
+        pruned_top = False
+        if 2 * sp > ntop and top_nets.shape[0] > 0 and ub > slack:
+            thr = ub * (1.0 - tolerance) - slack
+            kept_sp = 0
+            for r in range(sp):
+                c = stack_c[r]
+                piece = c // (ns[0] * ns[0])
+                dp, dq = degs[piece, 0], degs[piece, 1]
+                if thr > 0.0 and dp <= 31 and dq <= 31:
+                    if _square_bound(top_nets, c, dp, dq, px, py, pz, sq_num, sq_den, sq_d) >= thr * thr:
+                        pruned_top = True
+                        continue
+                stack_c[kept_sp] = c
+                stack_l[kept_sp] = 0
+                kept_sp += 1
+            sp = kept_sp
         while sp > 0:
             sp -= 1
             lev, c = stack_l[sp], stack_c[sp]
@@ -575,6 +595,21 @@ def search(
             stats[1] += 1
             if res[2] < bd:
                 bd, bpatch, bs, bt, bfx, bfy, bfz = res[2], pk, res[0], res[1], res[3], res[4], res[5]
+        if pruned_top:  # the best top centre may lie in a pruned cell: Newton from it, free in its patch
+            cbest, dbest = -1, bd
+            for c in range(ntop):
+                dc = _pt_dist(sample, c, px, py, pz)
+                if dc < dbest:
+                    cbest, dbest = c, dc
+            if cbest >= 0:
+                pk = ppatch[cbest // (ns[0] * ns[0])]
+                newton(
+                    nets, degs, pdom, ppatch, first, grid, px, py, pz, pk, top_st[cbest, 0], top_st[cbest, 1],
+                    box[pk, 0], box[pk, 1], box[pk, 2], box[pk, 3], steps, backtrack, res, bu, bv, tri, acc, ev,
+                )  # fmt: skip
+                stats[1] += 1
+                if res[2] < bd:
+                    bd, bpatch, bs, bt, bfx, bfy, bfz = res[2], pk, res[0], res[1], res[3], res[4], res[5]
         # second round: every kept leaf whose box is nearer than the best foot by more than the tolerance,
         # nearest box first, Newton clamped to the leaf
         nc = 0
@@ -746,6 +781,8 @@ def warm() -> None:
         np.array([[0.5, 0.5]]),
         dom.copy(),
         np.array([[[0.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0], [1.0, 1.0, 0.0, 1.0]]]),
+        np.array([[[0.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0], [1.0, 1.0, 0.0, 1.0]]]),
+        np.array([[0.5, 0.5]]),
         pts,
         zero.copy(),
         1e-12,

@@ -9,14 +9,19 @@ one), the search runs on the exact Bézier pieces of the conversion (Piegl & Til
    so inside the axis-aligned bounding box of its net;
 2. for a query point p, the distance to the box bounds the cell from below, and the distance to the surface
    at the cells' centres bounds the minimum from above. Level by level, the cells whose lower bound exceeds
-   the best upper bound are dropped and the others are split (vectorised over (point, cell) pairs);
+   the best upper bound are dropped and the others are split (a compiled depth-first search per point); where
+   most top cells survive their boxes (a focal point, a point far away), and in the second round below, a cell
+   is also dropped by the Bernstein bound of its squared distance (``|X - pW|²`` over ``W²``, both Bézier
+   polynomials of twice the degree: the least ratio of their coefficients), which is exact at a sphere's
+   centre, where every cell's box is nearer than the radius;
 3. from the surviving leaves of each point whose centre is no farther than their 8 neighbours' (one start
    per basin of the distance, at most ``STARTS``, nearest first), projected Newton on
    ½|S - p|² (exact second derivatives, Gauss-Newton where the Hessian is not positive definite, steps
    halved until the distance decreases), clamped to the patch's domain, so that minima on the boundary
    count; then the same, clamped to the leaf, from every other surviving leaf whose lower bound is below
-   that distance by more than ``TOLERANCE`` (at most ``SECOND``); the smallest distance found, polished by
-   Newton free in its patch's domain, is the answer.
+   that distance by more than ``TOLERANCE`` (and whose squared-distance bound is too); the smallest distance
+   found, polished by Newton free in its patch's domain, is the answer (within ``TOLERANCE`` relative of the
+   global minimum).
 
 The leaf holding the global minimiser always survives step 2; a Newton start descends, so the answer is
 never farther than the best leaf centre. An exact conversion whose map is not affine (a triangular patch on
@@ -142,7 +147,7 @@ class Hierarchy:
     ``patch_box`` (patches, 4) each patch's domain (s0, s1, t0, t1); ``first`` (patches,) the first piece of
     each patch and ``grid`` (patches, 2) its pieces' (rows, columns), row-major; ``leaf_nets`` (leaves, m, 4)
     the net of every leaf, Euclidean poles and their weights, row-major over its (p+1) x (q+1) poles (padded
-    with its first pole; empty beyond ``LEAF_NET_POLES``)."""
+    with its first pole; empty beyond ``LEAF_NET_POLES``), ``top_nets`` the same for the top level's cells."""
 
     levels: tuple[Level, ...]
     piece_patch: np.ndarray
@@ -153,6 +158,7 @@ class Hierarchy:
     first: np.ndarray
     grid: np.ndarray
     leaf_nets: np.ndarray
+    top_nets: np.ndarray
 
 
 def _sub_matrices(p: int, n: int) -> np.ndarray:
@@ -213,6 +219,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
     leaves = len(homs) * (n0 << LEVELS) ** 2
     keep_nets = leaves * pmax * qmax <= LEAF_NET_POLES
     leaf_nets = np.empty((len(homs), leaves // len(homs) if keep_nets else 0, pmax * qmax if keep_nets else 0, 4))
+    top_nets = np.empty((len(homs), n0 * n0 if keep_nets else 0, pmax * qmax if keep_nets else 0, 4))
     for level in range(LEVELS + 1):
         n = n0 << level
         lo, hi = np.empty((len(homs), n * n, 3)), np.empty((len(homs), n * n, 3))
@@ -227,10 +234,11 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
             e = sub[..., :3] / sub[..., 3:]
             lo[members] = e.min(axis=(3, 4)).reshape(len(members), n * n, 3)
             hi[members] = e.max(axis=(3, 4)).reshape(len(members), n * n, 3)
-            if level == LEVELS and keep_nets:  # the leaves' nets, padded with their first pole
+            if level in (0, LEVELS) and keep_nets:  # the top cells' and leaves' nets, padded with their first pole
                 flat = np.concatenate([e, sub[..., 3:]], axis=-1).reshape(len(members), n * n, (p + 1) * (q + 1), 4)
-                leaf_nets[members, :, : flat.shape[2]] = flat
-                leaf_nets[members, :, flat.shape[2] :] = flat[:, :, :1]
+                for target in [top_nets] * (level == 0) + [leaf_nets] * (level == LEVELS):
+                    target[members, :, : flat.shape[2]] = flat
+                    target[members, :, flat.shape[2] :] = flat[:, :, :1]
         frac = (np.arange(n) + 0.5) / n
         fs, ft = (x.ravel() for x in np.meshgrid(frac, frac, indexing="ij"))
         r = piece_rect[:, None, :]
@@ -255,6 +263,7 @@ def hierarchy_of(patches: tuple[BSplineSurface, ...]) -> Hierarchy:
         np.array(first, dtype=np.int64),
         np.array(grid, dtype=np.int64),
         leaf_nets.reshape(-1, leaf_nets.shape[2], 4) if keep_nets else np.zeros((0, 1, 4)),
+        top_nets.reshape(-1, top_nets.shape[2], 4) if keep_nets else np.zeros((0, 1, 4)),
     )
 
 
@@ -303,8 +312,8 @@ def _search(h: Hierarchy, pts: np.ndarray, size: float, f: _Flat | None = None) 
     _pk.search(
         c64(h.nets), h.degrees, c64(h.piece_rect), c64(h.patch_box), h.piece_patch, h.first, h.grid,
         f.lo, f.hi, f.sample, f.off, f.ns, c64(leaf.sample_st), c64(leaf.rect), c64(h.leaf_nets),
-        c64(pts), _morton(pts), 1e-12 * size, TOLERANCE, STARTS, NEWTON_STEPS, BACKTRACK,
-        out_patch, out, stats,
+        c64(h.top_nets), c64(h.levels[0].sample_st), c64(pts), _morton(pts), 1e-12 * size, TOLERANCE, STARTS,
+        NEWTON_STEPS, BACKTRACK, out_patch, out, stats,
     )  # fmt: skip
     return out_patch, out[:, :2], out[:, 3:], out[:, 2]
 
