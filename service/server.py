@@ -1,22 +1,96 @@
-"""The HTTP server's connection protocol: uvicorn's h11 protocol with a deadline on the request headers.
+"""The HTTP server's connection protocol: uvicorn's httptools protocol (h11 where httptools is missing) with a
+deadline on the request headers.
 
 uvicorn closes idle keep-alive connections but has no deadline for headers that trickle in (a client
 sending one byte every few seconds keeps a connection, and its memory, for ever). A connection whose
 request line and headers are not complete ``header_timeout`` seconds after the request's first byte (or
 after the connection opened) is closed here. The body's deadline is the app's (``BodyLimit``, 408).
+
+The httptools protocol (llhttp, in C) is the default: it sends a large answer with a fraction of the h11
+protocol's Python work per chunk (``docs/benchmarks.md``, "HTTP edge"). ``protocol_with_header_timeout``
+gives either protocol the same deadline.
 """
 
 from __future__ import annotations
 
 import asyncio
+import importlib.util
 
 import h11
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
-__all__ = ["protocol_with_header_timeout"]
+__all__ = ["protocol_with_header_timeout", "h11_with_header_timeout", "httptools_with_header_timeout"]
 
 
-def protocol_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
+def protocol_with_header_timeout(header_timeout: float) -> type[asyncio.Protocol]:
+    """The server's protocol class: httptools' (``httptools_with_header_timeout``) where the ``httptools``
+    package is installed, else h11's (``h11_with_header_timeout``); either closes a connection whose
+    headers take over ``header_timeout`` s."""
+    if importlib.util.find_spec("httptools") is not None:
+        return httptools_with_header_timeout(header_timeout)
+    return h11_with_header_timeout(header_timeout)  # pragma: no cover - httptools is a dependency
+
+
+def httptools_with_header_timeout(header_timeout: float) -> type[asyncio.Protocol]:
+    """An ``HttpToolsProtocol`` subclass that closes a connection whose headers take over ``header_timeout`` s.
+
+    The headers are pending from the connection's start and from each request's first byte
+    (``on_message_begin``) until the parser has them all (``on_headers_complete``)."""
+    from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
+
+    class HeaderDeadlineHttpToolsProtocol(HttpToolsProtocol):
+        _header_timer: asyncio.TimerHandle | None = None
+        _in_headers = True
+
+        def _arm(self) -> None:
+            if self._header_timer is None:
+                self._header_timer = self.loop.call_later(header_timeout, self._expire)
+
+        def _disarm(self) -> None:
+            if self._header_timer is not None:
+                self._header_timer.cancel()
+                self._header_timer = None
+
+        def _expire(self) -> None:
+            self._header_timer = None
+            if self._in_headers and not self.transport.is_closing():
+                self.logger.info("closing a connection whose request headers took over %g s", header_timeout)
+                self.transport.close()
+
+        def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
+            super().connection_made(transport)
+            self._in_headers = True
+            self._arm()
+
+        def data_received(self, data: bytes) -> None:
+            super().data_received(data)
+            if self._in_headers:
+                self._arm()  # headers incomplete: the deadline runs from the request's first byte
+            else:
+                self._disarm()
+
+        def on_message_begin(self) -> None:
+            super().on_message_begin()
+            self._in_headers = True
+
+        def on_headers_complete(self) -> None:
+            self._in_headers = False
+            self._disarm()
+            super().on_headers_complete()
+
+        def on_response_complete(self) -> None:
+            super().on_response_complete()
+            if not self._in_headers:
+                self._disarm()  # the next request's deadline starts with its first byte (keep-alive covers idling)
+
+        def connection_lost(self, exc: Exception | None) -> None:
+            self._disarm()
+            super().connection_lost(exc)
+
+    return HeaderDeadlineHttpToolsProtocol
+
+
+def h11_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
     """An ``H11Protocol`` subclass that closes a connection whose headers take over ``header_timeout`` s."""
 
     class HeaderDeadlineProtocol(H11Protocol):
