@@ -19,6 +19,7 @@ from __future__ import annotations
 import contextlib
 import inspect
 import json
+import mmap
 import os
 import re
 from collections.abc import Callable, Coroutine, Iterator
@@ -34,9 +35,10 @@ from . import arrow
 from .arrow import AnswerFile, Edge, Encoded
 from .errors import MAX_ERRORS, RequestInvalid, problem
 from .pool import JOB_INFO, Pool
+from .schemas import Problem
 from .settings import Settings
 
-__all__ = ["JobRoute", "serve", "cheap_request", "route_key", "MAX_ERRORS", "CHEAP_BODY_BYTES"]
+__all__ = ["JobRoute", "NOT_ACCEPTABLE", "serve", "cheap_request", "route_key", "MAX_ERRORS", "CHEAP_BODY_BYTES"]
 
 #: bodies up to this size may be cheap.
 CHEAP_BODY_BYTES = 64 * 1024
@@ -72,12 +74,16 @@ def _body_param(route: APIRoute) -> tuple[str, type[BaseModel]] | None:
     return None
 
 
-def _offloadable(route: APIRoute) -> bool:
-    if route.methods != {"POST"} or inspect.iscoroutinefunction(route.endpoint):
+def _offloadable_endpoint(endpoint: Callable[..., Any], methods: Any) -> bool:
+    if set(methods or ()) != {"POST"} or inspect.iscoroutinefunction(endpoint):
         return False
-    hints = get_type_hints(route.endpoint, include_extras=True)
-    bases = {_base(hints.get(n)) for n in inspect.signature(route.endpoint).parameters}
-    return Pool in bases and _body_param(route) is not None
+    hints = get_type_hints(endpoint, include_extras=True)
+    bases = {_base(hints.get(n)) for n in inspect.signature(endpoint).parameters}
+    return Pool in bases and any(isinstance(b, type) and issubclass(b, BaseModel) for b in bases)
+
+
+def _offloadable(route: APIRoute) -> bool:
+    return _offloadable_endpoint(route.endpoint, route.methods) and _body_param(route) is not None
 
 
 def cheap_request(path: str, body: bytes) -> bool:
@@ -255,25 +261,39 @@ def serve(
 _CHUNK = 4 << 20
 
 
+def _file_chunks(mm: mmap.mmap | None, size: int) -> Iterator[memoryview]:
+    """The ``size`` bytes of the mapping ``mm`` as ``_CHUNK``-byte views: the transport sends straight from
+    the file's pages (no read into a new bytes object per chunk). The mapping is closed after the last
+    chunk (or, when a slice is still held by the transport or the stream never started, when collected)."""
+    if mm is None:
+        return
+    view = memoryview(mm)
+    try:
+        for start in range(0, size, _CHUNK):
+            yield view[start : start + _CHUNK]
+    finally:
+        view.release()
+        with contextlib.suppress(BufferError):
+            mm.close()
+
+
 def _file_answer(
     ref: AnswerFile, status: int, media_type: str | None, headers: list[tuple[str, str]]
 ) -> StreamingResponse:
-    """Stream an answer the worker wrote into a file; the file is removed at once (the open descriptor keeps
-    it until the last chunk is sent), so that a client that goes away leaves nothing behind."""
+    """Stream an answer the worker wrote into a file; the file is removed at once (its read-only mapping
+    keeps it until the last chunk is sent), so that a client that goes away leaves nothing behind."""
     try:
         fd = os.open(ref.path, os.O_RDONLY)
     finally:
         with contextlib.suppress(OSError):
             os.unlink(ref.path)
-
-    def chunks() -> Iterator[bytes]:
-        try:
-            while data := os.read(fd, _CHUNK):
-                yield data
-        finally:
-            os.close(fd)
-
-    out = StreamingResponse(chunks(), status_code=status, media_type=media_type, headers=dict(headers))
+    try:
+        mm = mmap.mmap(fd, ref.size, access=mmap.ACCESS_READ) if ref.size > 0 else None
+    finally:
+        os.close(fd)
+    out = StreamingResponse(
+        _file_chunks(mm, ref.size), status_code=status, media_type=media_type, headers=dict(headers)
+    )
     out.headers["content-length"] = str(ref.size)
     return out
 
@@ -321,9 +341,26 @@ def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Respons
     return handle
 
 
+#: the OpenAPI entry of the 406 that a JSON geometry route without Arrow answers (``JobRoute`` adds it).
+NOT_ACCEPTABLE: dict[int | str, dict[str, Any]] = {
+    406: {
+        "model": Problem,
+        "description": f"the Accept header takes only Arrow ({arrow.ARROW_STREAM}) and this route answers JSON "
+        "only (problem+json not_acceptable, naming accept)",
+    }
+}
+
+
 class JobRoute(APIRoute):
     """The route class of the geometry routers: a JSON geometry route (a sync POST endpoint with a pydantic body
-    and the pool) is served through a worker (``serve``); any other route is FastAPI's own."""
+    and the pool) is served through a worker (``serve``); any other route is FastAPI's own. A JSON geometry
+    route whose answers have no Arrow form (not in ``service.arrow.ARROW_ROUTES``) lists its 406
+    (``NOT_ACCEPTABLE``) in the OpenAPI document."""
+
+    def __init__(self, path: str, endpoint: Callable[..., Any], **kwargs: Any) -> None:
+        if path not in arrow.ARROW_ROUTES and _offloadable_endpoint(endpoint, kwargs.get("methods")):
+            kwargs["responses"] = {**(kwargs.get("responses") or {}), **NOT_ACCEPTABLE}
+        super().__init__(path, endpoint, **kwargs)
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         if _offloadable(self):
