@@ -23,6 +23,8 @@ naming ``params`` (or ``body``, ``request``) and the rule.
 
 from __future__ import annotations
 
+import contextlib
+import mmap
 import os
 import re
 import secrets
@@ -313,28 +315,151 @@ def _split(payload: Mapping[str, Any], columns: Sequence[str]) -> tuple[dict[str
     return cols, {k: v for k, v in rest.items() if not (isinstance(v, dict) and not v)}
 
 
-def _batch(payload: Mapping[str, Any], columns: Sequence[str]) -> pa.RecordBatch:
+def _is_float_array(value: Any) -> bool:
+    return isinstance(value, np.ndarray) and value.dtype == np.float64 and value.ndim >= 1
+
+
+def _batch(
+    payload: Mapping[str, Any], columns: Sequence[str], direct: bool = False
+) -> tuple[pa.RecordBatch, dict[int, np.ndarray]]:
+    """(the answer's record batch, its ``direct`` float64 columns by their values buffer's address).
+
+    With ``direct`` the float64 array columns are not copied into Arrow memory: their values buffers are
+    placeholders in an untouched anonymous mapping (never read, no memory committed), and the arrays
+    (strided views of the kernel's block as they are) come back by the placeholder's address for
+    ``_write_direct`` to copy straight into the answer file."""
     checked = _check_finite(dict(payload))
     cols, rest = _split(checked, columns)
-    arrays = {name: _column(name, value) for name, value in cols.items()}
+    sources: dict[int, np.ndarray] = {}
+    arrays: dict[str, pa.Array] = {}
+    direct_cols = {k: v for k, v in cols.items() if direct and _is_float_array(v) and v.size}
+    fake = mmap.mmap(-1, sum(v.nbytes for v in direct_cols.values())) if direct_cols else None
+    fake_buf = pa.py_buffer(fake) if fake is not None else None
+    offset = 0
+    for name, value in cols.items():
+        if name not in direct_cols:
+            arrays[name] = _column(name, value)
+            continue
+        assert fake_buf is not None
+        values_buf = fake_buf.slice(offset, value.nbytes)
+        offset += value.nbytes
+        sources[values_buf.address] = value
+        values = pa.Array.from_buffers(pa.float64(), value.size, [None, values_buf])
+        if value.ndim == 1:
+            arrays[name] = values
+        else:
+            k = int(np.prod(value.shape[1:]))
+            item = pa.list_(pa.field("item", pa.float64(), False), k)
+            arrays[name] = pa.FixedSizeListArray.from_arrays(values, type=item)
     lengths = {len(a) for a in arrays.values()}
     if len(lengths) > 1:  # pragma: no cover - a route lists columns of one length
         raise ValueError(f"columns of different lengths: { {k: len(a) for k, a in arrays.items()} }")
     meta = {ANSWER_KEY.encode(): orjson.dumps(rest, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)}
     schema = pa.schema([pa.field(k, a.type, nullable=a.null_count > 0) for k, a in arrays.items()], metadata=meta)
-    return pa.RecordBatch.from_arrays(list(arrays.values()), schema=schema)
+    return pa.RecordBatch.from_arrays(list(arrays.values()), schema=schema), sources
+
+
+class _Layout:
+    """A write-only sink (``pa.PythonFile``) that records where the IPC writer puts each piece instead of
+    writing it: small pieces (message framing, metadata, padding) by value, buffers by reference."""
+
+    closed = False
+
+    def __init__(self) -> None:
+        self.pieces: list[tuple[int, bytes | pa.Buffer]] = []
+        self.pos = 0
+
+    def write(self, data: Any) -> int:
+        if isinstance(data, pa.Buffer):
+            piece: bytes | pa.Buffer = data
+            size = data.size
+        else:
+            piece = bytes(data)
+            size = len(piece)
+        self.pieces.append((self.pos, piece))
+        self.pos += size
+        return size
+
+    def tell(self) -> int:
+        return self.pos
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        self.closed = True
+
+
+#: the rows of a column copied at a time into the cache-sized block that ``_write_direct`` writes.
+_BLOCK_BYTES = 1 << 20
+
+
+def _write_all(fd: int, data: Any) -> None:
+    view = memoryview(data).cast("B")
+    while view:
+        view = view[os.write(fd, view) :]
+
+
+def _write_direct(batch: pa.RecordBatch, sources: Mapping[int, np.ndarray]) -> AnswerFile:
+    """The IPC stream of ``batch`` written into an answer file: the framing and metadata as the IPC writer
+    makes them (laid out first by ``_Layout``), each ``sources`` column copied from the kernel's (strided)
+    arrays through one cache-sized block (``_BLOCK_BYTES``) into the file: no full-size copy in memory.
+    (Writing through a mapping of the file is slower: a page fault per fresh page of ``/dev/shm``.)"""
+    layout = _Layout()
+    with pa.PythonFile(layout, mode="w") as sink, pa.ipc.new_stream(sink, batch.schema) as writer:
+        writer.write_batch(batch)
+    block = np.empty(_BLOCK_BYTES // 8)
+    path = _answer_path()
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        try:
+            for _, piece in layout.pieces:
+                source = sources.get(piece.address) if isinstance(piece, pa.Buffer) else None
+                if source is None:
+                    _write_all(fd, piece)
+                    continue
+                rows = max(1, block.size // max(1, source.size // max(1, len(source))))
+                for start in range(0, len(source), rows):
+                    part = source[start : start + rows]
+                    out = block[: part.size].reshape(part.shape)
+                    np.copyto(out, part)
+                    _write_all(fd, out)
+        finally:
+            os.close(fd)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(path)
+        raise
+    return AnswerFile(path, layout.pos)
+
+
+def _direct_bytes(payload: Mapping[str, Any], columns: Sequence[str]) -> int:
+    """The bytes of the float64 array columns of an answer (what decides whether it goes into a file)."""
+    total = 0
+    for name in columns:
+        head, _, tail = name.partition(".")
+        value = payload.get(head)
+        if tail and isinstance(value, Mapping):
+            value = value.get(tail)
+        if isinstance(value, np.ndarray):
+            total += value.nbytes
+    return total
 
 
 def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool = False) -> bytes | AnswerFile:
     """``payload`` as an Arrow IPC stream of one record batch: the fields named in ``columns`` (dotted for a
     nested object's field) as columns, the rest as JSON in the schema metadata (``ANSWER_KEY``). With
-    ``files``, from ``FILE_ANSWER_BYTES`` on the stream is written straight into a file (``AnswerFile``),
-    never held whole in memory.
+    ``files``, from ``FILE_ANSWER_BYTES`` of arrays on, the stream is written straight into a file
+    (``AnswerFile``, ``_write_direct``: each float64 array copied once, from the kernel's memory into the
+    file), never held whole in memory.
 
     Raises:
         KernelError: ``non_finite_result`` when a number is not finite.
     """
-    batch = _batch(payload, columns)
+    if files and _direct_bytes(payload, columns) >= FILE_ANSWER_BYTES:
+        batch, sources = _batch(payload, columns, direct=True)
+        return _write_direct(batch, sources)
+    batch, _ = _batch(payload, columns)
     if batch.nbytes < FILE_ANSWER_BYTES or not files:
         sink = pa.BufferOutputStream()
         with pa.ipc.new_stream(sink, batch.schema) as writer:

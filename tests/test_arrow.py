@@ -393,3 +393,111 @@ def test_triangular_grid_always_answers_its_params(client: TestClient) -> None:
     assert table.column_names == ["params", "points"] and "us" not in _meta(table)
     _same(table.column("params").combine_chunks().flatten().to_numpy().reshape(-1, 2), np.stack([gu, gv], axis=1))
     _same(_vectors(table, "points"), s.evaluate(gu, gv, 0, False, "auto")["points"])
+
+
+def test_answer_file_written_directly_equals_the_in_memory_stream(spec: dict[str, Any]) -> None:
+    """The answer file (``_write_direct``: the kernel's strided views copied block by block into the file,
+    the framing laid out by the IPC writer) holds the same bytes as pyarrow's own stream of the same answer,
+    with 1-D, (n, 2), strided (n, 3) and string columns, and columns longer than one copy block."""
+    import os
+
+    from surfbridge.service.arrow import AnswerFile, arrow_body
+    from surfbridge.service.routes.evaluation import EVALUATE_COLUMNS
+
+    s = build(spec)
+    (u0, u1), (v0, v1) = s.domain()
+    us, vs = np.linspace(u0, u1, 300), np.linspace(v0, v1, 250)
+    res = s.evaluate_grid(us, vs, 1, True)
+    assert not res["points"].reshape(-1, 3).flags.c_contiguous  # views of the kernel's interleaved block
+    uu, vv = np.meshgrid(us, vs, indexing="ij")
+    n = uu.size
+    payload = {
+        "params": np.stack([uu.ravel(), vv.ravel()], axis=1),
+        "grid": {"nu": 300, "nv": 250},
+        "us": us,
+        "vs": vs,
+        **{k: a.reshape(-1, 3) for k, a in res.items()},
+        "curvature": {"gaussian": uu.ravel() * 0.5 - vv.ravel(), "status": ["ok"] * n},
+    }
+    in_memory = arrow_body(payload, EVALUATE_COLUMNS, files=False)
+    ref = arrow_body(payload, EVALUATE_COLUMNS, files=True)
+    assert isinstance(in_memory, bytes) and isinstance(ref, AnswerFile)
+    try:
+        with open(ref.path, "rb") as fh:
+            data = fh.read()
+    finally:
+        os.unlink(ref.path)
+    assert ref.size == len(data) == len(in_memory) > 1 << 20
+    assert data == in_memory
+    table = pa.ipc.open_stream(data).read_all()
+    for name in ("points", "du", "dv", "normals"):
+        _same(_vectors(table, name), res[name].reshape(-1, 3))
+    _same(table.column("curvature.gaussian").to_numpy(), payload["curvature"]["gaussian"])
+    assert table.column("curvature.status").to_pylist() == ["ok"] * n
+    assert _meta(table)["grid"] == {"nu": 300, "nv": 250}
+
+
+def test_answer_file_refuses_non_finite_numbers_and_leaves_no_file(spec: dict[str, Any]) -> None:
+    from surfbridge.converters.core.errors import KernelError
+    from surfbridge.service.arrow import arrow_body
+
+    before = set(glob.glob("/dev/shm/surfbridge-worker-*-answer-*"))
+    points = np.random.default_rng(3).normal(size=(200_000, 3))
+    points[123_456, 1] = np.inf
+    with pytest.raises(KernelError) as err:
+        arrow_body({"points": points}, ("points",), files=True)
+    assert err.value.code == "non_finite_result"
+    assert set(glob.glob("/dev/shm/surfbridge-worker-*-answer-*")) == before
+
+
+def test_answer_file_is_streamed_from_its_mapping_and_removed(tmp_path: Any) -> None:
+    """The server's relay: the file is unlinked at once and sent as views of one mapping, every byte in
+    order, in chunks of at most 4 MiB."""
+    import asyncio
+    import os
+
+    from surfbridge.service.arrow import AnswerFile
+    from surfbridge.service.offload import _file_answer
+
+    data = np.random.default_rng(5).integers(0, 256, size=9 * 2**20 + 17, dtype=np.uint8).tobytes()
+    path = tmp_path / "surfbridge-worker-1-answer-test"
+    path.write_bytes(data)
+    out = _file_answer(AnswerFile(str(path), len(data)), 200, ARROW_STREAM, [])
+    assert not path.exists() and out.headers["content-length"] == str(len(data))
+
+    async def collect() -> list[bytes]:
+        return [bytes(chunk) async for chunk in out.body_iterator]  # type: ignore[misc]
+
+    chunks = asyncio.run(collect())
+    assert [len(c) for c in chunks] == [4 << 20, 4 << 20, 2**20 + 17]
+    assert b"".join(chunks) == data
+    empty = tmp_path / "surfbridge-worker-1-answer-empty"
+    empty.write_bytes(b"")
+    assert asyncio.run(_drain(_file_answer(AnswerFile(str(empty), 0), 200, None, []))) == b""
+    assert not os.path.exists(empty)
+
+
+async def _drain(response: Any) -> bytes:
+    return b"".join([bytes(c) async for c in response.body_iterator])
+
+
+def test_the_server_protocol_is_httptools_with_the_header_deadline() -> None:
+    from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
+
+    from surfbridge.service.server import protocol_with_header_timeout
+
+    cls = protocol_with_header_timeout(2.0)
+    assert issubclass(cls, HttpToolsProtocol)
+    assert {"on_headers_complete", "data_received", "connection_made"} <= set(vars(cls))
+
+
+def test_406_is_in_the_openapi_document_of_the_json_only_routes(client: TestClient) -> None:
+    """The JSON geometry routes without Arrow list 406; the Arrow routes do not (they never answer it)."""
+    from surfbridge.service.arrow import ARROW_ROUTES
+
+    doc = client.get("/openapi.json").json()
+    with406 = {p for p, ops in doc["paths"].items() for op in ops.values() if "406" in op.get("responses", {})}
+    assert {"/v1/convert", "/v1/operations/analyze"} <= with406
+    assert not with406 & ARROW_ROUTES
+    r = client.post("/v1/convert", json={"surface": example("nurbs_wave")}, headers=ARROW)
+    assert r.status_code == 406 and r.json()["code"] == "not_acceptable"
