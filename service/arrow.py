@@ -267,8 +267,19 @@ def json_body(payload: Mapping[str, Any]) -> bytes:
     Raises:
         KernelError: ``non_finite_result`` when a number is not finite (orjson would write null).
     """
-    checked = _check_finite(dict(payload))
-    return orjson.dumps(checked, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)  # _default: strided arrays
+    checked = _contiguous(_check_finite(dict(payload)))
+    return orjson.dumps(checked, option=orjson.OPT_SERIALIZE_NUMPY, default=_default)
+
+
+def _contiguous(value: Any) -> Any:
+    """``value`` with its strided numeric arrays (views of the kernel's interleaved block) copied contiguous:
+    orjson writes a C-contiguous array straight from its memory (the same text as ``tolist()``, about twice
+    as fast as through Python floats)."""
+    if isinstance(value, np.ndarray):
+        return value if value.flags.c_contiguous or value.dtype.kind not in "fiub" else np.ascontiguousarray(value)
+    if isinstance(value, dict):
+        return {k: _contiguous(v) for k, v in value.items()}
+    return value
 
 
 def _column(name: str, value: Any) -> pa.Array:

@@ -501,3 +501,26 @@ def test_406_is_in_the_openapi_document_of_the_json_only_routes(client: TestClie
     assert not with406 & ARROW_ROUTES
     r = client.post("/v1/convert", json={"surface": example("nurbs_wave")}, headers=ARROW)
     assert r.status_code == 406 and r.json()["code"] == "not_acceptable"
+
+
+def test_json_of_strided_arrays_equals_the_text_of_their_floats() -> None:
+    """Strided views (the kernel's interleaved block) are written as contiguous arrays: the same text as
+    their Python floats, parsed back bit for bit."""
+    from surfbridge.service.arrow import json_body
+
+    rng = np.random.default_rng(7)
+    block = rng.normal(size=(5000, 4, 3)) * 10.0 ** rng.integers(-300, 300, size=(5000, 4, 3))
+    payload = {"points": block[:, 0], "du": block[:, 1], "nested": {"normals": block[:, 3]}, "n": 3}
+    assert not payload["points"].flags.c_contiguous
+    text = json_body(payload)
+    assert text == orjson.dumps(
+        {
+            "points": block[:, 0].tolist(),
+            "du": block[:, 1].tolist(),
+            "nested": {"normals": block[:, 3].tolist()},
+            "n": 3,
+        }
+    )
+    back = orjson.loads(text)
+    _same(back["du"], block[:, 1])
+    _same(back["nested"]["normals"], block[:, 3])
