@@ -98,7 +98,8 @@ def run(files: list[str], samples: int, offset: float, repeat: int) -> list[dict
             n_ad = out["artifact_to_definition"]["count"]
             n_da = out["definition_to_artifact"]["count"]
             rows.append({
-                "file": name, "artifact": label, "faces": len(definition.faces), "artifact_faces": out["artifact"]["faces"],
+                "file": name, "artifact": label, "faces": len(definition.faces),
+                "artifact_faces": out["artifact"]["faces"],
                 "seconds": seconds, "points_ad": n_ad, "points_da": n_da, "pps": (n_ad + n_da) / seconds,
                 "max": out["max"], "offset": offset * size if label == "offset" else 0.0,
             })
@@ -112,9 +113,11 @@ def markdown(rows: list[dict[str, Any]], samples: int, repeat: int) -> str:
         f"`{' '.join(['.venv/bin/python', 'bench/compare.py', '--samples', str(samples), '--repeat', str(repeat)])}`"
         f" — `compare_job` whole (limits, the artifact's read by OCCT, both directions), CPU seconds, one thread, "
         f"median of {repeat}; {samples} x {samples} samples per face both ways; the definition is the file's own "
-        "import; \"offset\" is the file's shape offset by OCCT (`PerformBySimple`, 1e-3 x size) and written to STEP.",
+        "import; \"offset\" is the file's shape offset by OCCT (`PerformBySimple`, 1e-3 x size) and written to "
+        "STEP.",
         "",
-        "| file | artifact | faces (def / art) | points art→def | points def→art | CPU s | points/s | max deviation | offset |",
+        "| file | artifact | faces (def / art) | points art→def | points def→art | CPU s | points/s | max deviation"
+        " | offset |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
@@ -126,18 +129,6 @@ def markdown(rows: list[dict[str, Any]], samples: int, repeat: int) -> str:
             f"{r['points_da']:,} | {r['seconds']:.2f} | {r['pps']:,.0f} | {r['max']:.3g} | {r['offset']:.3g} |"
         )
     return "\n".join(lines) + "\n"
-
-
-def write_section(path: Path, text: str) -> None:
-    """Replace (or append) the section ``HEADING`` of ``path``."""
-    doc = path.read_text() if path.is_file() else ""
-    if HEADING + "\n" in doc:
-        start = doc.index(HEADING + "\n")
-        nxt = doc.find("\n## ", start + len(HEADING))
-        doc = doc[:start] + text + (doc[nxt + 1 :] if nxt >= 0 else "")
-    else:
-        doc = doc.rstrip("\n") + "\n\n" + text
-    path.write_text(doc)
 
 
 def main() -> None:
@@ -152,7 +143,10 @@ def main() -> None:
     text = markdown(rows, a.samples, a.repeat)
     print(text)
     if a.out is not None:
-        write_section(a.out, text)
+        sys.path.insert(0, str(ROOT / "bench"))
+        from run_all import replace_section
+
+        replace_section(a.out, HEADING, text)
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ from reference import reference_surface  # noqa: E402  (bench/ is on the path)
 
 from surfbridge.converters.examples import example  # noqa: E402
 from surfbridge.converters.occt.analysis import project_points  # noqa: E402
+from surfbridge.converters.ops import project as _project_module  # noqa: E402
 from surfbridge.converters.ops.project import hierarchy_of, project  # noqa: E402
 from surfbridge.schema import build  # noqa: E402
 
@@ -65,10 +66,16 @@ def points(surface: Any, kind: str, n: int, seed: int) -> np.ndarray:
     return rng.uniform(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo), (n, 3))
 
 
-def _median(fn: Any, repeat: int) -> tuple[float, Any]:
+def _median(fn: Any, repeat: int, cold: bool = True) -> tuple[float, Any]:
+    """Median wall-clock of ``fn``; ``cold``: the per-process table of prepared surfaces emptied before each call
+    (conversion and hierarchy included), else filled by a first untimed call (the search alone)."""
     out = None
     times = []
+    if not cold:
+        out = fn()
     for _ in range(repeat):
+        if cold:
+            _project_module._CACHE.clear()
         t = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t)
@@ -102,12 +109,14 @@ def run(quick: bool, repeat: int = 3, occt_points: int = 2000) -> list[dict[str,
             excess = (occt_d - ours)[worse & np.isfinite(occt_d)]
             for n in counts:
                 sec, r = _median(lambda s=s, n=n, p=pts_all: project(s, p[:n]), repeat)
+                warm, _ = _median(lambda s=s, n=n, p=pts_all: project(s, p[:n]), repeat, cold=False)
                 rows.append(
                     {
                         "surface": name,
                         "points": kind,
                         "count": n,
                         "surfbridge_s": sec,
+                        "cached_s": warm,
                         "hierarchy_s": hier_s,
                         "us_per_point": 1e6 * sec / n,
                         "occt_s": occt_s * n / m,
@@ -119,6 +128,20 @@ def run(quick: bool, repeat: int = 3, occt_points: int = 2000) -> list[dict[str,
                         "method": r.method,
                     }
                 )
+    s = surfaces()["sphere octant"]  # focal points: the centre, where every point of the octant is a foot
+    centre = np.zeros((1000, 3))
+    sec, r = _median(lambda: project(s, centre), repeat)
+    warm, _ = _median(lambda: project(s, centre), repeat, cold=False)
+    assert np.abs(r.distances - 1.0).max() < 1e-12  # the radius
+    occt_s, occt_d = _occt(s, centre[:100])
+    rows.append({
+        "surface": "sphere octant", "points": "centre", "count": 1000, "surfbridge_s": sec, "cached_s": warm,
+        "hierarchy_s": _median(lambda: hierarchy_of(s.to_bspline().patches), repeat)[0],
+        "us_per_point": 1e6 * sec / 1000,
+        "occt_s": occt_s * 10, "occt_measured": 100, "ratio": occt_s * 10 / sec,
+        "occt_farther": int((~(occt_d <= 1.0 + 1e-9)).sum()), "occt_none": int((~np.isfinite(occt_d)).sum()),
+        "occt_max_excess": float(np.nan_to_num(occt_d - 1.0, posinf=0.0).max()), "method": r.method,
+    })
     return rows
 
 
@@ -128,21 +151,23 @@ def section(rows: list[dict[str, Any]], took: float) -> str:
         HEADING,
         "",
         "`project(surface, points)` (global closest points: compiled branch and bound on the exact Bézier pieces,",
-        "then Newton; one thread, median wall-clock, conversion and cell hierarchy included) against OCCT's",
+        "then Newton; one thread, median wall-clock, conversion and cell hierarchy included; `cached s`: the same",
+        "call again in the process, the surface's hierarchy kept by `project.prepared`) against OCCT's",
         "`GeomAPI_ProjectPointOnSurf` one Python call per point (timed on the first points of each set and scaled;",
         "each conversion patch, nearest kept). `OCCT farther` counts, on those points, OCCT's answers farther than",
         "surfbridge's by more than 1e-9 relative (a local minimum, or none found: OCCT answers the orthogonal",
         "projections, so a foot on the boundary of the domain is missed), and the largest excess among the found.",
-        "Command: `.venv/bin/python bench/project.py`.",
+        "`centre`: 1,000 points at the sphere octant's centre (every point of the octant is a foot; distance 1",
+        "checked). Command: `.venv/bin/python bench/project.py`.",
         "",
-        "| surface | points | count | surfbridge s | µs / point | of which hierarchy s | OCCT s (scaled) |"
+        "| surface | points | count | surfbridge s | µs / point | of which hierarchy s | cached s | OCCT s (scaled) |"
         " OCCT / surfbridge | OCCT farther | OCCT max excess |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         lines.append(
             f"| {r['surface']} | {r['points']} | {r['count']:,} | {r['surfbridge_s']:.3f} | {r['us_per_point']:.1f} |"
-            f" {r['hierarchy_s']:.3f} | {r['occt_s']:.2f} | {r['ratio']:.1f} |"
+            f" {r['hierarchy_s']:.3f} | {r['cached_s']:.3f} | {r['occt_s']:.2f} | {r['ratio']:.1f} |"
             f" {r['occt_farther']} / {r['occt_measured']} ({r['occt_none']} none) | {r['occt_max_excess']:.2e} |"
         )
     lines += ["", f"({took:.0f} s for this section)", ""]

@@ -471,7 +471,7 @@ def prepared(surface: Surface) -> Prepared:
             return hit[1]
     out = _prepare(surface)
     try:
-        ref: weakref.ref[Surface] = weakref.ref(surface, lambda r, key=key, forget=_forget: forget(key, r))
+        ref: weakref.ref[Surface] = weakref.ref(surface, _forgetter(key))
     except TypeError:  # a surface that cannot be weakly referenced is not cached
         return out
     with _CACHE_LOCK:
@@ -480,6 +480,16 @@ def prepared(surface: Surface) -> Prepared:
         while len(_CACHE) > PREPARED_CACHE:
             _CACHE.popitem(last=False)
     return out
+
+
+def _forgetter(key: int) -> Any:
+    """The weak reference's callback for ``key`` (``_forget`` bound now: still callable at interpreter exit)."""
+    forget = _forget
+
+    def callback(ref: weakref.ref[Surface]) -> None:
+        forget(key, ref)
+
+    return callback
 
 
 def _forget(
