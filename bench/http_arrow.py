@@ -15,7 +15,14 @@ one that ran the job) on 127.0.0.1 and measures, each a median of ``--repeat`` r
 
 Every answer is checked equal to the library's arrays before it is timed.
 
-Usage: ``.venv/bin/python bench/http_arrow.py [--repeat 5] [--port 8797]``
+``--stages`` also breaks the 1000 x 1000 Arrow grid and the 577 x 577 JSON grid down (medians): the worker's
+stages run in this process with the worker's code (body validated, job run, answer encoded into its file),
+and over HTTP the time to the answer's first byte and the time to read its body, by three clients:
+http.client (the bench's), a raw socket reading into a reused buffer, and ``curl -o /dev/null``. The grid's
+rows always include its times by the raw socket and by curl (the answer read, not decoded), against the
+same library time.
+
+Usage: ``.venv/bin/python bench/http_arrow.py [--repeat 5] [--port 8797] [--stages]``
 """
 
 from __future__ import annotations
@@ -24,6 +31,8 @@ import argparse
 import http.client
 import json
 import os
+import shutil
+import socket
 import statistics
 import subprocess
 import sys
@@ -107,6 +116,100 @@ def _stream(uv: np.ndarray, request: dict[str, Any]) -> bytes:
     return bytes(sink.getvalue().to_pybytes())
 
 
+def _client_times(port: int, body: bytes, headers: dict[str, str], repeat: int) -> dict[str, dict[str, Any]]:
+    """Median (total, first byte, body) in ms of one request by http.client, a raw socket and curl."""
+    head = "".join(f"{k}: {v}\r\n" for k, v in headers.items())
+    request = (
+        f"POST /v1/evaluate HTTP/1.1\r\nHost: 127.0.0.1\r\n{head}Content-Length: {len(body)}\r\n"
+        "Connection: close\r\n\r\n"
+    ).encode() + body
+    buf = bytearray(256 << 20)
+
+    def http_client() -> tuple[float, float]:
+        t0 = time.perf_counter()
+        conn = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+        conn.request("POST", "/v1/evaluate", body=body, headers=headers)
+        r = conn.getresponse()
+        t1 = time.perf_counter()
+        r.read()
+        conn.close()
+        return t1 - t0, time.perf_counter() - t0
+
+    def raw() -> tuple[float, float]:
+        t0 = time.perf_counter()
+        view, n, first = memoryview(buf), 0, 0.0
+        with socket.create_connection(("127.0.0.1", port), timeout=120) as sock:
+            sock.sendall(request)
+            while k := sock.recv_into(view[n:], 4 << 20):
+                first = first or time.perf_counter()
+                n += k
+        return first - t0, time.perf_counter() - t0
+
+    def curl() -> tuple[float, float]:
+        path = Path("/tmp") / f"surfbridge-bench-body-{os.getpid()}"
+        path.write_bytes(body)
+        try:
+            cmd = ["curl", "-s", "-o", "/dev/null", "-w", "%{time_starttransfer} %{time_total}", "--data-binary"]
+            cmd += [f"@{path}", *[x for k, v in headers.items() for x in ("-H", f"{k}: {v}")]]
+            out = subprocess.run([*cmd, f"http://127.0.0.1:{port}/v1/evaluate"], capture_output=True, text=True)
+            first, total = map(float, out.stdout.split())
+        finally:
+            path.unlink()
+        return first, total
+
+    clients: dict[str, Callable[[], tuple[float, float]]] = {"http.client": http_client, "raw socket": raw}
+    if shutil.which("curl"):
+        clients["curl"] = curl
+    out: dict[str, dict[str, Any]] = {}
+    for name, fn in clients.items():
+        fn()
+        runs = [fn() for _ in range(repeat)]
+        first = statistics.median(r[0] for r in runs)
+        total = statistics.median(r[1] for r in runs)
+        out[name] = {
+            "total_ms": total * 1e3,
+            "first_byte_ms": first * 1e3,
+            "body_ms": (total - first) * 1e3,
+            "totals_s": [r[1] for r in runs],
+        }
+    return out
+
+
+def _worker_stages(body: bytes, arrow: bool, repeat: int) -> dict[str, float]:
+    """Median ms of the worker's stages for one evaluate body, in this process with the worker's code."""
+    from surfbridge.service import jobs
+    from surfbridge.service.arrow import AnswerFile, Edge
+    from surfbridge.service.routes.evaluation import EVALUATE_COLUMNS
+    from surfbridge.service.schemas import EvaluateRequest
+    from surfbridge.service.settings import Settings
+
+    settings = Settings()
+    req = EvaluateRequest.model_validate_json(body)
+    kw = {
+        "surface": req.surface,
+        "settings": settings,
+        "params": None,
+        "grid": req.grid.model_dump() if req.grid else None,
+        "derivatives": req.derivatives,
+        "normals": req.normals,
+        "arrow": arrow,
+    }
+    out = jobs._evaluate(kw)
+    if arrow:
+        out.pop("params", None)
+
+    def encode() -> None:
+        ref = Edge(arrow=arrow, files=True).answer(out, EVALUATE_COLUMNS).body
+        if isinstance(ref, AnswerFile):
+            os.unlink(ref.path)
+
+    return {
+        "validate_ms": statistics.median(_times(lambda: EvaluateRequest.model_validate_json(body), repeat)) * 1e3,
+        "job_ms": statistics.median(_times(lambda: jobs._evaluate(kw), repeat)) * 1e3,
+        "encode_into_file_ms": statistics.median(_times(encode, repeat)) * 1e3,
+    }
+
+
 def _serve(port: int) -> subprocess.Popen[bytes]:
     env = {**os.environ, "SURFBRIDGE_WORKERS": "1", "SURFBRIDGE_CHEAP_WORKERS": "0"}
     exe = Path(sys.executable).with_name("surfbridge")
@@ -138,7 +241,7 @@ def _row(name: str, times: list[float], ref: float | None = None, **extra: Any) 
     }
 
 
-def run(repeat: int = 5, port: int = 8797) -> dict[str, Any]:
+def run(repeat: int = 5, port: int = 8797, stages: bool = False) -> dict[str, Any]:
     s = reference_surface()
     spec = s.to_spec()
     (u0, u1), (v0, v1) = s.domain()
@@ -188,6 +291,17 @@ def run(repeat: int = 5, port: int = 8797) -> dict[str, Any]:
         rows.append(
             _row("1000x1000 grid, d1 + normals: HTTP, Arrow answer", _times(grid_arrow, repeat), statistics.median(lib))
         )
+        # the same request by the raw-socket reader and by curl (no decoding): what the client itself costs
+        grid_clients = _client_times(port, grid_body.encode(), arrow_headers, repeat)
+        for client in ("raw socket", "curl"):
+            if client in grid_clients:
+                rows.append(
+                    _row(
+                        f"1000x1000 grid, d1 + normals: HTTP, Arrow answer read by {client}",
+                        grid_clients[client]["totals_s"],
+                        statistics.median(lib),
+                    )
+                )
         # 2. JSON per point, 577 x 577 points (params included)
         json_body = json.dumps({"surface": spec, "grid": {"nu": 577, "nv": 577}}).encode()
         status, data = _post(port, json_body, {"Content-Type": "application/json"})
@@ -233,18 +347,47 @@ def run(repeat: int = 5, port: int = 8797) -> dict[str, Any]:
                 upload_mb=len(upload) / 1e6,
             )
         )
+        breakdown: dict[str, Any] = {}
+        if stages:
+            json_headers = {"Content-Type": "application/json"}
+            breakdown["grid_arrow"] = {
+                "library_ms": statistics.median(lib) * 1e3,
+                "worker": _worker_stages(grid_body.encode(), True, repeat),
+                "clients": grid_clients,
+            }
+            breakdown["json_577"] = {
+                "worker": _worker_stages(json_body, False, repeat),
+                "clients": _client_times(port, json_body, json_headers, repeat),
+            }
     finally:
         proc.terminate()
         proc.wait(timeout=30)
-    return {"rows": rows, "memory": memory}
+    return {"rows": rows, "memory": memory, "stages": breakdown}
+
+
+def rows(quick: bool = False) -> list[dict[str, Any]]:
+    """``run``'s rows and the peak memory as rows, for ``bench/run_all.py`` (``quick``: one repeat)."""
+    out = run(1 if quick else 5)
+    m = out["memory"]
+    mem = [
+        {
+            "workload": f"peak memory, {who}, 10^6-point grid answer in Arrow ({m['answer_mib']:.1f} MiB)",
+            "rss_before_mib": m["rss_before_mib"][who],
+            "peak_mib": m["peak_mib"][who],
+            "peak_over_before_per_answer": m["peak_over_before_mib"][who] / m["answer_mib"],
+        }
+        for who in ("server", "worker")
+    ]
+    return [*out["rows"], *mem]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--port", type=int, default=8797)
+    ap.add_argument("--stages", action="store_true", help="also the stage-by-stage breakdown")
     a = ap.parse_args()
-    out = run(a.repeat, a.port)
+    out = run(a.repeat, a.port, a.stages)
     print(f"{'workload':<70}{'median':>11}{'min':>11}{'max':>11}{'ratio':>9}")
     for r in out["rows"]:
         ratio = f"{r['ratio']:.2f}x" if r["ratio"] else ""
@@ -265,6 +408,17 @@ def main() -> None:
             f"(+{m['peak_over_before_mib'][who]:.0f} MiB = {m['peak_over_before_mib'][who] / m['answer_mib']:.2f}x "
             f"the answer; peak / answer {m['peak_mib'][who] / m['answer_mib']:.2f}x)"
         )
+    for case, parts in out["stages"].items():
+        w = parts["worker"]
+        print(
+            f"{case}: worker validate {w['validate_ms']:.1f} ms, job {w['job_ms']:.0f} ms, "
+            f"encode into the answer file {w['encode_into_file_ms']:.0f} ms"
+        )
+        for client, t in parts["clients"].items():
+            print(
+                f"    {client:<12} total {t['total_ms']:.0f} ms = first byte {t['first_byte_ms']:.0f} ms "
+                f"+ body {t['body_ms']:.0f} ms"
+            )
     print(json.dumps(out, indent=1))
 
 

@@ -5,8 +5,9 @@
 Runs, in this order and in one process tree so that the ratios come from the same run:
 ``bench/evaluate.py`` (surfbridge's evaluator vs OCCT from Python, OCCT in C++ where g++ and OCCT's
 headers are installed, splipy and geomdl from the ``bench`` extra), ``bench/mesh.py`` (the native certified
-mesher vs BRepMesh at the same measured deviation) and ``bench/load.py`` (the service on loopback:
-throughput and p50/p99 latency at concurrency 1, 8 and 32). Each module's ``run(quick)`` returns its
+mesher vs BRepMesh at the same measured deviation), ``bench/load.py`` (the service on loopback:
+throughput and p50/p99 latency at concurrency 1, 8 and 32) and ``bench/http_arrow.py`` (the HTTP edge's
+Arrow and JSON answers against the library). Each module's ``run(quick)`` returns its
 rows; this script writes one section per module into ``docs/benchmarks.md`` (other sections, such as
 the pyramid one written by ``bench/pyramid.py``, are kept) together with the machine and versions.
 BLAS and OpenMP are pinned to one thread (parallelism is by process). ``--quick`` runs smaller
@@ -55,6 +56,13 @@ SECTIONS: dict[str, tuple[str, str]] = {
         "## Service load",
         "`surfbridge serve` on 127.0.0.1 with its worker pool, driven from a second process; bounded request "
         "counts; throughput in requests per second and latency percentiles in milliseconds.",
+    ),
+    "http_arrow": (
+        "## HTTP edge, in the run of every bench",
+        "bench/http_arrow.py's rows (the analysis and the stage-by-stage breakdown are in the section HTTP edge): "
+        "the 1000 × 1000 grid with first derivatives and normals answered in Arrow, the 577 × 577 JSON grid, 10⁶ "
+        "scattered params uploaded in Arrow, against the library in this process; the server's and the worker's "
+        "peak memory for the 10⁶-point answer.",
     ),
 }
 
@@ -198,7 +206,8 @@ def main() -> None:
         heading, about = SECTIONS[name]
         t0 = time.perf_counter()
         print(f"[bench] {name} ...", flush=True)
-        rows = _load(name).run(a.quick)
+        module = _load(name)
+        rows = module.rows(a.quick) if hasattr(module, "rows") else module.run(a.quick)
         if name == "evaluate":
             rows = with_ratios(rows)
         took = time.perf_counter() - t0
