@@ -411,14 +411,20 @@ def _write_all(fd: int, data: Any) -> None:
         view = view[os.write(fd, view) :]
 
 
-def _write_direct(batch: pa.RecordBatch, sources: Mapping[int, np.ndarray]) -> AnswerFile:
+def _write_direct(batch: pa.RecordBatch, sources: Mapping[int, np.ndarray]) -> AnswerFile | None:
     """The IPC stream of ``batch`` written into an answer file: the framing and metadata as the IPC writer
     makes them (laid out first by ``_Layout``), each ``sources`` column copied from the kernel's (strided)
     arrays through one cache-sized block (``_BLOCK_BYTES``) into the file: no full-size copy in memory.
-    (Writing through a mapping of the file is slower: a page fault per fresh page of ``/dev/shm``.)"""
+    (Writing through a mapping of the file is slower: a page fault per fresh page of ``/dev/shm``.)
+
+    None when the IPC writer did not hand every placeholder over as the buffer itself (each exactly once):
+    the caller then writes the stream the ordinary way (never a placeholder's bytes in an answer)."""
     layout = _Layout()
     with pa.PythonFile(layout, mode="w") as sink, pa.ipc.new_stream(sink, batch.schema) as writer:
         writer.write_batch(batch)
+    seen = [p.address for _, p in layout.pieces if isinstance(p, pa.Buffer) and p.address in sources]
+    if len(seen) != len(sources) or set(seen) != set(sources):
+        return None  # a pyarrow whose Python sink receives copies
     block = np.empty(_BLOCK_BYTES // 8)
     path = _answer_path()
     try:
@@ -469,7 +475,9 @@ def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool =
     """
     if files and _direct_bytes(payload, columns) >= FILE_ANSWER_BYTES:
         batch, sources = _batch(payload, columns, direct=True)
-        return _write_direct(batch, sources)
+        written = _write_direct(batch, sources)
+        if written is not None:
+            return written
     batch, _ = _batch(payload, columns)
     if batch.nbytes < FILE_ANSWER_BYTES or not files:
         sink = pa.BufferOutputStream()

@@ -524,3 +524,29 @@ def test_json_of_strided_arrays_equals_the_text_of_their_floats() -> None:
     back = orjson.loads(text)
     _same(back["du"], block[:, 1])
     _same(back["nested"]["normals"], block[:, 3])
+
+
+def test_answer_file_falls_back_when_the_writer_hands_copies(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Were pyarrow's Python sink to receive copies instead of the placeholder buffers, the answer is written
+    the ordinary way: never a placeholder's bytes (zeros) in place of the numbers."""
+    import os
+
+    from surfbridge.service import arrow
+
+    block = np.random.default_rng(11).normal(size=(100_000, 4, 3))
+    payload = {"points": block[:, 0], "normals": block[:, 3], "n": 1}
+    direct = arrow.arrow_body(payload, ("points", "normals"), files=True)
+    original = arrow._Layout.write
+    monkeypatch.setattr(arrow._Layout, "write", lambda self, data: original(self, bytes(memoryview(data))))
+    ref = arrow.arrow_body(payload, ("points", "normals"), files=True)
+    want = arrow.arrow_body(payload, ("points", "normals"), files=False)
+    assert isinstance(direct, arrow.AnswerFile) and isinstance(ref, arrow.AnswerFile)
+    try:
+        for answer in (direct, ref):
+            with open(answer.path, "rb") as fh:
+                assert fh.read() == want
+    finally:
+        os.unlink(direct.path)
+        os.unlink(ref.path)
+    table = pa.ipc.open_stream(want).read_all()
+    _same(_vectors(table, "normals"), block[:, 3])
