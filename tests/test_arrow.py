@@ -510,7 +510,7 @@ def test_json_of_strided_arrays_equals_the_text_of_their_floats() -> None:
 
     rng = np.random.default_rng(7)
     block = rng.normal(size=(5000, 4, 3)) * 10.0 ** rng.integers(-300, 300, size=(5000, 4, 3))
-    payload = {"points": block[:, 0], "du": block[:, 1], "nested": {"normals": block[:, 3]}, "n": 3}
+    payload: dict[str, Any] = {"points": block[:, 0], "du": block[:, 1], "nested": {"normals": block[:, 3]}, "n": 3}
     assert not payload["points"].flags.c_contiguous
     text = json_body(payload)
     assert text == orjson.dumps(
