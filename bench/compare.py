@@ -102,6 +102,7 @@ def run(files: list[str], samples: int, offset: float, repeat: int) -> list[dict
                 "artifact_faces": out["artifact"]["faces"],
                 "seconds": seconds, "points_ad": n_ad, "points_da": n_da, "pps": (n_ad + n_da) / seconds,
                 "max": out["max"], "offset": offset * size if label == "offset" else 0.0,
+                "rms_ad": out["artifact_to_definition"]["rms"], "max_ad": out["artifact_to_definition"]["max"],
             })
             print(rows[-1], file=sys.stderr, flush=True)
     return rows
@@ -114,19 +115,22 @@ def markdown(rows: list[dict[str, Any]], samples: int, repeat: int) -> str:
         f" — `compare_job` whole (limits, the artifact's read by OCCT, both directions), CPU seconds, one thread, "
         f"median of {repeat}; {samples} x {samples} samples per face both ways; the definition is the file's own "
         "import; \"offset\" is the file's shape offset by OCCT (`PerformBySimple`, 1e-3 x size) and written to "
-        "STEP.",
+        "STEP. OCCT's simple offset leaves out the faces it cannot offset (fewer artifact faces): the definition's "
+        "samples on those faces measure to the nearest offset face, so `max deviation` exceeds the offset there, "
+        "while the artifact's points (on the offset faces) measure the offset itself (art→def).",
         "",
         "| file | artifact | faces (def / art) | points art→def | points def→art | CPU s | points/s | max deviation"
-        " | offset |",
-        "|---|---|---|---|---|---|---|---|---|",
+        " | art→def max / rms | offset |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         if r.get("failed"):
-            lines.append(f"| {r['file']} | {r['artifact']} | {r['faces']} | OCCT's offset failed | | | | | |")
+            lines.append(f"| {r['file']} | {r['artifact']} | {r['faces']} | OCCT's offset failed | | | | | | |")
             continue
         lines.append(
             f"| {r['file']} | {r['artifact']} | {r['faces']} / {r['artifact_faces']} | {r['points_ad']:,} | "
-            f"{r['points_da']:,} | {r['seconds']:.2f} | {r['pps']:,.0f} | {r['max']:.3g} | {r['offset']:.3g} |"
+            f"{r['points_da']:,} | {r['seconds']:.2f} | {r['pps']:,.0f} | {r['max']:.3g} | "
+            f"{r['max_ad']:.3g} / {r['rms_ad']:.3g} | {r['offset']:.3g} |"
         )
     return "\n".join(lines) + "\n"
 

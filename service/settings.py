@@ -43,11 +43,11 @@ class Settings:
     max_arrow_response_values: int = 16_000_000
     #: evaluation work of one request: points x (p+1)(q+1) x derivative terms -> 422 too_expensive.
     max_eval_work: int = 500_000_000
-    #: points of one /v1/operations/project request (measured, bench/project.py: 13-150 µs a point wall-clock on
-    #: this 2-core machine under load, 8-36 µs CPU; but a point at a focal point of the surface, such as a
-    #: sphere's centre, keeps every leaf and costs about 50 ms: the limit stays where 20,000 typical points take
-    #: a few seconds, and a request of focal points meets the job deadline, 504).
-    max_project_points: int = 20_000
+    #: points of one /v1/operations/project request (measured, bench/project.py, one run on this 2-core machine
+    #: under load, wall-clock, conversion and hierarchy included: 10^5 points 1.0-2.4 s near the surface,
+    #: 1.2-4.6 s scattered in the box; 10^3 points at a sphere's centre, where every point is a foot, 32 µs a
+    #: point: 100,000 points of any of these stay well inside the job deadline).
+    max_project_points: int = 100_000
     #: /v1/compare: grid values per direction on each face (the definition's, and a B-rep artifact's).
     max_compare_samples: int = 129
     #: /v1/compare: points measured in one direction (the definition's samples; the artifact's samples, or a

@@ -441,6 +441,8 @@ class Prepared:
 
 _CACHE: OrderedDict[int, tuple[weakref.ref[Surface], Prepared]] = OrderedDict()
 _CACHE_LOCK = threading.Lock()
+#: (key, reference) of collected surfaces, noted by the references' callbacks and dropped by ``prepared``.
+_DEAD: list[tuple[int, weakref.ref[Surface]]] = []
 
 
 def _prepare(surface: Surface) -> Prepared:
@@ -465,6 +467,11 @@ def prepared(surface: Surface) -> Prepared:
     address). Surfaces are frozen, so what is derived from one stays valid while it lives."""
     key = id(surface)
     with _CACHE_LOCK:
+        while _DEAD:
+            gone, gone_ref = _DEAD.pop()
+            entry = _CACHE.get(gone)
+            if entry is not None and entry[0] is gone_ref:
+                del _CACHE[gone]
         hit = _CACHE.get(key)
         if hit is not None and hit[0]() is surface:
             _CACHE.move_to_end(key)
@@ -483,26 +490,14 @@ def prepared(surface: Surface) -> Prepared:
 
 
 def _forgetter(key: int) -> Any:
-    """The weak reference's callback for ``key`` (``_forget`` bound now: still callable at interpreter exit)."""
-    forget = _forget
+    """The weak reference's callback for ``key``: it only notes the key (a callback can run inside the table's
+    lock, from a garbage collection there, so it takes no lock); ``prepared`` drops the noted entries."""
+    dead = _DEAD
 
     def callback(ref: weakref.ref[Surface]) -> None:
-        forget(key, ref)
+        dead.append((key, ref))
 
     return callback
-
-
-def _forget(
-    key: int,
-    ref: weakref.ref[Surface],
-    cache: OrderedDict[int, tuple[weakref.ref[Surface], Prepared]] = _CACHE,
-    lock: threading.Lock = _CACHE_LOCK,
-) -> None:
-    """Drop the entry of a collected surface (the table bound at definition: safe at interpreter exit)."""
-    with lock:
-        hit = cache.get(key)
-        if hit is not None and hit[0] is ref:
-            del cache[key]
 
 
 def project(surface: Surface, points: Any, hierarchy: Hierarchy | None = None) -> Projection:
