@@ -92,9 +92,15 @@ def run(files: list[str], samples: int, offset: float, repeat: int) -> list[dict
         arts.append(("offset", off))
         for label, art in arts:
             if art is None:
-                rows.append({"file": name, "artifact": label, "faces": len(definition.faces), "failed": True})
+                rows.append({"file": name, "artifact": label, "faces": len(definition.faces), "failed": True,
+                             "why": "OCCT's offset failed"})
                 continue
-            seconds, out = _timed({**base, "data": art}, repeat)
+            try:
+                seconds, out = _timed({**base, "data": art}, repeat)
+            except Exception as exc:  # noqa: BLE001 - a copy the importer refuses: its row says why
+                rows.append({"file": name, "artifact": label, "faces": len(definition.faces), "failed": True,
+                             "why": f"{type(exc).__name__}: {str(exc)[:120]}"})
+                continue
             n_ad = out["artifact_to_definition"]["count"]
             n_da = out["definition_to_artifact"]["count"]
             rows.append({
@@ -125,7 +131,7 @@ def markdown(rows: list[dict[str, Any]], samples: int, repeat: int) -> str:
     ]
     for r in rows:
         if r.get("failed"):
-            lines.append(f"| {r['file']} | {r['artifact']} | {r['faces']} | OCCT's offset failed | | | | | | |")
+            lines.append(f"| {r['file']} | {r['artifact']} | {r['faces']} | {r['why']} | | | | | | |")
             continue
         lines.append(
             f"| {r['file']} | {r['artifact']} | {r['faces']} / {r['artifact_faces']} | {r['points_ad']:,} | "
