@@ -51,9 +51,10 @@ class Settings:
     #: /v1/compare: grid values per direction on each face (the definition's, and a B-rep artifact's).
     max_compare_samples: int = 129
     #: /v1/compare: points measured in one direction (the definition's samples; the artifact's samples, or a
-    #: mesh's vertices + triangle centroids), counted before any distance (measured: a 160-face STEP file against
-    #: its own import, 15,058 points each way, 27 s on this 2-core machine under load: 20,000 stay inside the
-    #: job deadline).
+    #: mesh's vertices + triangle centroids), counted before any distance (measured, bench/compare.py: a 160-face
+    #: STEP file against its own import, 15,058 points each way, 6.7 s CPU on this 2-core machine under load,
+    #: against an OCCT offset copy 12 s; wall-clock under load is up to 4x that: 20,000 stay inside the job
+    #: deadline, a higher limit would not).
     max_compare_points: int = 20_000
     #: /v1/compare: points of the answer's deviation map (evenly thinned beyond).
     max_compare_map_points: int = 10_000

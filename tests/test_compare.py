@@ -410,3 +410,22 @@ def test_d_hemisphere_against_its_coarse_stl_with_trimesh_as_the_oracle() -> Non
     brute = np.linalg.norm(pairs - np.repeat(grid, len(tris), 0), axis=1).reshape(len(grid), len(tris)).min(axis=1)
     assert np.asarray(out["deviation_map"]["deviation"]) == pytest.approx(brute, abs=1e-12)
     assert out["definition_to_artifact"]["max"] <= 0.02 and out["definition_to_artifact"]["max"] > 1e-4
+
+
+def test_g_an_artifact_occt_fails_on_answers_422_naming_the_file(monkeypatch: pytest.MonkeyPatch) -> None:
+    """OCCT raising while it reads the artifact (as on an offset copy it wrote itself, "Knots interval values too
+    close") is the upload's fault: InvalidInput ``bad_file`` naming ``file``, never the definition's field."""
+    from surfbridge.converters.core.errors import InvalidInput, KernelError
+    from surfbridge.converters.occt import model_read
+
+    spec = _plane()
+    data = _step(spec)
+
+    def failing(*_a: Any, **_k: Any) -> Any:
+        raise KernelError("OCCT Standard_ConstructionError in read_model: BSpline curve: Knots interval values too close")
+
+    monkeypatch.setattr(model_read, "read_model", failing)
+    with pytest.raises(InvalidInput) as err:
+        _job({"surface": spec}, data, "step", samples=5)
+    assert err.value.code == "bad_file" and tuple(err.value.field) == ("file",)
+    assert "Knots interval values too close" in str(err.value)

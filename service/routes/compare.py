@@ -14,7 +14,7 @@ from fastapi import APIRouter, Request
 from pydantic import ValidationError
 
 import surfbridge.converters as converters
-from surfbridge.converters.core.errors import InvalidInput
+from surfbridge.converters.core.errors import InvalidInput, KernelError
 from surfbridge.schema import invalid_input
 
 from ..offload import JobRoute
@@ -148,7 +148,11 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
         }
     else:
         fmt = check_upload(data, fmt, UploadLimits.from_settings(settings))
-        brep = cmp.read_artifact(data, fmt)
+        try:
+            brep = cmp.read_artifact(data, fmt)
+        except KernelError as exc:  # OCCT failing on the artifact is the upload's fault: 422 naming the file
+            raise InvalidInput(f"the {fmt.upper()} file could not be read as trimmed faces: {exc}",
+                               code="bad_file", field=("file",)) from exc
         artifact, info = brep.faces, brep.info
         count = cmp.sample_count(artifact, samples)
         if count > settings.max_compare_points:
