@@ -422,7 +422,8 @@ def test_g_an_artifact_occt_fails_on_answers_422_naming_the_file(monkeypatch: py
     data = _step(spec)
 
     def failing(*_a: Any, **_k: Any) -> Any:
-        raise KernelError("OCCT Standard_ConstructionError in read_model: BSpline curve: Knots interval values too close")
+        raise KernelError("OCCT Standard_ConstructionError in read_model: BSpline curve: Knots interval values "
+                          "too close")
 
     monkeypatch.setattr(model_read, "read_model", failing)
     with pytest.raises(InvalidInput) as err:
