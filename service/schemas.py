@@ -512,7 +512,9 @@ class CompareResponse(BaseModel):
     max: float = Field(description="the larger of the two directions' max")
     artifact_to_definition: DeviationFigures
     definition_to_artifact: DeviationFigures
-    faces: list[CompareFaceFigures] = Field(description="per face of the definition (one, field surface, for a surface)")
+    faces: list[CompareFaceFigures] = Field(
+        description="per face of the definition (one, field surface, for a surface)"
+    )
     deviation_map: CompareMap
     artifact: dict[str, Any] = Field(
         description="what the file holds: format, kind (brep or mesh); bodies, faces, source_types, converted_faces, "
