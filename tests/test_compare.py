@@ -307,14 +307,16 @@ def test_g_bad_inputs_answer_422_naming_the_field(client: TestClient) -> None:
         ({"surface": spec, "format": "stl"}, step, "part.step", "bad_file", "file"),
         ({"surface": spec, "format": "iges"}, step, "part.step", "malformed_iges", "file"),
         ({"surface": spec, "samples": 100_000}, step, "part.step", "too_many_samples", "samples"),
-        ({"surface": spec, "samples": 1}, step, "part.step", "schema_greater_than_equal", "samples"),
-        ({"surface": spec, "tolerance": -1}, step, "part.step", "schema_greater_than", "tolerance"),
-        ({"surface": spec, "format": "dwg"}, step, "part.step", "schema_literal_error", "format"),
+        ({"surface": spec, "samples": 1}, step, "part.step", "schema_greater_than_equal", "request.samples"),
+        ({"surface": spec, "tolerance": -1}, step, "part.step", "schema_greater_than", "request.tolerance"),
+        ({"surface": spec, "format": "dwg"}, step, "part.step", "schema_literal_error", "request.format"),
         ({}, step, "part.step", "surface_or_model", "surface"),
         ({"surface": spec, "model": _model(_plane(), _plane())}, step, "part.step", "surface_or_model", "surface"),
         ({"surface": {"kind": "bezier", "poles": [[[0, 0, 0]]]}}, step, "part.step", "", "surface"),
-        ("{not json", step, "part.step", "", ""),
-        ({"surface": spec, "bogus": 1}, step, "part.step", "", "bogus"),
+        ("{not json", step, "part.step", "schema_json_invalid", "request"),
+        ("", step, "part.step", "schema_json_invalid", "request"),
+        ("[]", step, "part.step", "schema_model_type", "request"),
+        ({"surface": spec, "bogus": 1}, step, "part.step", "", "request.bogus"),
     ]
     for request, data, name, code, field in cases:
         r = _post(client, request, data, name)
@@ -322,6 +324,7 @@ def test_g_bad_inputs_answer_422_naming_the_field(client: TestClient) -> None:
         body = r.json()
         assert body["code"] == code or not code, (code, body)
         assert str(body.get("field", "")).startswith(field), (field, body)
+        assert body.get("field"), body  # every refusal names its field
     # a model whose definition samples exceed max_compare_points
     many = {"surface": spec, "samples": 129}
     with TestClient(create_app(Settings(workers=0, max_compare_points=1000))) as small:
@@ -430,3 +433,16 @@ def test_g_an_artifact_occt_fails_on_answers_422_naming_the_file(monkeypatch: py
         _job({"surface": spec}, data, "step", samples=5)
     assert err.value.code == "bad_file" and tuple(err.value.field) == ("file",)
     assert "Knots interval values too close" in str(err.value)
+
+
+def test_g_a_request_part_over_one_mib_is_read(client: TestClient) -> None:
+    """A ``request`` part of 2 MB (Starlette's default part limit is 1 MiB): read whole, the answer exact."""
+    spec = _plane()
+    delta = 3e-3
+    body = json.dumps({"surface": spec, "samples": 31})
+    text = body[:-1] + " " * (2 * 1024 * 1024 - len(body)) + "}"  # JSON whitespace: the same request
+    assert len(text) == 2 * 1024 * 1024
+    # a plain form field, as ``curl -F 'request=...'`` sends it (a file part has no such limit)
+    r = client.post("/v1/compare", files={"request": (None, text), "file": ("part.step", _step(_moved(spec, 1, 1, delta)))})
+    assert r.status_code == 200, r.text[:300]
+    assert r.json()["artifact_to_definition"]["max"] == pytest.approx(delta * (4 / 9) ** 2, rel=1e-9)

@@ -32,12 +32,14 @@ import numpy as np
 if TYPE_CHECKING:
     from trimesh import Trimesh as Trimesh  # re-exported for the meshers' annotations
 
-__all__ = ["MESHERS", "MESH_FORMATS", "make_mesh", "mesh_file", "vertex_uv", "read_mesh_arrays"]
+__all__ = ["MESHERS", "MESH_FORMATS", "READ_FORMATS", "make_mesh", "mesh_file", "vertex_uv", "read_mesh_arrays"]
 
 #: the values of ``metadata["mesher"]``.
 MESHERS = ("native", "native-trimmed", "brepmesh")
 #: the mesh file formats ``mesh_file`` writes.
 MESH_FORMATS = ("stl", "obj", "glb", "ply")
+#: the mesh file formats ``read_mesh_arrays`` reads (an artifact of ``/v1/compare``).
+READ_FORMATS = ("stl", "obj", "ply")
 
 
 def make_mesh(

@@ -44,7 +44,6 @@ __all__ = [
     "read_artifact",
     "CLUSTER",
     "BOUNDARY_SAMPLES",
-    "MESH_FORMATS",
     "TrimmedFace",
     "TrimmedFaces",
     "Closest",
@@ -71,8 +70,6 @@ GOLDEN_STEPS = 60
 ON_LOOP = 1e-9
 #: (point, item) pairs per block of the vectorised distance computations.
 PAIR_BLOCK = 1 << 20
-#: the mesh formats an artifact may be in (read by trimesh).
-MESH_FORMATS = ("stl", "obj", "ply")
 
 
 # ----------------------------------------------------------------- geometry primitives
@@ -554,11 +551,8 @@ class TriangleMesh:
 
     @staticmethod
     def adapt(mesh: Any) -> TriangleMesh:
-        """A ``trimesh.Trimesh`` (``faces``) or the project's older ``Mesh`` (``triangles``) as a target."""
-        tris = getattr(mesh, "faces", None)
-        if tris is None:
-            tris = mesh.triangles
-        return TriangleMesh.of(mesh.vertices, tris)
+        """A ``trimesh.Trimesh`` (``vertices``, ``faces``) as a target."""
+        return TriangleMesh.of(mesh.vertices, mesh.faces)
 
     def closest(self, points: np.ndarray) -> Closest:
         """The exact closest point of the mesh to each point: the cluster with the nearest box first (its
@@ -616,10 +610,10 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             ``max_points``, checked before any distance).
     """
     from ..core import limits
-    from ..meshing.mesh import read_mesh_arrays
+    from ..meshing.mesh import READ_FORMATS, read_mesh_arrays
 
-    if fmt not in MESH_FORMATS:
-        raise InvalidInput(f"mesh format must be one of {', '.join(MESH_FORMATS)}, got {fmt!r}",
+    if fmt not in READ_FORMATS:
+        raise InvalidInput(f"mesh format must be one of {', '.join(READ_FORMATS)}, got {fmt!r}",
                            code="unknown_format", field=("format",))
     vertices, faces = read_mesh_arrays(data, fmt)
     if vertices.size == 0 or faces.size == 0:
@@ -776,7 +770,7 @@ def compare(
     else:
         asamp = artifact_samples if artifact_samples is not None else sample_faces(artifact, samples)
         apts = asamp.points
-        art_names = [f.field.replace("model.", "artifact.", 1) for f in artifact.faces]
+        art_names = [f.field for f in artifact.faces]
         asamp_spacing = asamp.spacing
     to_def = definition.closest(apts)
     s_ad, s_da = summarize(to_def.distances), summarize(to_art.distances)

@@ -15,6 +15,7 @@ from pydantic import ValidationError
 
 import surfbridge.converters as converters
 from surfbridge.converters.core.errors import InvalidInput, KernelError
+from surfbridge.converters.meshing.mesh import READ_FORMATS
 from surfbridge.schema import invalid_input
 
 from ..offload import JobRoute
@@ -32,7 +33,6 @@ ARTIFACT_FORMATS: dict[str, str] = {
     "step": "step", "stp": "step", "iges": "iges", "igs": "iges", "brep": "brep", "brp": "brep",
     "stl": "stl", "obj": "obj", "ply": "ply",
 }
-_MESHES = ("stl", "obj", "ply")
 
 def sniff_artifact(data: bytes) -> str:
     """The artifact's format from its bytes: PLY (``ply``), ASCII STL (``solid`` ... ``facet``), binary STL (its
@@ -131,7 +131,7 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
     fmt = str(kw["format"])
     artifact: Any
     asamples = None
-    if fmt in _MESHES:
+    if fmt in READ_FORMATS:
         artifact = cmp.read_mesh(data, fmt, settings.max_compare_points)
         info: dict[str, Any] = {
             "format": fmt,
@@ -211,7 +211,7 @@ async def compare(request: Request, s: SettingsDep, pool: PoolDep) -> CompareRes
         raise InvalidInput(
             "send multipart/form-data with 'request' (JSON) and 'file'", code="bad_request", field=("file",)
         )
-    async with request.form(max_files=2, max_fields=10) as form:
+    async with request.form(max_files=2, max_fields=10, max_part_size=s.max_body_bytes) as form:
         upload, part = form.get("file"), form.get("request")
         if part is None:
             raise InvalidInput(
@@ -228,7 +228,8 @@ async def compare(request: Request, s: SettingsDep, pool: PoolDep) -> CompareRes
     try:
         req = CompareRequest.model_validate_json(text)
     except ValidationError as exc:
-        raise invalid_input(exc) from None
+        err = invalid_input(exc)  # the part's own locations, under the part's name
+        raise InvalidInput(err.message, code=err.code, field=("request", *err.field)) from None
     if (req.surface is None) == (req.model is None):
         raise converters.InvalidInput(
             "give exactly one of surface (one surface) or model (bodies of faces)",
