@@ -36,6 +36,8 @@ __all__ = [
     "native_mesh_volume",
     "check_native_mesh",
     "eval_terms",
+    "answer_values",
+    "CURVATURE_VALUES",
     "check_evaluate",
     "check_samples",
     "check_poles",
@@ -153,26 +155,53 @@ def _poles(patches: Sequence[BSplineSurface]) -> int:
 
 
 def eval_terms(derivatives: int, normals: bool) -> int:
-    """Arrays of 3 values returned per point: points, du/dv, duu/duv/dvv, normals."""
-    return 1 + (2 if derivatives >= 1 else 0) + (3 if derivatives >= 2 else 0) + (1 if normals else 0)
+    """Arrays of 3 values returned per point: points, du/dv, duu/duv/dvv, duuu/duuv/duvv/dvvv, normals."""
+    return (
+        1
+        + (2 if derivatives >= 1 else 0)
+        + (3 if derivatives >= 2 else 0)
+        + (4 if derivatives >= 3 else 0)
+        + (1 if normals else 0)
+    )
+
+
+#: numbers per point of the ``curvature`` object: gaussian, mean, k1, k2, dir1 (3), dir2 (3), status, reason.
+CURVATURE_VALUES = 12
+
+
+def answer_values(points: int, derivatives: int, normals: bool, curvature: bool, params: bool) -> int:
+    """The numbers an evaluation answer holds: 3 per returned vector, the curvature object's, and the params
+    (2 a point) when the answer carries them."""
+    per_point = 3 * eval_terms(derivatives, normals) + (CURVATURE_VALUES if curvature else 0) + (2 if params else 0)
+    return points * per_point
 
 
 def check_evaluate(
-    surface: Surface, points: int, derivatives: int, normals: bool, settings: Settings, field: str
+    surface: Surface,
+    points: int,
+    derivatives: int,
+    normals: bool,
+    settings: Settings,
+    field: str,
+    curvature: bool = False,
+    params: bool = True,
 ) -> None:
-    """Refuse an evaluation whose answer or work is over budget.
+    """Refuse an evaluation whose answer or work is over budget: the answer's numbers are counted as it
+    will carry them (``answer_values``), the work at the derivative order the answer needs (curvature needs
+    order 2).
 
     Raises:
         InvalidInput: ``too_expensive`` naming ``params`` or ``grid``.
     """
-    values = points * (3 * eval_terms(derivatives, normals) + 2)
+    values = answer_values(points, derivatives, normals, curvature, params)
     if values > settings.max_response_values:
         raise _too_expensive(
-            f"the answer would hold {values} numbers ({points} points x {eval_terms(derivatives, normals)} "
-            f"vectors), over the limit of {settings.max_response_values}; ask for fewer points or derivatives",
+            f"the answer would hold {values} numbers ({points} points x {values // max(points, 1)} numbers), "
+            f"over the limit of {settings.max_response_values}; ask for fewer points or derivatives",
             (field,),
         )
-    terms = (derivatives + 1) * (derivatives + 2) // 2
+    order = max(derivatives, 2) if curvature else derivatives
+    terms = (order + 1) * (order + 2) // 2
     work = points * _basis_size(_patches(surface)) * terms
     if work > settings.max_eval_work:
         raise _too_expensive(

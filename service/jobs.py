@@ -33,16 +33,18 @@ def _surface(kw: dict[str, Any]) -> Any:
 def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
     s = _surface(kw)
     params, grid = kw.get("params"), kw.get("grid")
-    nder, normals = kw.get("derivatives", 0), kw.get("normals", False)
-    if kw.get("curvature", False):  # curvature costs order 2 and returns about as many numbers as 4 vectors
-        nder, normals = max(nder, 2), True
+    nder, normals, curvature = kw.get("derivatives", 0), kw.get("normals", False), kw.get("curvature", False)
     limits = _settings(kw)
-    if kw.get("arrow", False):  # an Arrow answer's numbers cost 8 bytes each, no text (Settings)
+    arrow = kw.get("arrow", False)
+    if arrow:  # an Arrow answer's numbers cost 8 bytes each, no text (Settings)
         limits = replace(limits, max_response_values=limits.max_arrow_response_values)
-    if params is not None and grid is None:
-        budget.check_evaluate(s, len(params), nder, normals, limits, "params")
+    include = kw.get("include_params")
+    if params is not None and grid is None:  # scattered points always answer their params
+        budget.check_evaluate(s, len(params), nder, normals, limits, "params", curvature, True)
     elif grid is not None and params is None:
-        budget.check_evaluate(s, int(grid["nu"]) * int(grid["nv"]), nder, normals, limits, "grid")
+        points = int(grid["nu"]) * int(grid["nv"])
+        answered = include if include is not None else not arrow
+        budget.check_evaluate(s, points, nder, normals, limits, "grid", curvature, bool(answered))
     return engine.evaluate(
         s,
         kw["settings"],

@@ -36,7 +36,8 @@ class Settings:
     max_triangles: int = 100_000
     #: meshing work: estimated triangles x sqrt((p+1)(q+1)) (BRepMesh slows with the degree).
     max_mesh_work: float = 1_000_000.0
-    #: numbers in one /v1/evaluate answer (points x returned vectors x 3, + params) -> 422 too_expensive.
+    #: numbers in one /v1/evaluate answer (points x (returned vectors x 3 + the curvature object's 12), + params
+    #: when answered) -> 422 too_expensive.
     max_response_values: int = 3_000_000
     #: numbers in one /v1/evaluate answer in Arrow (8 bytes each, no text: 10^6 grid points with first
     #: derivatives and normals are 12 x 10^6) -> 422 too_expensive.
@@ -180,12 +181,13 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     ),
     "max_mesh_work": ("estimated triangles x sqrt((p+1)(q+1)) (BRepMesh slows with the degree)", "422 triangle_budget"),
     "max_response_values": (
-        "numbers in one evaluation answer in JSON: points x (3 per returned vector) + params",
+        "numbers in one evaluation answer in JSON: points x (3 per returned vector, 12 for the curvature "
+        "object) + params when answered",
         "422 too_expensive",
     ),
     "max_arrow_response_values": (
         "numbers in one evaluation answer in Arrow (Accept: application/vnd.apache.arrow.stream; 8 bytes each): "
-        "points x (3 per returned vector), + params when answered",
+        "points x (3 per returned vector, 12 for the curvature object), + params when answered",
         "422 too_expensive",
     ),
     "max_eval_work": (

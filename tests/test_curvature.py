@@ -328,3 +328,30 @@ def test_crosscheck_curvature_over_http(client: TestClient) -> None:
     assert r.status_code == 200, r.text
     c = r.json()["curvature"]
     assert c["passed"] and c["compared"] == r.json()["samples"] and max(c["max_relative"].values()) < 1e-11
+
+
+def _numbers(value: Any) -> int:
+    """The numbers (and strings: the curvature's status and reason) an answer's field holds, null included."""
+    if isinstance(value, list):
+        return sum(_numbers(x) for x in value)
+    return 1
+
+
+@pytest.mark.parametrize(("derivatives", "normals", "curvature"), [(3, True, True), (3, False, False), (1, True, True)])
+def test_the_answer_budget_counts_what_the_answer_carries(derivatives: int, normals: bool, curvature: bool) -> None:
+    """The budget's count of an evaluation answer's numbers is the answer's own count (third derivatives and the
+    curvature object included); a grid that fills the limit exactly is answered, one more row is refused."""
+    from surfbridge.service import budget
+
+    body = {"surface": example("nurbs_wave"), "grid": {"nu": 7, "nv": 5}, "derivatives": derivatives}
+    body.update(normals=normals, curvature=curvature)
+    with TestClient(create_app(Settings(workers=0))) as c:
+        out = c.post("/v1/evaluate", json=body).json()
+    counted = sum(_numbers(v) for k, v in out.items() if k not in {"us", "vs"} and isinstance(v, list))
+    counted += sum(_numbers(v) for v in out.get("curvature", {}).values())
+    assert counted == budget.answer_values(35, derivatives, normals, curvature, True)
+    limit = budget.answer_values(35, derivatives, normals, curvature, True)
+    with TestClient(create_app(Settings(workers=0, max_response_values=limit))) as c:
+        assert c.post("/v1/evaluate", json=body).status_code == 200
+        r = c.post("/v1/evaluate", json={**body, "grid": {"nu": 8, "nv": 5}})
+    assert r.status_code == 422 and (r.json()["code"], r.json()["field"]) == ("too_expensive", "grid"), r.text[:300]

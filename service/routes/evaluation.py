@@ -64,6 +64,7 @@ def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep, edge: EdgeDep)
             "clamp": req.clamp,
             "evaluator": req.evaluator,
             "arrow": edge.arrow,
+            "include_params": req.include_params,
         },
     )
     include = req.include_params if req.include_params is not None else not edge.arrow
