@@ -420,7 +420,10 @@ def compare_curvatures(
         "k2": np.abs(native.k2 - k2_o) / scale,
     }
     where = {"gaussian": ok, "mean": ok, "k1": principal, "k2": principal}
-    worst = {name: float(r[where[name]].max()) if where[name].any() else 0.0 for name, r in rel.items()}
+    # no sample with curvatures on both sides: nothing was compared, never a pass (inf); principal curvatures
+    # of umbilics alone (a sphere) are compared through K and H, so an empty k1/k2 set is no failure
+    nothing = {"gaussian": float("inf"), "mean": float("inf"), "k1": 0.0, "k2": 0.0}
+    worst = {name: float(r[where[name]].max()) if where[name].any() else nothing[name] for name, r in rel.items()}
     tol = CURVATURE_RELATIVE_TOLERANCE
     return CurvatureComparison(
         max_relative=worst,

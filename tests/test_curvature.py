@@ -323,6 +323,22 @@ def test_crosscheck_curvature_check_fails_on_a_wrong_curvature() -> None:
     assert failed == {"curvature_k1"}, failed
 
 
+def test_crosscheck_curvature_check_fails_when_nothing_is_compared() -> None:
+    """An OCCT side that reports every curvature undefined leaves nothing to compare: never a pass."""
+
+    def undefined(patch: Any, u: np.ndarray, v: np.ndarray) -> dict[str, Any]:
+        got = occt_curvatures(patch, u, v)
+        return {**got, "defined": np.zeros(u.size, dtype=bool)}
+
+    rep = _crosscheck(_RATIONAL_BEZIER, undefined)
+    c = rep.curvature
+    assert c is not None and c.compared == 0 and c.degenerate == rep.samples
+    assert not c.passed and not rep.passed
+    failed = {ch.name for ch in rep.checks if not ch.passed}
+    assert failed == {"curvature_gaussian", "curvature_mean"}, failed
+    assert c.reasons == {"OCCT reports the curvature or the normal undefined": rep.samples}
+
+
 def test_crosscheck_curvature_over_http(client: TestClient) -> None:
     r = client.post("/v1/crosscheck", json={"surface": _RATIONAL_BEZIER, "samples": 9, "operations": False})
     assert r.status_code == 200, r.text
