@@ -1901,8 +1901,7 @@ def test_the_pages_evaluations_are_arrow_from_the_service(browser: Session, serv
         method="POST",
     )
     with urllib.request.urlopen(probe, timeout=60) as resp:
-        if not resp.headers.get("content-type", "").startswith(ARROW):
-            pytest.skip("the service does not answer v1/evaluate in Arrow yet (the page falls back to JSON)")
+        assert resp.headers.get("content-type", "").startswith(ARROW), resp.headers  # the service's binary path
     page = browser.page
     seen: list[tuple[str, str, int]] = []
 
@@ -1958,8 +1957,8 @@ def test_the_mesh_is_shaded_by_the_glbs_own_normals_when_it_has_them(browser: Se
     body["mesh"] = {"linear_deflection": deflection, "relative": False}
     status, _, glb = _post(server + "/v1/export/glb", body)
     assert status == 200
-    want = "file" if _glb_has_normals(glb) else "computed"
-    assert page.get_attribute("#view", "data-mesh-normals") == want
+    assert _glb_has_normals(glb)  # the export carries the mesher's normals: they, not three.js's, shade the mesh
+    assert page.get_attribute("#view", "data-mesh-normals") == "file"
 
 
 def test_a_service_answering_json_to_the_arrow_request_is_read_the_same(browser: Session, server: str) -> None:
