@@ -24,12 +24,14 @@ naming ``params`` (or ``body``, ``request``) and the rule.
 from __future__ import annotations
 
 import contextlib
+import errno
+import functools
 import mmap
 import os
 import re
 import secrets
 import tempfile
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Annotated, Any
 
@@ -90,7 +92,8 @@ ARROW_REQUEST_ROUTES = frozenset({"/v1/evaluate"})
 #: not through the worker's pipe (no pickled copy on either side).
 FILE_ANSWER_BYTES = 1 << 20
 
-_JSON_TYPES = ("application/json", "application/problem+json")
+#: the JSON answer's type (``application/problem+json`` is no answer alternative: errors are always problem+json).
+_JSON_TYPE = "application/json"
 
 
 def _ranges(accept: str) -> Iterable[tuple[str, float]]:
@@ -101,34 +104,37 @@ def _ranges(accept: str) -> Iterable[tuple[str, float]]:
             continue
         q = 1.0
         for p in parts[1:]:
-            if p.lower().startswith("q="):
+            key, _, value = p.partition("=")
+            if key.strip().lower() == "q":
                 try:
-                    q = float(p[2:])
+                    q = float(value.strip())
                 except ValueError:
                     q = 0.0
         yield media, q if np.isfinite(q) else 0.0
 
 
-def _quality(accept: str, media: str) -> float:
-    """The q of ``media`` in ``accept``: that of its most specific matching range (0 when none matches)."""
+def _quality(accept: str, media: str) -> tuple[float, int]:
+    """(the q of ``media`` in ``accept``: that of its most specific matching range, or 0 when none matches;
+    that range's position in the header)."""
     kind = media.split("/", 1)[0]
-    best, rank = 0.0, -1
-    for rng, q in _ranges(accept):
+    best, rank, where = 0.0, -1, -1
+    for i, (rng, q) in enumerate(_ranges(accept)):
         r = 2 if rng == media else 1 if rng == f"{kind}/*" else 0 if rng == "*/*" else -1
         if r > rank:
-            best, rank = q, r
-    return best if rank >= 0 else 0.0
+            best, rank, where = q, r, i
+    return (best, where) if rank >= 0 else (0.0, -1)
 
 
 def negotiate(accept: str | None) -> str:
     """The answer format an ``Accept`` header asks for: ``"arrow"`` when it prefers the Arrow stream type to
-    JSON, ``"arrow_only"`` when moreover JSON is not acceptable (a route without Arrow answers 406), else
-    ``"json"`` (no header, ``*/*``, JSON preferred, or neither acceptable: JSON as ever)."""
+    JSON (a higher q, or the same q and listed first), ``"arrow_only"`` when moreover JSON
+    (``application/json``; ``application/problem+json`` is no answer type) is not acceptable (a route without
+    Arrow answers 406), else ``"json"`` (no header, ``*/*``, JSON preferred, or neither acceptable)."""
     if not accept or not accept.strip():
         return "json"
-    arrow = _quality(accept, ARROW_STREAM)
-    json_q = max(_quality(accept, m) for m in _JSON_TYPES)
-    if arrow > json_q:
+    arrow, arrow_at = _quality(accept, ARROW_STREAM)
+    json_q, json_at = _quality(accept, _JSON_TYPE)
+    if arrow > json_q or (arrow == json_q and arrow > 0 and arrow_at < json_at):
         return "arrow" if json_q > 0 else "arrow_only"
     return "json"
 
@@ -152,44 +158,92 @@ class AnswerFile:
     size: int
 
 
-def _answer_dir() -> str:
-    return "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else tempfile.gettempdir()
+#: the free space an answer file leaves in its directory beyond its own size, bytes.
+_FREE_MARGIN = 16 << 20
+#: write failures that mean "no room for the answer file here" (the answer then goes through the pipe).
+_NO_ROOM = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT})
 
 
-_CLEANED: list[bool] = []
+def _answer_dirs() -> list[str]:
+    """Where answer files may go, best first: ``/dev/shm`` when writable, then the temp dir."""
+    shm = "/dev/shm"
+    dirs = [shm] if os.path.isdir(shm) and os.access(shm, os.W_OK) else []
+    return [*dirs, tempfile.gettempdir()]
+
+
+def _free_bytes(directory: str) -> int:
+    try:
+        st = os.statvfs(directory)
+    except OSError:  # pragma: no cover - the directory went away
+        return 0
+    return st.f_bavail * st.f_frsize
+
+
+def _answer_dir(size: int = 0) -> str | None:
+    """The first of ``_answer_dirs`` with room for ``size`` bytes and ``_FREE_MARGIN`` more (``os.statvfs``);
+    None when none has (the answer then goes through the worker's pipe)."""
+    return next((d for d in _answer_dirs() if _free_bytes(d) >= size + _FREE_MARGIN), None)
 
 
 def clean_stale_answers(directory: str | None = None) -> list[str]:
-    """Remove answer files whose server is gone (named ``surfbridge-worker-<server pid>-answer-*``); a worker
-    runs this before its first answer file. Returns the removed paths."""
+    """Remove answer files whose server is gone (named ``surfbridge-worker-<server pid>-answer-*``) from
+    ``directory`` (default: every answer directory); a worker runs this before its first answer file in a
+    directory. Returns the removed paths."""
     from .pool import TEMP_PREFIX, _pid_alive
 
-    base = directory or _answer_dir()
     removed: list[str] = []
-    try:
-        names = os.listdir(base)
-    except OSError:  # pragma: no cover - no such directory
-        return removed
-    for name in names:
-        owner, _, rest = name[len(TEMP_PREFIX) :].partition("-")
-        ours = name.startswith(TEMP_PREFIX) and rest.startswith("answer-") and owner.isdigit()
-        if ours and not _pid_alive(int(owner)):
-            path = os.path.join(base, name)
-            try:
-                os.unlink(path)
-            except OSError:  # pragma: no cover - removed meanwhile
-                continue
-            removed.append(path)
+    for base in [directory] if directory else _answer_dirs():
+        try:
+            names = os.listdir(base)
+        except OSError:  # pragma: no cover - no such directory
+            continue
+        for name in names:
+            owner, _, rest = name[len(TEMP_PREFIX) :].partition("-")
+            ours = name.startswith(TEMP_PREFIX) and rest.startswith("answer-") and owner.isdigit()
+            if ours and not _pid_alive(int(owner)):
+                path = os.path.join(base, name)
+                try:
+                    os.unlink(path)
+                except OSError:  # pragma: no cover - removed meanwhile
+                    continue
+                removed.append(path)
     return removed
 
 
-def _answer_path() -> str:
+@functools.cache
+def _cleaned(directory: str) -> bool:
+    """``clean_stale_answers(directory)`` once per process and directory."""
+    clean_stale_answers(directory)
+    return True
+
+
+def _write_answer(size: int, write: Callable[[int], None]) -> AnswerFile | None:
+    """An answer of ``size`` bytes written by ``write`` (given the open file's descriptor) into a new answer
+    file, in the first directory with room for it (``_answer_dir``). None when there is no room: no
+    directory has it, or the write fails for want of room (ENOSPC, EFBIG, EDQUOT: a full ``/dev/shm``, a
+    quota, a file size limit); the partial file is removed and the caller sends the answer through the pipe.
+    Any other failure removes the file and propagates."""
     from .pool import TEMP_PREFIX
 
-    if not _CLEANED:
-        _CLEANED.append(True)
-        clean_stale_answers()
-    return os.path.join(_answer_dir(), f"{TEMP_PREFIX}{os.getppid()}-answer-{secrets.token_hex(8)}")
+    directory = _answer_dir(size)
+    if directory is None:
+        return None
+    _cleaned(directory)
+    path = os.path.join(directory, f"{TEMP_PREFIX}{os.getppid()}-answer-{secrets.token_hex(8)}")
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        try:
+            write(fd)
+            written = os.fstat(fd).st_size
+        finally:
+            os.close(fd)
+    except BaseException as exc:
+        with contextlib.suppress(OSError):
+            os.unlink(path)
+        if isinstance(exc, OSError) and exc.errno in _NO_ROOM:
+            return None
+        raise
+    return AnswerFile(path, written)
 
 
 # ---------------------------------------------------------------------------------------------- answers
@@ -338,7 +392,7 @@ def _batch(
     With ``direct`` the float64 array columns are not copied into Arrow memory: their values buffers are
     placeholders in an untouched anonymous mapping (never read, no memory committed), and the arrays
     (strided views of the kernel's block as they are) come back by the placeholder's address for
-    ``_write_direct`` to copy straight into the answer file."""
+    ``_write_pieces`` to copy straight into the answer file."""
     checked = _check_finite(dict(payload))
     cols, rest = _split(checked, columns)
     sources: dict[int, np.ndarray] = {}
@@ -401,7 +455,7 @@ class _Layout:
         self.closed = True
 
 
-#: the rows of a column copied at a time into the cache-sized block that ``_write_direct`` writes.
+#: the rows of a column copied at a time into the cache-sized block that ``_write_pieces`` writes.
 _BLOCK_BYTES = 1 << 20
 
 
@@ -411,43 +465,50 @@ def _write_all(fd: int, data: Any) -> None:
         view = view[os.write(fd, view) :]
 
 
-def _write_direct(batch: pa.RecordBatch, sources: Mapping[int, np.ndarray]) -> AnswerFile | None:
-    """The IPC stream of ``batch`` written into an answer file: the framing and metadata as the IPC writer
-    makes them (laid out first by ``_Layout``), each ``sources`` column copied from the kernel's (strided)
-    arrays through one cache-sized block (``_BLOCK_BYTES``) into the file: no full-size copy in memory.
-    (Writing through a mapping of the file is slower: a page fault per fresh page of ``/dev/shm``.)
-
-    None when the IPC writer did not hand every placeholder over as the buffer itself (each exactly once):
-    the caller then writes the stream the ordinary way (never a placeholder's bytes in an answer)."""
+def _layout(batch: pa.RecordBatch, sources: Mapping[int, np.ndarray]) -> _Layout | None:
+    """The IPC stream of ``batch`` as the IPC writer lays it out (``_Layout``); None when the writer did not
+    hand every ``sources`` placeholder over as the buffer itself (each exactly once): the caller then writes
+    the stream the ordinary way (never a placeholder's bytes in an answer)."""
     layout = _Layout()
     with pa.PythonFile(layout, mode="w") as sink, pa.ipc.new_stream(sink, batch.schema) as writer:
         writer.write_batch(batch)
     seen = [p.address for _, p in layout.pieces if isinstance(p, pa.Buffer) and p.address in sources]
     if len(seen) != len(sources) or set(seen) != set(sources):
         return None  # a pyarrow whose Python sink receives copies
+    return layout
+
+
+def _write_pieces(fd: int, layout: _Layout, sources: Mapping[int, np.ndarray]) -> None:
+    """The stream of ``layout`` into ``fd``: the framing and metadata as the IPC writer made them, each
+    ``sources`` column copied from the kernel's (strided) arrays through one cache-sized block
+    (``_BLOCK_BYTES``) into the file: no full-size copy in memory. (Writing through a mapping of the file is
+    slower: a page fault per fresh page of ``/dev/shm``.)"""
     block = np.empty(_BLOCK_BYTES // 8)
-    path = _answer_path()
-    try:
-        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
-        try:
-            for _, piece in layout.pieces:
-                source = sources.get(piece.address) if isinstance(piece, pa.Buffer) else None
-                if source is None:
-                    _write_all(fd, piece)
-                    continue
-                rows = max(1, block.size // max(1, source.size // max(1, len(source))))
-                for start in range(0, len(source), rows):
-                    part = source[start : start + rows]
-                    out = block[: part.size].reshape(part.shape)
-                    np.copyto(out, part)
-                    _write_all(fd, out)
-        finally:
-            os.close(fd)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(path)
-        raise
-    return AnswerFile(path, layout.pos)
+    for _, piece in layout.pieces:
+        source = sources.get(piece.address) if isinstance(piece, pa.Buffer) else None
+        if source is None:
+            _write_all(fd, piece)
+            continue
+        rows = max(1, block.size // max(1, source.size // max(1, len(source))))
+        for start in range(0, len(source), rows):
+            part = source[start : start + rows]
+            out = block[: part.size].reshape(part.shape)
+            np.copyto(out, part)
+            _write_all(fd, out)
+
+
+def _write_stream(fd: int, batch: pa.RecordBatch) -> None:
+    """The IPC stream of ``batch`` into ``fd`` by the IPC writer."""
+    with open(fd, "wb", closefd=False) as fh, pa.PythonFile(fh, mode="w") as sink:
+        with pa.ipc.new_stream(sink, batch.schema) as writer:
+            writer.write_batch(batch)
+
+
+def _stream_bytes(batch: pa.RecordBatch) -> bytes:
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, batch.schema) as writer:
+        writer.write_batch(batch)
+    return sink.getvalue().to_pybytes()
 
 
 def _direct_bytes(payload: Mapping[str, Any], columns: Sequence[str]) -> int:
@@ -467,7 +528,7 @@ def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool =
     """``payload`` as an Arrow IPC stream of one record batch: the fields named in ``columns`` (dotted for a
     nested object's field) as columns, the rest as JSON in the schema metadata (``ANSWER_KEY``). With
     ``files``, from ``FILE_ANSWER_BYTES`` of arrays on, the stream is written straight into a file
-    (``AnswerFile``, ``_write_direct``: each float64 array copied once, from the kernel's memory into the
+    (``AnswerFile``, ``_write_pieces``: each float64 array copied once, from the kernel's memory into the
     file), never held whole in memory.
 
     Raises:
@@ -475,41 +536,26 @@ def arrow_body(payload: Mapping[str, Any], columns: Sequence[str], files: bool =
     """
     if files and _direct_bytes(payload, columns) >= FILE_ANSWER_BYTES:
         batch, sources = _batch(payload, columns, direct=True)
-        written = _write_direct(batch, sources)
-        if written is not None:
-            return written
+        layout = _layout(batch, sources)
+        if layout is not None:
+            written = _write_answer(layout.pos, lambda fd: _write_pieces(fd, layout, sources))
+            if written is not None:
+                return written
+            files = False  # no room for a file: through the pipe
     batch, _ = _batch(payload, columns)
     if batch.nbytes < FILE_ANSWER_BYTES or not files:
-        sink = pa.BufferOutputStream()
-        with pa.ipc.new_stream(sink, batch.schema) as writer:
-            writer.write_batch(batch)
-        return sink.getvalue().to_pybytes()
-    path = _answer_path()
-    try:
-        with pa.OSFile(path, "wb") as fh:
-            with pa.ipc.new_stream(fh, batch.schema) as writer:
-                writer.write_batch(batch)
-            size = int(fh.tell())
-    except BaseException:
-        if os.path.exists(path):
-            os.unlink(path)
-        raise
-    return AnswerFile(path, size)
+        return _stream_bytes(batch)
+    written = _write_answer(batch.nbytes, lambda fd: _write_stream(fd, batch))
+    return written if written is not None else _stream_bytes(batch)
 
 
 def file_body(data: bytes) -> bytes | AnswerFile:
-    """A large encoded answer into a file (``AnswerFile``) for the server to stream; a small one as is."""
+    """A large encoded answer into a file (``AnswerFile``) for the server to stream; a small one, or one
+    there is no room for (``_write_answer``), as is."""
     if len(data) < FILE_ANSWER_BYTES:
         return data
-    path = _answer_path()
-    try:
-        with open(path, "wb") as fh:
-            fh.write(data)
-    except BaseException:
-        if os.path.exists(path):
-            os.unlink(path)
-        raise
-    return AnswerFile(path, len(data))
+    written = _write_answer(len(data), lambda fd: _write_all(fd, data))
+    return written if written is not None else data
 
 
 @dataclass(frozen=True)
@@ -549,13 +595,86 @@ def _bad(message: str, code: str, field: str = "params") -> InvalidInput:
     return InvalidInput(message, code=code, field=(field,))
 
 
-def _read_stream(data: memoryview | bytes, field: str) -> pa.Table:
+def _u(buf: bytes, pos: int, size: int, signed: bool = False) -> int:
+    """A little-endian integer of ``size`` bytes at ``pos`` of a flatbuffer (ValueError when out of range)."""
+    if pos < 0 or pos + size > len(buf):
+        raise ValueError("flatbuffer offset out of range")
+    return int.from_bytes(buf[pos : pos + size], "little", signed=signed)
+
+
+def _fb_field(buf: bytes, table: int, index: int) -> int | None:
+    """The position of field ``index`` of the flatbuffer table at ``table`` (None when absent)."""
+    vtable = table - _u(buf, table, 4, signed=True)
+    slot = 4 + 2 * index
+    if slot + 2 > _u(buf, vtable, 2):
+        return None
+    offset = _u(buf, vtable + slot, 2)
+    return table + offset if offset else None
+
+
+def _fb_table(buf: bytes, table: int, index: int) -> int | None:
+    """The table that field ``index`` (an offset field) of the table at ``table`` points to (None when absent)."""
+    at = _fb_field(buf, table, index)
+    return None if at is None else at + _u(buf, at, 4)
+
+
+#: ``Message.header_type`` values (Arrow's Message.fbs) of the batches a params stream may hold.
+_DICTIONARY_BATCH, _RECORD_BATCH = 2, 3
+
+
+def _batch_header(metadata: bytes) -> tuple[int, bool]:
+    """(rows, compressed) of a record-batch message's flatbuffer metadata: ``Message`` (field 1 the header's
+    type, field 2 the header) -> ``RecordBatch`` (field 0 ``length``, field 3 ``compression``), read before
+    its body is touched. A dictionary batch's own record batch (``DictionaryBatch`` field 1) likewise."""
+    root = _u(metadata, 0, 4)
+    at = _fb_field(metadata, root, 1)
+    kind = _u(metadata, at, 1) if at is not None else 0
+    header = _fb_table(metadata, root, 2)
+    if header is not None and kind == _DICTIONARY_BATCH:
+        header = _fb_table(metadata, header, 1)
+    if header is None or kind not in (_DICTIONARY_BATCH, _RECORD_BATCH):
+        raise ValueError("a batch message without a record batch header")
+    at = _fb_field(metadata, header, 0)
+    rows = _u(metadata, at, 8, signed=True) if at is not None else 0
+    return rows, _fb_field(metadata, header, 3) is not None
+
+
+def _read_stream(data: memoryview | bytes, field: str, max_points: int) -> pa.Table:
+    """An Arrow IPC stream read message by message: each record batch's metadata is read first, and a
+    compressed batch (``compressed_body``) or a stream of more than ``max_points`` rows in all
+    (``too_many_points``) is refused before any body is decompressed or allocated (a small compressed body
+    may stand for gigabytes); dictionary batches are refused (``bad_type``: params are plain doubles)."""
     try:
-        reader = pa.ipc.open_stream(pa.py_buffer(data))
-        table = reader.read_all()
-    except (pa.ArrowInvalid, pa.ArrowException, OSError, ValueError, TypeError) as exc:
+        reader = pa.ipc.MessageReader.open_stream(pa.py_buffer(data))
+        schema = pa.ipc.read_schema(reader.read_next_message())
+        batches: list[pa.RecordBatch] = []
+        rows = 0
+        for message in reader:
+            if message.type != "record batch":
+                if message.type == "dictionary batch":
+                    raise _bad(f"{field}: dictionary-encoded columns are not taken (plain double)", "bad_type", field)
+                raise ValueError(f"unexpected {message.type} message")
+            length, compressed = _batch_header(message.metadata.to_pybytes())
+            if compressed:
+                raise _bad(
+                    f"{field}: compressed Arrow record batches (zstd, lz4) are not taken; send them uncompressed",
+                    "compressed_body",
+                    field,
+                )
+            rows += length
+            if rows > max_points:
+                raise _bad(
+                    f"at most {max_points} parameter pairs per request, got more than {max_points} rows",
+                    "too_many_points",
+                )
+            batch = pa.ipc.read_record_batch(message, schema)
+            batch.validate()
+            batches.append(batch)
+        return pa.Table.from_batches(batches, schema=schema)
+    except InvalidInput:
+        raise
+    except (pa.ArrowInvalid, pa.ArrowException, OSError, ValueError, TypeError, StopIteration) as exc:
         raise _bad(f"{field}: not an Arrow IPC stream ({exc})", "invalid_arrow", field) from None
-    return table
 
 
 def _float_values(col: pa.ChunkedArray, name: str) -> np.ndarray:
@@ -578,6 +697,8 @@ def params_of(table: pa.Table, max_points: int) -> np.ndarray:
         raise _bad(f"at most {max_points} parameter pairs per request, got {table.num_rows}", "too_many_points")
     if "params" in names:
         col = table.column("params")
+        if isinstance(col.type, pa.FixedShapeTensorType) and len(col.type.shape) == 1:
+            col = pa.chunked_array([c.storage for c in col.chunks], type=col.type.storage_type)
         if not pa.types.is_fixed_size_list(col.type) or col.type.list_size not in (2, 3):
             raise _bad(
                 f"params: the column must be fixed_size_list<double>[2] (or [3], barycentric), got {col.type}",
@@ -609,7 +730,7 @@ def params_of(table: pa.Table, max_points: int) -> np.ndarray:
 
 
 _BOUNDARY = re.compile(r'boundary="?([^";]+)"?', re.IGNORECASE)
-_NAME = re.compile(rb'name="([^"]*)"', re.IGNORECASE)
+_NAME = re.compile(rb'(?:^|;)\s*name="([^"]*)"', re.IGNORECASE | re.MULTILINE)
 
 
 def _multipart(body: bytes, content_type: str) -> dict[str, memoryview]:
@@ -646,7 +767,7 @@ def read_request(body: bytes, content_type: str, max_points: int) -> tuple[bytes
     """
     kind = request_kind(content_type)
     if kind == "arrow":
-        table = _read_stream(body, "body")
+        table = _read_stream(body, "body", max_points)
         meta = table.schema.metadata or {}
         raw = meta.get(REQUEST_KEY.encode())
         if raw is None:
@@ -663,7 +784,7 @@ def read_request(body: bytes, content_type: str, max_points: int) -> tuple[bytes
         if "params" not in parts:
             raise _bad("the multipart body has no 'params' part (an Arrow IPC stream)", "missing_part", "params")
         request = bytes(parts["request"])
-        table = _read_stream(parts["params"], "params")
+        table = _read_stream(parts["params"], "params", max_points)
     try:
         spec = orjson.loads(request)
     except orjson.JSONDecodeError as exc:
@@ -716,9 +837,11 @@ def arrow_request_body() -> dict[str, Any]:
                 ARROW_STREAM: {
                     "schema": {
                         **_BINARY,
-                        "description": "an Arrow IPC stream: a 'params' column (fixed_size_list<double>[2]) or "
-                        f"'u' and 'v' double columns; the request without params as JSON in the schema metadata "
-                        f"under {REQUEST_KEY!r}",
+                        "description": "an Arrow IPC stream, uncompressed (zstd or lz4 record batches answer 422 "
+                        "compressed_body): a 'params' column (fixed_size_list<double>[2], or [3] barycentric (u, v, w) "
+                        "for a triangle; a fixed_shape_tensor of shape [2] or [3] is read as its storage) or 'u' and "
+                        "'v' double columns, no nulls, in one or more record batches; the request without params as "
+                        f"JSON in the schema metadata under {REQUEST_KEY!r}",
                     }
                 },
                 "multipart/form-data": {
@@ -727,7 +850,10 @@ def arrow_request_body() -> dict[str, Any]:
                         "required": ["request", "params"],
                         "properties": {
                             "request": {"type": "string", "description": "the request without params (JSON)"},
-                            "params": {**_BINARY, "description": "an Arrow IPC stream with the params column"},
+                            "params": {
+                                **_BINARY,
+                                "description": "an Arrow IPC stream with the params column (as above)",
+                            },
                         },
                     },
                     "encoding": {"request": {"contentType": "application/json"}},

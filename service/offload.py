@@ -26,7 +26,8 @@ from collections.abc import Callable, Coroutine, Iterator
 from typing import Annotated, Any, get_args, get_origin, get_type_hints
 
 from fastapi import Request
-from fastapi.responses import Response, StreamingResponse
+from fastapi.datastructures import DefaultPlaceholder
+from fastapi.responses import JSONResponse, Response, StreamingResponse
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, TypeAdapter, ValidationError
 from pydantic_core import from_json
@@ -298,6 +299,47 @@ def _file_answer(
     return out
 
 
+def _not_acceptable(request: Request, route: APIRoute) -> Response | None:
+    """The 406 (problem+json ``not_acceptable``, naming ``accept``) of a JSON-only route when the request's
+    ``Accept`` takes only Arrow (``service.arrow.negotiate``), else None."""
+    if arrow.negotiate(request.headers.get("accept")) != "arrow_only":
+        return None
+    rid = getattr(request.state, "request_id", None)
+    return problem(
+        406,
+        "Not acceptable",
+        f"{route.path_format} answers JSON only (application/json); Arrow ({arrow.ARROW_STREAM}) is "
+        "for the routes whose answers carry arrays",
+        "not_acceptable",
+        "accept",
+        rid if isinstance(rid, str) else None,
+    )
+
+
+def _json_only_handler(
+    route: APIRoute, handler: Callable[[Request], Coroutine[Any, Any, Response]]
+) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+    """``handler`` (FastAPI's own, of a route served in the server process) behind the 406 check."""
+
+    async def handle(request: Request) -> Response:
+        refused = _not_acceptable(request, route)
+        return refused if refused is not None else await handler(request)
+
+    return handle
+
+
+def _answers_json(path: str, methods: Any, response_class: Any) -> bool:
+    """A POST route served in the server process (an async upload route: ``/v1/import``, ``/v1/compare``)
+    whose answer is FastAPI's JSON (no ``response_class`` of its own: not a file download)."""
+    if isinstance(response_class, DefaultPlaceholder):
+        response_class = response_class.value
+    return (
+        set(methods or ()) == {"POST"}
+        and path not in arrow.ARROW_ROUTES
+        and (response_class is None or (isinstance(response_class, type) and issubclass(response_class, JSONResponse)))
+    )
+
+
 def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Response]]:
     key = route_key(route)
 
@@ -305,17 +347,8 @@ def _handler(route: APIRoute) -> Callable[[Request], Coroutine[Any, Any, Respons
         pool: Pool = request.app.state.pool
         settings: Settings = request.app.state.settings
         accept = request.headers.get("accept")
-        if route.path_format not in arrow.ARROW_ROUTES and arrow.negotiate(accept) == "arrow_only":
-            rid = getattr(request.state, "request_id", None)
-            return problem(
-                406,
-                "Not acceptable",
-                f"{route.path_format} answers JSON only (application/json); Arrow ({arrow.ARROW_STREAM}) is "
-                "for the routes whose answers carry arrays",
-                "not_acceptable",
-                "accept",
-                rid if isinstance(rid, str) else None,
-            )
+        if route.path_format not in arrow.ARROW_ROUTES and (refused := _not_acceptable(request, route)) is not None:
+            return refused
         body = await request.body()
         content_type = request.headers.get("content-type")
         status, media_type, headers, content = await pool.arun(
@@ -353,16 +386,22 @@ NOT_ACCEPTABLE: dict[int | str, dict[str, Any]] = {
 
 class JobRoute(APIRoute):
     """The route class of the geometry routers: a JSON geometry route (a sync POST endpoint with a pydantic body
-    and the pool) is served through a worker (``serve``); any other route is FastAPI's own. A JSON geometry
-    route whose answers have no Arrow form (not in ``service.arrow.ARROW_ROUTES``) lists its 406
-    (``NOT_ACCEPTABLE``) in the OpenAPI document."""
+    and the pool) is served through a worker (``serve``); any other route is FastAPI's own. A JSON route whose
+    answers have no Arrow form (not in ``service.arrow.ARROW_ROUTES``), a geometry route or an upload route
+    answering JSON (``_answers_json``), answers 406 when Arrow is the only acceptable type and lists that
+    406 (``NOT_ACCEPTABLE``) in the OpenAPI document."""
 
     def __init__(self, path: str, endpoint: Callable[..., Any], **kwargs: Any) -> None:
-        if path not in arrow.ARROW_ROUTES and _offloadable_endpoint(endpoint, kwargs.get("methods")):
+        methods = kwargs.get("methods")
+        if path not in arrow.ARROW_ROUTES and (
+            _offloadable_endpoint(endpoint, methods) or _answers_json(path, methods, kwargs.get("response_class"))
+        ):
             kwargs["responses"] = {**(kwargs.get("responses") or {}), **NOT_ACCEPTABLE}
         super().__init__(path, endpoint, **kwargs)
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         if _offloadable(self):
             return _handler(self)
+        if _answers_json(self.path_format, self.methods, self.response_class):
+            return _json_only_handler(self, super().get_route_handler())
         return super().get_route_handler()
