@@ -651,15 +651,15 @@ def _read_stream(data: memoryview | bytes, field: str, max_points: int) -> pa.Ta
         rows = 0
         for message in reader:
             if message.type != "record batch":
-                if message.type == "dictionary batch":
-                    raise _bad(f"{field}: dictionary-encoded columns are not taken (plain double)", "bad_type", field)
+                if message.type in ("dictionary", "dictionary batch"):
+                    raise _bad("params: dictionary-encoded columns are not taken (plain double)", "bad_type")
                 raise ValueError(f"unexpected {message.type} message")
             length, compressed = _batch_header(message.metadata.to_pybytes())
             if compressed:
                 raise _bad(
-                    f"{field}: compressed Arrow record batches (zstd, lz4) are not taken; send them uncompressed",
+                    f"params: compressed Arrow record batches (zstd, lz4) are not taken in the {field}; "
+                    "send them uncompressed",
                     "compressed_body",
-                    field,
                 )
             rows += length
             if rows > max_points:

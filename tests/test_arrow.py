@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import glob
 import json
+import os
 from collections.abc import Iterator
 from typing import Any
 
@@ -550,3 +551,263 @@ def test_answer_file_falls_back_when_the_writer_hands_copies(monkeypatch: pytest
         os.unlink(ref.path)
     table = pa.ipc.open_stream(want).read_all()
     _same(_vectors(table, "normals"), block[:, 3])
+
+
+def _batches_stream(
+    columns: dict[str, pa.Array], request: dict[str, Any] | None, batches: int, compression: str | None = None
+) -> bytes:
+    """``columns`` written ``batches`` times, as record batches of one stream (compressed when asked)."""
+    meta = {REQUEST_KEY: orjson.dumps(request)} if request is not None else None
+    schema = pa.schema([pa.field(k, a.type) for k, a in columns.items()], metadata=meta)
+    sink = pa.BufferOutputStream()
+    options = pa.ipc.IpcWriteOptions(compression=compression)
+    with pa.ipc.new_stream(sink, schema, options=options) as w:
+        for _ in range(batches):
+            w.write_batch(pa.record_batch(list(columns.values()), schema=schema))
+    return bytes(sink.getvalue().to_pybytes())
+
+
+@pytest.mark.parametrize("compression", [None, "zstd", "lz4"])
+def test_batch_header_reads_rows_and_compression_as_pyarrow_does(compression: str | None) -> None:
+    """The flatbuffer reader's (rows, compressed) of each record-batch message equal pyarrow's own batch."""
+    from surfbridge.service.arrow import _batch_header
+
+    rows = [7, 0, 123_457]
+    schema = pa.schema([pa.field("u", pa.float64()), pa.field("v", pa.float64())])
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, schema, options=pa.ipc.IpcWriteOptions(compression=compression)) as w:
+        for n in rows:
+            w.write_batch(pa.record_batch([pa.array(np.arange(n, dtype=float))] * 2, schema=schema))
+    reader = pa.ipc.MessageReader.open_stream(sink.getvalue())
+    assert reader.read_next_message().type == "schema"
+    got = [_batch_header(m.metadata.to_pybytes()) for m in reader]
+    assert got == [(n, compression is not None) for n in rows]
+    assert [b.num_rows for b in pa.ipc.open_stream(sink.getvalue())] == rows
+
+
+def test_compressed_and_oversized_streams_are_refused_before_their_bodies(
+    client: TestClient, spec: dict[str, Any]
+) -> None:
+    """A 10⁶-row zstd or lz4 batch (a body of a few KB standing for 16 MB per batch) answers 422
+    compressed_body naming params, in a body or a multipart part; uncompressed batches summing past
+    max_eval_points answer too_many_points; a dictionary-encoded column bad_type."""
+    request = {"surface": spec}
+    binary = {"Content-Type": ARROW_STREAM}
+    col = _params_column(np.full((1_000_000, 2), 0.5))
+    for compression in ("zstd", "lz4"):
+        bomb = _batches_stream({"params": col}, request, 3, compression)
+        assert len(bomb) < 300_000
+        _problem(client.post("/v1/evaluate", content=bomb, headers=binary), "compressed_body", "params")
+        files = {
+            "request": (None, orjson.dumps(request), "application/json"),
+            "params": ("p.arrows", _batches_stream({"params": col}, None, 1, compression), ARROW_STREAM),
+        }
+        _problem(client.post("/v1/evaluate", files=files), "compressed_body", "params")
+    third = _params_column(np.full((MAX_POINTS // 3 + 1, 2), 0.5))
+    many = _batches_stream({"params": third}, request, 3)
+    _problem(client.post("/v1/evaluate", content=many, headers=binary), "too_many_points", "params")
+    codes = pa.DictionaryArray.from_arrays(pa.array([0, 1, 0], pa.int32()), pa.array([0.25, 0.5]))
+    dictionary = _stream({"u": codes, "v": pa.array([0.1, 0.2, 0.3])}, request)
+    _problem(client.post("/v1/evaluate", content=dictionary, headers=binary), "bad_type", "params")
+
+
+def test_several_batches_and_empty_streams_are_read_as_before(client: TestClient, spec: dict[str, Any]) -> None:
+    """Three record batches of params (and of u, v columns) answer as the JSON request of their rows in order;
+    a stream of no batch answers empty_array."""
+    rng = np.random.default_rng(21)
+    uv = rng.uniform(size=(3 * 777, 2))
+    request = {"surface": spec, "derivatives": 1}
+    js = client.post("/v1/evaluate", json={**request, "params": uv.tolist()})
+    assert js.status_code == 200
+    _same(js.json()["du"], build(spec).evaluate(uv[:, 0], uv[:, 1], 1, False, "auto")["du"])
+    meta = {REQUEST_KEY: orjson.dumps(request)}
+    for columns in (["params"], ["u", "v"]):
+        fields = (
+            [pa.field("params", _params_column(uv).type)]
+            if columns == ["params"]
+            else [pa.field(c, pa.float64()) for c in columns]
+        )
+        schema = pa.schema(fields, metadata=meta)
+        sink = pa.BufferOutputStream()
+        with pa.ipc.new_stream(sink, schema) as w:
+            for part in np.split(uv, 3):
+                arrays = (
+                    [_params_column(part)] if columns == ["params"] else [pa.array(part[:, 0]), pa.array(part[:, 1])]
+                )
+                w.write_batch(pa.record_batch(arrays, schema=schema))
+        r = client.post("/v1/evaluate", content=sink.getvalue().to_pybytes(), headers={"Content-Type": ARROW_STREAM})
+        assert r.content == js.content
+    empty = _batches_stream({"params": _params_column(uv)}, request, 0)
+    _problem(
+        client.post("/v1/evaluate", content=empty, headers={"Content-Type": ARROW_STREAM}), "empty_array", "params"
+    )
+
+
+def test_damaged_streams_are_invalid_input_never_anything_else(spec: dict[str, Any]) -> None:
+    """Every truncation and 400 single-byte corruptions of a three-batch stream are refused as InvalidInput
+    (invalid_arrow and kin) or read to the original params: never another exception."""
+    from surfbridge.converters.core.errors import InvalidInput
+    from surfbridge.service.arrow import read_request
+
+    uv = np.random.default_rng(2).uniform(size=(40, 2))
+    good = _batches_stream({"params": _params_column(uv)}, {"surface": spec}, 3)
+    rng = np.random.default_rng(3)
+    damaged = [good[:i] for i in range(0, len(good), 7)]
+    for _ in range(400):
+        b = bytearray(good)
+        b[int(rng.integers(len(b)))] = int(rng.integers(256))
+        damaged.append(bytes(b))
+    read = refused = 0
+    for body in damaged:
+        try:
+            _, params = read_request(body, ARROW_STREAM, MAX_POINTS)
+        except InvalidInput:
+            refused += 1
+        else:
+            read += 1
+            assert params.shape[1] == 2
+    assert refused > len(damaged) // 4 and read + refused == len(damaged)
+
+
+def test_fixed_shape_tensor_params(client: TestClient, spec: dict[str, Any]) -> None:
+    """A fixed_shape_tensor params column (``FixedShapeTensorArray.from_numpy_ndarray``) answers as the JSON
+    request; a [3] tensor is read as its barycentric rows."""
+    from surfbridge.service.arrow import params_of
+
+    uv = np.random.default_rng(8).uniform(size=(501, 2))
+    request = {"surface": spec}
+    js = client.post("/v1/evaluate", json={**request, "params": uv.tolist()})
+    tensor = pa.FixedShapeTensorArray.from_numpy_ndarray(uv)
+    r = client.post(
+        "/v1/evaluate", content=_stream({"params": tensor}, request), headers={"Content-Type": ARROW_STREAM}
+    )
+    assert js.status_code == 200 and r.content == js.content
+    bary = np.random.default_rng(9).dirichlet([1, 1, 1], size=50)
+    table = pa.table({"params": pa.FixedShapeTensorArray.from_numpy_ndarray(bary)})
+    _same(params_of(table, MAX_POINTS), bary)
+    flat = pa.table({"params": pa.FixedShapeTensorArray.from_numpy_ndarray(np.zeros((4, 2, 2)))})
+    with pytest.raises(Exception) as err:
+        params_of(flat, MAX_POINTS)
+    assert getattr(err.value, "code", None) == "bad_type"
+
+
+def test_multipart_part_names_are_read_from_name_not_filename(client: TestClient, spec: dict[str, Any]) -> None:
+    """``filename="request"; name="params"`` is the params part (the name inside filename= is not the name)."""
+    uv = np.random.default_rng(4).uniform(size=(60, 2))
+    request = {"surface": spec}
+    js = client.post("/v1/evaluate", json={**request, "params": uv.tolist()})
+    stream = _stream({"params": _params_column(uv)}, None)
+    body = (
+        b'--xx\r\nContent-Disposition: form-data; filename="params"; name="request"\r\n\r\n'
+        + orjson.dumps(request)
+        + b'\r\n--xx\r\nContent-Disposition: form-data; filename="request"; name="params"\r\n'
+        b"Content-Type: application/vnd.apache.arrow.stream\r\n\r\n" + stream + b"\r\n--xx--\r\n"
+    )
+    r = client.post("/v1/evaluate", content=body, headers={"Content-Type": "multipart/form-data; boundary=xx"})
+    assert js.status_code == 200 and r.content == js.content
+
+
+def test_accept_ties_order_problem_json_and_spaced_q() -> None:
+    assert negotiate(f"{ARROW_STREAM}, application/json") == "arrow"
+    assert negotiate(f"application/json, {ARROW_STREAM}") == "json"
+    assert negotiate(f"{ARROW_STREAM}, application/problem+json") == "arrow_only"
+    assert negotiate(f"{ARROW_STREAM}; q = 0.5, application/json; q = 0.4") == "arrow"
+    assert negotiate(f"{ARROW_STREAM}; q = 0.4, application/json; q = 0.5") == "json"
+    assert negotiate(f"{ARROW_STREAM}, */*") == "arrow"
+    assert negotiate(f"*/*, {ARROW_STREAM}") == "json"
+    assert negotiate(f"application/json;q=0, {ARROW_STREAM}") == "arrow_only"
+
+
+def test_406_on_the_json_upload_routes(client: TestClient) -> None:
+    """/v1/compare and /v1/import (served in the server process) answer 406 to an Arrow-only Accept and list
+    it in the OpenAPI document; with JSON acceptable they read the body as ever; the mesh upload (a file) does not."""
+    doc = client.get("/openapi.json").json()
+    for path in ("/v1/compare", "/v1/import"):
+        r = client.post(path, content=b"x", headers=ARROW)
+        assert r.status_code == 406 and r.headers["content-type"].startswith("application/problem+json")
+        assert (r.json()["code"], r.json()["field"]) == ("not_acceptable", "accept")
+        assert (
+            client.post(path, content=b"x", headers={"Accept": f"{ARROW_STREAM}, application/json"}).status_code == 422
+        )
+        assert "406" in doc["paths"][path]["post"]["responses"]
+    assert "406" not in doc["paths"]["/v1/ffd/mesh"]["post"]["responses"]
+
+
+def _answer_files() -> set[str]:
+    import tempfile
+
+    return {p for d in ("/dev/shm", tempfile.gettempdir()) for p in glob.glob(f"{d}/surfbridge-worker-*-answer-*")}
+
+
+def test_answer_without_room_for_a_file_goes_through_the_pipe(monkeypatch: pytest.MonkeyPatch) -> None:
+    """No directory with room (statvfs), or a write failing with ENOSPC (direct, ordinary and encoded
+    answers): the answer comes back as the same bytes, no partial file left; another write error propagates
+    and removes its file too."""
+    import errno
+
+    from surfbridge.service import arrow
+
+    block = np.random.default_rng(12).normal(size=(100_000, 4, 3))
+    payload = {"points": block[:, 0], "normals": block[:, 3], "n": 1}
+    want = arrow.arrow_body(payload, ("points", "normals"), files=False)
+    data = b"[" + b"1.5," * 400_000 + b"2]"
+    before = _answer_files()
+    with monkeypatch.context() as m:
+        m.setattr(arrow, "_free_bytes", lambda directory: 0)
+        assert arrow.arrow_body(payload, ("points", "normals"), files=True) == want
+        assert arrow.file_body(data) == data
+    original = arrow._write_all
+    written: list[int] = []
+
+    def full(fd: int, chunk: Any) -> None:
+        if written:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        written.append(1)
+        original(fd, chunk)
+
+    with monkeypatch.context() as m:
+        m.setattr(arrow, "_write_all", full)
+        assert arrow.arrow_body(payload, ("points", "normals"), files=True) == want
+        written[:] = [1]  # the encoded answer is one write: refuse it
+        assert arrow.file_body(data) == data
+    with monkeypatch.context() as m:  # the ordinary IPC writer's path (the direct one not taken)
+        m.setattr(arrow, "_layout", lambda batch, sources: None)
+        m.setattr(arrow, "_write_stream", lambda fd, batch: (os.write(fd, b"x" * 10), full(fd, b""), full(fd, b"")))
+        written.clear()
+        assert arrow.arrow_body(payload, ("points", "normals"), files=True) == want
+
+    def denied(fd: int, chunk: Any) -> None:
+        raise OSError(errno.EIO, "I/O error")
+
+    with monkeypatch.context() as m:
+        m.setattr(arrow, "_write_all", denied)
+        with pytest.raises(OSError):
+            arrow.file_body(data)
+    assert _answer_files() == before
+    table = pa.ipc.open_stream(want).read_all()
+    _same(_vectors(table, "normals"), block[:, 3])
+
+
+def test_answer_past_a_file_size_limit_goes_through_the_pipe(tmp_path: Any) -> None:
+    """Under RLIMIT_FSIZE of 4 MiB (as a small /dev/shm refuses), a 9.6 MB answer comes back as bytes equal to
+    the in-memory stream, and no file is left (a real EFBIG, in a child process)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import resource, signal, glob, tempfile, numpy as np, pyarrow as pa\n"
+        "from surfbridge.service import arrow\n"
+        "signal.signal(signal.SIGXFSZ, signal.SIG_IGN)\n"
+        "resource.setrlimit(resource.RLIMIT_FSIZE, (4 << 20, resource.RLIM_INFINITY))\n"
+        "b = np.random.default_rng(1).normal(size=(200_000, 2, 3))\n"
+        "p = {'points': b[:, 0], 'normals': b[:, 1]}\n"
+        "got = arrow.arrow_body(p, ('points', 'normals'), files=True)\n"
+        "assert isinstance(got, bytes) and got == arrow.arrow_body(p, ('points', 'normals')), type(got)\n"
+        "assert len(got) > 9_000_000\n"
+        "print(len(got))\n"
+    )
+    before = _answer_files()
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert int(out.stdout) > 9_000_000
+    assert _answer_files() == before
