@@ -770,10 +770,14 @@ def test_answer_without_room_for_a_file_goes_through_the_pipe(monkeypatch: pytes
         assert arrow.arrow_body(payload, ("points", "normals"), files=True) == want
         written[:] = [1]  # the encoded answer is one write: refuse it
         assert arrow.file_body(data) == data
+
+    def stream_full(fd: int, batch: pa.RecordBatch) -> None:
+        os.write(fd, b"x" * 10)
+        raise OSError(errno.ENOSPC, "No space left on device")
+
     with monkeypatch.context() as m:  # the ordinary IPC writer's path (the direct one not taken)
         m.setattr(arrow, "_layout", lambda batch, sources: None)
-        m.setattr(arrow, "_write_stream", lambda fd, batch: (os.write(fd, b"x" * 10), full(fd, b""), full(fd, b"")))
-        written.clear()
+        m.setattr(arrow, "_write_stream", stream_full)
         assert arrow.arrow_body(payload, ("points", "normals"), files=True) == want
 
     def denied(fd: int, chunk: Any) -> None:
