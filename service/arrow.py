@@ -18,7 +18,13 @@ body (``Content-Type: application/vnd.apache.arrow.stream``) whose batch has a `
 rest of the request as JSON in the schema metadata under ``surfbridge.request``; or a ``multipart/form-data``
 body with a ``request`` part (that JSON) and a ``params`` part (such a stream, its metadata unused). The
 params are checked with numpy (type, nulls, finite, count), never through pydantic; every fault answers 422
-naming ``params`` (or ``body``, ``request``) and the rule.
+naming ``params`` (or ``body``, ``request``) and the rule. The stream is read message by message
+(``_read_stream``): compressed record batches and more rows than ``max_eval_points`` are refused from each
+batch's flatbuffer metadata, before its body is decompressed or allocated.
+
+*Answer files.* A large answer goes into a file (``_write_answer``) in ``/dev/shm`` or the temp dir, the
+first with room for it (``os.statvfs``); with none, or when the write fails for want of room (ENOSPC, EFBIG,
+EDQUOT), the partial file is removed and the answer goes through the worker's pipe as bytes.
 """
 
 from __future__ import annotations
