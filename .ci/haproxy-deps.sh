@@ -3,4 +3,4 @@
 # downloaded build): install it once.
 set -euo pipefail
 command -v haproxy >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq haproxy >/dev/null; }
-haproxy -v | head -1
+haproxy -v | sed -n 1p  # sed reads it all: head would close the pipe early (SIGPIPE under pipefail)
