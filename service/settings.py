@@ -52,11 +52,21 @@ class Settings:
     #: /v1/compare: grid values per direction on each face (the definition's, and a B-rep artifact's).
     max_compare_samples: int = 129
     #: /v1/compare: points measured in one direction (the definition's samples; the artifact's samples, or a
-    #: mesh's vertices + triangle centroids), counted before any distance (measured, bench/compare.py: a 160-face
-    #: STEP file against its own import, 15,058 points each way, 6.7 s CPU on this 2-core machine under load,
-    #: against an OCCT offset copy 12 s; wall-clock under load is up to 4x that: 20,000 stay inside the job
-    #: deadline, a higher limit would not).
+    #: mesh's vertices + triangle centroids), counted before any distance, each point weighted by the cost of
+    #: the faces it is projected onto (1 for an exact affine conversion, 2 for a triangular patch, 13 for a
+    #: curved-knot approximation: measured 0.22, 0.39 and 2.6-2.8 ms a point). Measured (bench/compare.py): a
+    #: 160-face STEP file against its own import, 15,058 points each way, 6.7 s CPU on this 2-core machine under
+    #: load, against an OCCT offset copy 12 s. Points alone do not bound the time: the faces and the (point,
+    #: face) pairs are bounded by max_compare_faces and max_compare_work.
     max_compare_points: int = 20_000
+    #: /v1/compare: faces whose search structure is built (the definition's + a B-rep artifact's), checked
+    #: before any distance (measured: about 11 ms a bilinear face unloaded; 1,600 faces against an 18,882-point
+    #: OBJ 30 s CPU, 17 s of it the faces' structures; 4,900 faces 108 s under load, +0.8 GB).
+    max_compare_faces: int = 1_000
+    #: /v1/compare: (point, face) pairs of the projections before pruning (the artifact's points x the
+    #: definition's faces + the definition's samples x a B-rep artifact's faces), checked before any distance
+    #: (measured: about 0.2 us a pair, 30 M pairs 6 s CPU besides the faces' structures).
+    max_compare_work: int = 40_000_000
     #: /v1/compare: points of the answer's deviation map (evenly thinned beyond).
     max_compare_map_points: int = 10_000
     #: cross-check samples (the grid merged with the knot lines) OCCT evaluates in one request.
@@ -202,8 +212,19 @@ SETTINGS_DOC: dict[str, tuple[str, str]] = {
     ),
     "max_compare_points": (
         "points of one /v1/compare direction: the definition's samples (faces x samples^2 + loop points), the "
-        "artifact's samples, or a mesh's vertices + triangles, counted before any distance",
+        "artifact's samples, or a mesh's vertices + triangles, counted before any distance, each weighted by "
+        "the cost of the faces it is projected onto (exact affine 1, triangular 2, curved-knot 13)",
         "422 too_many_points (field samples or file)",
+    ),
+    "max_compare_faces": (
+        "faces of one /v1/compare whose search structure is built (the definition's + a B-rep artifact's), "
+        "counted before any distance",
+        "422 too_many_faces (field file)",
+    ),
+    "max_compare_work": (
+        "(point, face) pairs of one /v1/compare before pruning: the artifact's points x the definition's faces "
+        "+ the definition's samples x a B-rep artifact's faces",
+        "422 too_expensive (field file or samples)",
     ),
     "max_compare_map_points": ("points of a /v1/compare deviation map (evenly thinned beyond)", "-"),
     "max_check_points": ("cross-check samples (the grid merged with the knot lines)", "422 too_expensive"),

@@ -443,6 +443,112 @@ def test_g_a_request_part_over_one_mib_is_read(client: TestClient) -> None:
     text = body[:-1] + " " * (2 * 1024 * 1024 - len(body)) + "}"  # JSON whitespace: the same request
     assert len(text) == 2 * 1024 * 1024
     # a plain form field, as ``curl -F 'request=...'`` sends it (a file part has no such limit)
-    r = client.post("/v1/compare", files={"request": (None, text), "file": ("part.step", _step(_moved(spec, 1, 1, delta)))})
+    files: dict[str, Any] = {"request": (None, text), "file": ("part.step", _step(_moved(spec, 1, 1, delta)))}
+    r = client.post("/v1/compare", files=files)
     assert r.status_code == 200, r.text[:300]
     assert r.json()["artifact_to_definition"]["max"] == pytest.approx(delta * (4 / 9) ** 2, rel=1e-9)
+
+
+def _tiles(n: int) -> cmp.TrimmedFaces:
+    """n x n flat bilinear Bézier faces tiling the unit square at z = 0 (face i n + j: [i, i+1] x [j, j+1] / n)."""
+    spec = {"bodies": [{"faces": [
+        {"surface": {"kind": "bezier", "poles": [[[i / n, j / n, 0.0], [i / n, (j + 1) / n, 0.0]],
+                                                 [[(i + 1) / n, j / n, 0.0], [(i + 1) / n, (j + 1) / n, 0.0]]]}}
+        for i in range(n) for j in range(n)]}]}
+    return cmp.faces_of_model(engine.build_model(spec))
+
+
+def test_many_faces_in_blocks_match_the_closed_form(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Points in many blocks of a few faces' candidates (PAIR_BLOCK lowered: 8 blocks, box distances one point at
+    a time) against the closed form of the distance to the tiled unit square: sqrt(z^2 + d_xy^2), d_xy the
+    distance to [0, 1]^2; the foot's face is the tile holding the foot."""
+    monkeypatch.setattr(cmp, "PAIR_BLOCK", 256)
+    n = 12
+    target = _tiles(n)
+    p = np.random.default_rng(11).uniform([-0.5, -0.5, -0.5], [1.5, 1.5, 0.5], size=(2000, 3))
+    got = target.closest(p)
+    dxy = np.linalg.norm(p[:, :2] - np.clip(p[:, :2], 0.0, 1.0), axis=1)
+    assert got.distances == pytest.approx(np.hypot(p[:, 2], dxy), abs=1e-12)
+    foot = np.c_[np.clip(p[:, :2], 0.0, 1.0), np.zeros(len(p))]
+    assert got.feet == pytest.approx(foot, abs=1e-12)
+    ij = np.minimum((foot[:, :2] * n).astype(int), n - 1)
+    i, j = got.faces // n, got.faces % n
+    assert np.all((np.abs(i - ij[:, 0]) <= 1) & (np.abs(j - ij[:, 1]) <= 1))  # on a shared edge, either tile
+    lo_i, lo_j = i / n - 1e-12, j / n - 1e-12
+    assert np.all((foot[:, 0] >= lo_i) & (foot[:, 0] <= (i + 1) / n + 1e-12))
+    assert np.all((foot[:, 1] >= lo_j) & (foot[:, 1] <= (j + 1) / n + 1e-12))
+    assert got.visits is not None and got.visits.min() >= 1 and got.visits.max() <= 9  # pruned, not n^2 visits
+
+
+def _tiles_obj(m: int) -> bytes:
+    """An m x m vertex grid of the unit square at z = 1e-3 as an OBJ (2 (m-1)^2 triangles)."""
+    g = [float(x) for x in np.linspace(0.0, 1.0, m)]
+    lines = [f"v {x!r} {y!r} 0.001" for x in g for y in g]
+    for a in range(m - 1):
+        for b in range(m - 1):
+            v = a * m + b + 1
+            lines += [f"f {v} {v + m} {v + 1}", f"f {v + m} {v + m + 1} {v + 1}"]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def test_g_work_limits_answer_422_before_the_distances(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The faces, the (point, face) pairs and the cost-weighted points are refused before any distance (the
+    projection is never called), naming the field; just within the limits the answer is the closed form."""
+    n, m = 6, 11
+    model = {"bodies": [{"faces": [
+        {"surface": {"kind": "bezier", "poles": [[[i / n, j / n, 0.0], [i / n, (j + 1) / n, 0.0]],
+                                                 [[(i + 1) / n, j / n, 0.0], [(i + 1) / n, (j + 1) / n, 0.0]]]}}
+        for i in range(n) for j in range(n)]}]}
+    obj = _tiles_obj(m)
+    points = m * m + 2 * (m - 1) ** 2  # vertices + triangle centroids
+    pairs = points * n * n
+    from surfbridge.converters.ops import project as proj
+
+    calls: list[int] = []
+    real = proj.project
+
+    def counted(*a: Any, **k: Any) -> Any:
+        calls.append(1)
+        return real(*a, **k)
+
+    monkeypatch.setattr(cmp, "project", counted)
+
+    def refused(**limits: int) -> Any:
+        with pytest.raises(cmp.InvalidInput) as err:
+            compare_job({"model": model, "samples": 3, "format": "obj", "data": obj,
+                         "settings": Settings(workers=0, **limits)})
+        assert not calls
+        return err.value
+
+    e = refused(max_compare_faces=n * n - 1)
+    assert e.code == "too_many_faces" and e.field == ("file",) and f"{n * n} faces" in str(e)
+    e = refused(max_compare_work=pairs - 1)
+    assert e.code == "too_expensive" and e.field == ("file",) and f"{pairs} (point, face) pairs" in str(e)
+    out = compare_job({"model": model, "samples": 3, "format": "obj", "data": obj,
+                       "settings": Settings(workers=0, max_compare_faces=n * n, max_compare_work=pairs)})
+    assert out["artifact_to_definition"]["max"] == pytest.approx(1e-3, rel=1e-12)
+    assert out["definition_to_artifact"]["max"] == pytest.approx(1e-3, rel=1e-12)
+    assert calls
+
+
+def test_g_approximate_conversions_weigh_their_measured_cost() -> None:
+    """A curved-knot surface (searched on its approximation, polished on its own evaluator: 13 x an exact face's
+    cost; a triangular patch's exact but non-affine conversion 2 x) against its own STL: refused before work
+    at points x 13 over max_compare_points, naming the file."""
+    from surfbridge.converters.constructions.triangular import EXAMPLES as TRI
+
+    assert cmp.projection_cost(cmp.faces_of_surface(engine.build_surface(_plane()))) == 1
+    tri = cmp.faces_of_surface(engine.build_surface(TRI["triangular_cubic"][1]()))
+    assert cmp.projection_cost(tri) == cmp.COST_MAPPED == 2
+    spec = example("curved_knot_tv_9_1")
+    s = engine.build_surface(spec)
+    knot = cmp.faces_of_surface(s)
+    assert knot.faces[0].cost == cmp.COST_APPROXIMATE == cmp.projection_cost(knot) == 13
+    stl = engine.export(s, "stl", Settings(), run_check=False).data
+    mesh: Any = trimesh.load(io.BytesIO(stl), file_type="stl", process=False, force="mesh")
+    points = len(mesh.vertices) + len(mesh.faces)
+    with pytest.raises(cmp.InvalidInput) as err:
+        compare_job({"surface": spec, "samples": 5, "format": "stl", "data": stl,
+                     "settings": Settings(workers=0, max_compare_points=13 * points - 1)})
+    assert err.value.code == "too_many_points" and err.value.field == ("file",)
+    assert f"{13 * points} weighted points" in str(err.value)

@@ -54,6 +54,9 @@ __all__ = [
     "faces_of_model",
     "faces_of_surface",
     "sample_faces",
+    "projection_cost",
+    "COST_MAPPED",
+    "COST_APPROXIMATE",
     "summarize",
     "read_mesh",
 ]
@@ -70,6 +73,13 @@ GOLDEN_STEPS = 60
 ON_LOOP = 1e-9
 #: (point, item) pairs per block of the vectorised distance computations.
 PAIR_BLOCK = 1 << 20
+#: a point's projection onto a face whose exact conversion is not affine (a triangular patch: the foot carried
+#: back by a dense-grid search), in projections onto an affine one (measured: 0.39 ms a point against the
+#: compare's 0.22 ms a point, everything included, of an exact B-spline face, bench/compare.py).
+COST_MAPPED = 2
+#: a point's projection onto an approximate conversion (curved knots: searched on the approximation, polished
+#: on the construction's own evaluator; or the dense-grid search): measured 2.6-2.8 ms a point, 13 x 0.22 ms.
+COST_APPROXIMATE = 13
 
 
 # ----------------------------------------------------------------- geometry primitives
@@ -128,6 +138,17 @@ def _box_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ijk,ijk->ij", gap, gap))
 
 
+def _morton(points: np.ndarray) -> np.ndarray:
+    """The indices of points (k, 3) along a Morton order of their coordinates (10 bits per axis)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    q = np.clip(((points - lo) / np.maximum(hi - lo, 1e-300) * 1023).astype(np.int64), 0, 1023)
+    code = np.zeros(points.shape[0], dtype=np.int64)
+    for bit in range(10):
+        for axis in range(3):
+            code |= ((q[:, axis] >> bit) & 1) << (3 * bit + axis)
+    return np.argsort(code, kind="stable")
+
+
 def _placed(points: np.ndarray, placement: np.ndarray | None) -> np.ndarray:
     return points if placement is None else points @ placement[:3, :3].T + placement[:3, 3]
 
@@ -166,6 +187,8 @@ class TrimmedFace:
         placement: the body's 4 x 4 rigid placement, or None.
         lo, hi: the box of the surface's control points, placed (a lower bound of distances to the face).
         name, kind: the face's name and its surface's kind.
+        cost: a point's projection onto the face, in projections onto an exact affine conversion (1;
+            ``COST_MAPPED``, ``COST_APPROXIMATE``).
     """
 
     field: str
@@ -177,6 +200,7 @@ class TrimmedFace:
     hi: np.ndarray
     name: str | None = None
     kind: str = ""
+    cost: int = 1
     _boundary: dict[str, Any] = dataclass_field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
@@ -189,12 +213,16 @@ class TrimmedFace:
             pts = [_curve_uv(c, _curve_params(c, BOUNDARY_SAMPLES))[:-1] for c in chain]
             polys.append(np.concatenate(pts))
         if surface.tensor_domain:
-            poles = np.concatenate([p.poles.reshape(-1, 3) for p in surface.to_bspline().patches])
+            conv = surface.to_bspline()
+            poles = np.concatenate([p.poles.reshape(-1, 3) for p in conv.patches])
+            affine = conv.exact and conv.jacobian is None and conv.inverse_jacobian is None
+            cost = 1 if affine else (COST_MAPPED if conv.exact else COST_APPROXIMATE)
         else:
             poles = surface.control_points()
+            cost = COST_MAPPED
         placed = _placed(poles, placement)
         return cls(face_field, surface, curves, tuple(polys), placement, placed.min(axis=0), placed.max(axis=0),
-                   name, surface.kind)
+                   name, surface.kind, cost)
 
     @property
     def trimmed(self) -> bool:
@@ -393,26 +421,51 @@ class TrimmedFaces:
             return Closest(best, feet, which, params, edge)
         lo = np.stack([f.lo for f in self.faces])
         hi = np.stack([f.hi for f in self.faces])
-        lower = np.concatenate([_box_distance(pts[s : s + 4096], lo, hi) for s in range(0, k, 4096)])
-        upper = self._upper(pts) if len(self.faces) > 1 else np.full(k, np.inf)
-        # per point, the faces nearest box first: round r visits each point's r-th face while that face's box is
-        # nearer than the best distance so far (and than the sampled upper bound); a point whose r-th box is not
-        # nearer is done, as every later box is farther still
-        rank = np.argsort(lower, axis=1, kind="stable")
-        rows = np.arange(k)
-        active = np.ones(k, dtype=bool)
+        nf = lo.shape[0]
+        upper = self._upper(pts) if nf > 1 else np.full(k, np.inf)
         visits = np.zeros(k, dtype=np.int64)
-        for r in range(len(self.faces)):
-            fr = rank[:, r]
-            lr = lower[rows, fr]
-            active &= (lr <= upper) & (lr < best)
+        # points in blocks along a Morton order (a block's points are near each other, so they share their
+        # candidate faces); per block only the (point, face) pairs whose box is within the point's upper bound
+        # are kept, the box distances in sub-blocks of at most PAIR_BLOCK (point, face) pairs
+        order = _morton(pts)
+        block = max(256, min(k, (4 * PAIR_BLOCK) // nf))
+        sub = max(1, PAIR_BLOCK // (4 * nf))
+        for s in range(0, k, block):
+            self._block(order[s : s + block], pts, lo, hi, upper, sub, best, feet, which, params, edge, visits)
+        return Closest(best, feet, which, params, edge, visits)
+
+    def _block(self, idx: np.ndarray, pts: np.ndarray, lo: np.ndarray, hi: np.ndarray, upper: np.ndarray, sub: int,
+               best: np.ndarray, feet: np.ndarray, which: np.ndarray, params: np.ndarray, edge: np.ndarray,
+               visits: np.ndarray) -> None:
+        """``closest`` for the points ``pts[idx]``: per point, its candidate faces (box no farther than its upper
+        bound) nearest box first; round r visits each point's r-th candidate while that box is nearer than the
+        best distance so far (a point whose r-th box is not nearer is done, as every later box is farther)."""
+        n = idx.size
+        rows, cols, lows = [], [], []
+        for t in range(0, n, sub):
+            lb = _box_distance(pts[idx[t : t + sub]], lo, hi)
+            r, c = np.nonzero(lb <= upper[idx[t : t + sub], None])
+            rows.append(r + t)
+            cols.append(c)
+            lows.append(lb[r, c])
+        r, c, low = np.concatenate(rows), np.concatenate(cols), np.concatenate(lows)
+        o = np.lexsort((c, low, r))  # by point, then box distance, then face index
+        r, c, low = r[o], c[o], low[o]
+        count = np.bincount(r, minlength=n)
+        start = np.concatenate([[0], np.cumsum(count)[:-1]])
+        active = count > 0
+        for rnd in range(int(count.max(initial=0))):
+            active &= count > rnd
+            cand = np.flatnonzero(active)
+            j = start[cand] + rnd
+            active[cand] &= low[j] < best[idx[cand]]
             now = np.flatnonzero(active)
             if now.size == 0:
                 break
-            visits[now] += 1
-            for fi in np.unique(fr[now]):
-                self._visit(int(fi), now[fr[now] == fi], pts, best, feet, which, params, edge)
-        return Closest(best, feet, which, params, edge, visits)
+            fr = c[start[now] + rnd]
+            visits[idx[now]] += 1
+            for fi in np.unique(fr):
+                self._visit(int(fi), idx[now[fr == fi]], pts, best, feet, which, params, edge)
 
     def _visit(self, fi: int, sel: np.ndarray, pts: np.ndarray, best: np.ndarray, feet: np.ndarray,
                which: np.ndarray, params: np.ndarray, edge: np.ndarray) -> None:
@@ -478,6 +531,12 @@ class Samples:
     spacing: float
 
 
+def projection_cost(target: TrimmedFaces) -> int:
+    """The largest ``TrimmedFace.cost`` of the target's faces: what a point projected onto it costs, in
+    projections onto an exact affine face (a bound, before work)."""
+    return max((f.cost for f in target.faces), default=1)
+
+
 def sample_count(target: TrimmedFaces, n: int) -> int:
     """Most samples ``sample_faces(target, n)`` returns: n x n per face + n per loop curve (a bound, before work)."""
     return sum(n * n + sum(len(ch) for ch in f.loops) * n for f in target.faces)
@@ -535,14 +594,7 @@ class TriangleMesh:
         """A mesh from any object with ``vertices`` and ``faces`` or ``triangles``, or from the two arrays."""
         v = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
         t = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
-        cen = v[t].mean(axis=1)
-        lo, hi = cen.min(axis=0), cen.max(axis=0)
-        q = np.clip(((cen - lo) / np.maximum(hi - lo, 1e-300) * 1023).astype(np.int64), 0, 1023)
-        code = np.zeros(len(t), dtype=np.int64)
-        for bit in range(10):
-            for axis in range(3):
-                code |= ((q[:, axis] >> bit) & 1) << (3 * bit + axis)
-        order = np.argsort(code, kind="stable")
+        order = _morton(v[t].mean(axis=1))
         tri = t[order]
         m = tri.shape[0]
         pad = (-m) % CLUSTER

@@ -94,6 +94,53 @@ def _too_many(count: int, limit: int, what: str, where: str) -> InvalidInput:
     )
 
 
+def _check_work(definition: Any, artifact: Any, def_points: int, art_points: int, settings: Settings) -> None:
+    """The work limits of the distances, before any: the faces whose search structure is built
+    (``max_compare_faces``), the (point, face) pairs of the projections before pruning (``max_compare_work``)
+    and the points weighted by the cost of the faces they are projected onto (``max_compare_points``).
+
+    Raises:
+        InvalidInput: ``too_many_faces``, ``too_expensive`` or ``too_many_points`` naming ``file`` (the
+            artifact's side) or ``samples`` (the definition's samples against a B-rep artifact's faces).
+    """
+    from surfbridge.converters.ops import compare as cmp
+
+    nd = len(definition.faces)
+    brep = isinstance(artifact, cmp.TrimmedFaces)
+    na = len(artifact.faces) if brep else 0
+    if nd + na > settings.max_compare_faces:
+        raise InvalidInput(
+            f"the definition's {nd} faces and the file's {na}: {nd + na} faces to project onto, over the limit of "
+            f"{settings.max_compare_faces} (max_compare_faces)",
+            code="too_many_faces",
+            field=("file",),
+        )
+    pairs_file, pairs_def = art_points * nd, (def_points * na if brep else 0)
+    if pairs_file + pairs_def > settings.max_compare_work:
+        raise InvalidInput(
+            f"{art_points} points of the file x {nd} faces of the definition"
+            + (f" + {def_points} samples x {na} faces of the file" if brep else "")
+            + f": {pairs_file + pairs_def} (point, face) pairs, over the limit of {settings.max_compare_work} "
+            "(max_compare_work); send a smaller file or lower samples",
+            code="too_expensive",
+            field=("file",) if pairs_file >= pairs_def else ("samples",),
+        )
+    cost = cmp.projection_cost(definition)
+    if art_points * cost > settings.max_compare_points:
+        raise InvalidInput(
+            f"{art_points} points of the file projected onto faces costing {cost} x an exact B-spline face's "
+            f"projection: {art_points * cost} weighted points, over the limit of {settings.max_compare_points} "
+            "(max_compare_points); send a smaller file or lower samples",
+            code="too_many_points",
+            field=("file",),
+        )
+    if brep:
+        cost = cmp.projection_cost(artifact)
+        if def_points * cost > settings.max_compare_points:
+            raise _too_many(def_points * cost, settings.max_compare_points,
+                            f"the definition's samples weighted by the file's faces' cost {cost}", "samples")
+
+
 def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
     """The ``compare`` job (in a worker): the limits first (samples, points, the upload's layout), then the
     artifact read and the distances both ways (``converters.ops.compare.compare``)."""
@@ -165,6 +212,12 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
             "definition_to_artifact": "the definition sampled the same way; each sample projected globally onto the "
             "file's faces (the foot inside the face's loops, else the closest point of the face's boundary)",
         }
+    art_points = (
+        int(artifact.vertices.shape[0] + artifact.triangles.shape[0])
+        if isinstance(artifact, cmp.TriangleMesh)
+        else int(asamples.points.shape[0]) if asamples is not None else 0
+    )
+    _check_work(definition, artifact, wanted, art_points, settings)
     out = cmp.compare(
         definition, artifact, samples, kw.get("tolerance"), size, settings.max_compare_map_points, asamples
     )
