@@ -204,8 +204,14 @@ class TrimmedFace:
     _boundary: dict[str, Any] = dataclass_field(default_factory=dict, repr=False, compare=False)
 
     @classmethod
-    def of(cls, face_field: str, surface: Surface, loops: Sequence[Any], placement: np.ndarray | None,
-           name: str | None = None) -> TrimmedFace:
+    def of(
+        cls,
+        face_field: str,
+        surface: Surface,
+        loops: Sequence[Any],
+        placement: np.ndarray | None,
+        name: str | None = None,
+    ) -> TrimmedFace:
         """A face from its surface, its ``Loop`` objects (outer first; none: the whole domain) and placement."""
         curves = tuple(tuple(loop.curves) for loop in loops)
         polys = []
@@ -221,8 +227,18 @@ class TrimmedFace:
             poles = surface.control_points()
             cost = COST_MAPPED
         placed = _placed(poles, placement)
-        return cls(face_field, surface, curves, tuple(polys), placement, placed.min(axis=0), placed.max(axis=0),
-                   name, surface.kind, cost)
+        return cls(
+            face_field,
+            surface,
+            curves,
+            tuple(polys),
+            placement,
+            placed.min(axis=0),
+            placed.max(axis=0),
+            name,
+            surface.kind,
+            cost,
+        )
 
     @property
     def trimmed(self) -> bool:
@@ -434,9 +450,21 @@ class TrimmedFaces:
             self._block(order[s : s + block], pts, lo, hi, upper, sub, best, feet, which, params, edge, visits)
         return Closest(best, feet, which, params, edge, visits)
 
-    def _block(self, idx: np.ndarray, pts: np.ndarray, lo: np.ndarray, hi: np.ndarray, upper: np.ndarray, sub: int,
-               best: np.ndarray, feet: np.ndarray, which: np.ndarray, params: np.ndarray, edge: np.ndarray,
-               visits: np.ndarray) -> None:
+    def _block(
+        self,
+        idx: np.ndarray,
+        pts: np.ndarray,
+        lo: np.ndarray,
+        hi: np.ndarray,
+        upper: np.ndarray,
+        sub: int,
+        best: np.ndarray,
+        feet: np.ndarray,
+        which: np.ndarray,
+        params: np.ndarray,
+        edge: np.ndarray,
+        visits: np.ndarray,
+    ) -> None:
         """``closest`` for the points ``pts[idx]``: per point, its candidate faces (box no farther than its upper
         bound) nearest box first; round r visits each point's r-th candidate while that box is nearer than the
         best distance so far (a point whose r-th box is not nearer is done, as every later box is farther)."""
@@ -467,8 +495,17 @@ class TrimmedFaces:
             for fi in np.unique(fr):
                 self._visit(int(fi), idx[now[fr == fi]], pts, best, feet, which, params, edge)
 
-    def _visit(self, fi: int, sel: np.ndarray, pts: np.ndarray, best: np.ndarray, feet: np.ndarray,
-               which: np.ndarray, params: np.ndarray, edge: np.ndarray) -> None:
+    def _visit(
+        self,
+        fi: int,
+        sel: np.ndarray,
+        pts: np.ndarray,
+        best: np.ndarray,
+        feet: np.ndarray,
+        which: np.ndarray,
+        params: np.ndarray,
+        edge: np.ndarray,
+    ) -> None:
         """The distances of points ``pts[sel]`` to face ``fi``; the nearer ones update the answers in place."""
         face = self.faces[fi]
         local = _unplaced(pts[sel], face.placement)
@@ -559,8 +596,11 @@ def sample_faces(target: TrimmedFaces, n: int) -> Samples:
         grid = face.points(uv)
         if s.tensor_domain and n > 1:
             g = grid.reshape(n, n, 3)
-            spacing = max(spacing, float(np.linalg.norm(np.diff(g, axis=0), axis=2).max()),
-                          float(np.linalg.norm(np.diff(g, axis=1), axis=2).max()))
+            spacing = max(
+                spacing,
+                float(np.linalg.norm(np.diff(g, axis=0), axis=2).max()),
+                float(np.linalg.norm(np.diff(g, axis=1), axis=2).max()),
+            )
         keep = face.inside(uv)
         pts.append(grid[keep])
         uvs.append(uv[keep])
@@ -627,13 +667,26 @@ class TriangleMesh:
             cand_r, cand_c = cand_r[keep], cand_c[keep]
             block = max(1, PAIR_BLOCK // CLUSTER)
             for b in range(0, cand_r.size, block):
-                self._pairs(p, cand_r[b : b + block], cand_c[b : b + block], best[s : s + step],
-                            feet[s : s + step], which[s : s + step])
+                self._pairs(
+                    p,
+                    cand_r[b : b + block],
+                    cand_c[b : b + block],
+                    best[s : s + step],
+                    feet[s : s + step],
+                    which[s : s + step],
+                )
         tri = np.where(which >= 0, self.order[np.clip(which, 0, max(0, m - 1))], -1)
         return Closest(best, feet, tri, np.full((k, 2), np.nan), np.zeros(k, dtype=bool))
 
-    def _pairs(self, p: np.ndarray, rows: np.ndarray, clusters: np.ndarray, best: np.ndarray, feet: np.ndarray,
-               which: np.ndarray) -> None:
+    def _pairs(
+        self,
+        p: np.ndarray,
+        rows: np.ndarray,
+        clusters: np.ndarray,
+        best: np.ndarray,
+        feet: np.ndarray,
+        which: np.ndarray,
+    ) -> None:
         """Exact distances of points ``p[rows]`` to every triangle of ``clusters`` (one per row); updates in place."""
         m = self.triangles.shape[0]
         ti = (clusters[:, None] * CLUSTER + np.arange(CLUSTER)[None, :]).ravel()
@@ -665,8 +718,11 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
     from ..meshing.mesh import READ_FORMATS, read_mesh_arrays
 
     if fmt not in READ_FORMATS:
-        raise InvalidInput(f"mesh format must be one of {', '.join(READ_FORMATS)}, got {fmt!r}",
-                           code="unknown_format", field=("format",))
+        raise InvalidInput(
+            f"mesh format must be one of {', '.join(READ_FORMATS)}, got {fmt!r}",
+            code="unknown_format",
+            field=("format",),
+        )
     vertices, faces = read_mesh_arrays(data, fmt)
     if vertices.size == 0 or faces.size == 0:
         raise InvalidInput(f"the {fmt.upper()} file holds no triangle", code="bad_file", field=("file",))
@@ -675,15 +731,21 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             f"the mesh has {vertices.shape[0]} vertices and {faces.shape[0]} triangles: "
             f"{vertices.shape[0] + faces.shape[0]} "
             f"points to compare (vertices + triangle centroids), over the limit of {max_points} (max_compare_points)",
-            code="too_many_points", field=("file",))
+            code="too_many_points",
+            field=("file",),
+        )
     if not np.all(np.isfinite(vertices)):
         raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
     if np.abs(vertices).max() > limits.MAX_COORDINATE:
-        raise InvalidInput(f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
-                           code="coordinate_too_large", field=("file",))
+        raise InvalidInput(
+            f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
+            code="coordinate_too_large",
+            field=("file",),
+        )
     if faces.min() < 0 or faces.max() >= vertices.shape[0]:
-        raise InvalidInput(f"a triangle refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file",
-                           field=("file",))
+        raise InvalidInput(
+            f"a triangle refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file", field=("file",)
+        )
     return TriangleMesh.of(vertices, faces)
 
 
@@ -832,17 +894,19 @@ def compare(
         d = summarize(to_art.distances[dsamp.faces == i])
         both = np.concatenate([to_def.distances[to_def.faces == i], to_art.distances[dsamp.faces == i]])
         al = summarize(both)
-        faces.append({
-            "field": f.field,
-            "name": f.name,
-            "kind": f.kind,
-            "max": al.max,
-            "rms": al.rms,
-            "count": al.count,
-            "passed": al.max <= tol,
-            "artifact_to_definition": a.to_dict(),
-            "definition_to_artifact": d.to_dict(),
-        })
+        faces.append(
+            {
+                "field": f.field,
+                "name": f.name,
+                "kind": f.kind,
+                "max": al.max,
+                "rms": al.rms,
+                "count": al.count,
+                "passed": al.max <= tol,
+                "artifact_to_definition": a.to_dict(),
+                "definition_to_artifact": d.to_dict(),
+            }
+        )
     art_at = _at(apts, to_def, s_ad.argmax, names)
     def_at = _at(dsamp.points, to_art, s_da.argmax, art_names)
     if s_da.argmax >= 0:

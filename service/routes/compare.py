@@ -30,9 +30,17 @@ router = APIRouter(route_class=JobRoute)
 
 #: the artifact formats, with the file extensions that name them.
 ARTIFACT_FORMATS: dict[str, str] = {
-    "step": "step", "stp": "step", "iges": "iges", "igs": "iges", "brep": "brep", "brp": "brep",
-    "stl": "stl", "obj": "obj", "ply": "ply",
+    "step": "step",
+    "stp": "step",
+    "iges": "iges",
+    "igs": "iges",
+    "brep": "brep",
+    "brp": "brep",
+    "stl": "stl",
+    "obj": "obj",
+    "ply": "ply",
 }
+
 
 def sniff_artifact(data: bytes) -> str:
     """The artifact's format from its bytes: PLY (``ply``), ASCII STL (``solid`` ... ``facet``), binary STL (its
@@ -137,8 +145,12 @@ def _check_work(definition: Any, artifact: Any, def_points: int, art_points: int
     if brep:
         cost = cmp.projection_cost(artifact)
         if def_points * cost > settings.max_compare_points:
-            raise _too_many(def_points * cost, settings.max_compare_points,
-                            f"the definition's samples weighted by the file's faces' cost {cost}", "samples")
+            raise _too_many(
+                def_points * cost,
+                settings.max_compare_points,
+                f"the definition's samples weighted by the file's faces' cost {cost}",
+                "samples",
+            )
 
 
 def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
@@ -198,8 +210,9 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
         try:
             brep = cmp.read_artifact(data, fmt)
         except KernelError as exc:  # OCCT failing on the artifact is the upload's fault: 422 naming the file
-            raise InvalidInput(f"the {fmt.upper()} file could not be read as trimmed faces: {exc}",
-                               code="bad_file", field=("file",)) from exc
+            raise InvalidInput(
+                f"the {fmt.upper()} file could not be read as trimmed faces: {exc}", code="bad_file", field=("file",)
+            ) from exc
         artifact, info = brep.faces, brep.info
         count = cmp.sample_count(artifact, samples)
         if count > settings.max_compare_points:
@@ -212,11 +225,10 @@ def compare_job(kw: dict[str, Any]) -> dict[str, Any]:
             "definition_to_artifact": "the definition sampled the same way; each sample projected globally onto the "
             "file's faces (the foot inside the face's loops, else the closest point of the face's boundary)",
         }
-    art_points = (
-        int(artifact.vertices.shape[0] + artifact.triangles.shape[0])
-        if isinstance(artifact, cmp.TriangleMesh)
-        else int(asamples.points.shape[0]) if asamples is not None else 0
-    )
+    if isinstance(artifact, cmp.TriangleMesh):
+        art_points = int(artifact.vertices.shape[0] + artifact.triangles.shape[0])
+    else:
+        art_points = int(asamples.points.shape[0]) if asamples is not None else 0
     _check_work(definition, artifact, wanted, art_points, settings)
     out = cmp.compare(
         definition, artifact, samples, kw.get("tolerance"), size, settings.max_compare_map_points, asamples
@@ -274,8 +286,9 @@ async def compare(request: Request, s: SettingsDep, pool: PoolDep) -> CompareRes
             )
         text = part if isinstance(part, str) else (await part.read()).decode("utf-8", errors="replace")
         if upload is None or isinstance(upload, str):
-            raise InvalidInput("multipart field 'file' (the artifact) is required", code="missing_field",
-                               field=("file",))
+            raise InvalidInput(
+                "multipart field 'file' (the artifact) is required", code="missing_field", field=("file",)
+            )
         data = await upload.read()
         name = upload.filename or ""
     try:
