@@ -405,3 +405,28 @@ def test_bad_input_over_http(client: TestClient) -> None:
         r = small.post("/v1/operations/project", json={"surface": sphere, "points": [[0.0, 0.0, 2.0]] * 4})
         assert r.status_code == 422 and r.json()["code"] == "too_many_points", r.text
         assert "points" in str(r.json()["field"]), r.text
+
+
+def test_kept_searches_are_bounded_in_bytes(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The per-process table of prepared searches holds at most ``PREPARED_CACHE_BYTES`` of arrays: the least
+    recently used are dropped first, the same object is served from the table, and a search larger than the
+    whole budget is built but not kept; the answers are the same either way."""
+    from surfbridge.converters.ops import project as pj
+
+    surfaces = [build(SPECS["random_nurbs_1"]) for _ in range(4)]
+    one = pj.prepared(surfaces[0]).nbytes()
+    assert one > 0
+    monkeypatch.setattr(pj, "PREPARED_CACHE_BYTES", 2 * one + one // 2)  # room for two
+    monkeypatch.setattr(pj, "_CACHE", pj.OrderedDict())
+    kept = [pj.prepared(s) for s in surfaces]
+    held = list(pj._CACHE.values())
+    assert len(held) == 2 and sum(e[2] for e in held) <= pj.PREPARED_CACHE_BYTES
+    assert [e[1] for e in held] == kept[2:]  # the two most recent
+    assert pj.prepared(surfaces[3]) is kept[3]  # served from the table
+    monkeypatch.setattr(pj, "PREPARED_CACHE_BYTES", one - 1)  # too large to keep at all
+    monkeypatch.setattr(pj, "_CACHE", pj.OrderedDict())
+    fresh = build(SPECS["random_nurbs_1"])
+    assert pj.prepared(fresh) is not pj.prepared(fresh) and len(pj._CACHE) == 0
+    pts = np.array([[0.3, 0.2, 1.0], [2.0, -1.0, 0.5]])
+    a, b = pj.project(fresh, pts), pj.project(surfaces[0], pts)
+    assert np.array_equal(a.distances, b.distances)

@@ -37,6 +37,7 @@ starts then Gauss-Newton (``method == "sampled"``, ``reason`` = ``SAMPLED_REASON
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import weakref
 from collections import OrderedDict
@@ -61,6 +62,7 @@ __all__ = [
     "hierarchy_of",
     "prepared",
     "PREPARED_CACHE",
+    "PREPARED_CACHE_BYTES",
     "LEVELS",
     "TOP_CELLS",
     "STARTS",
@@ -100,6 +102,9 @@ LEAF_NET_POLES = 1 << 21
 CHUNK = 4096
 #: surfaces whose conversion and cell hierarchy are kept per process (least recently used dropped beyond).
 PREPARED_CACHE = 512
+#: bytes of arrays the kept searches may hold in all (a bicubic face's is about 3.2 MB: 512 of them would be
+#: 1.6 GB, near a worker's memory limit); least recently used dropped beyond, a larger one alone not kept.
+PREPARED_CACHE_BYTES = 256 * 1024 * 1024
 
 
 @dataclass(frozen=True)
@@ -438,8 +443,27 @@ class Prepared:
     flat: _Flat | None
     size: float
 
+    def nbytes(self) -> int:
+        """Bytes of the arrays held by the search (the hierarchy and its flattened levels)."""
+        return _array_bytes((self.hierarchy, self.flat, self.inverse))
 
-_CACHE: OrderedDict[int, tuple[weakref.ref[Surface], Prepared]] = OrderedDict()
+
+def _array_bytes(obj: Any, depth: int = 0) -> int:
+    """Bytes of the numpy arrays in ``obj``: arrays, dataclasses, lists, tuples and dicts of them."""
+    if isinstance(obj, np.ndarray):
+        return int(obj.nbytes)
+    if depth > 6 or obj is None:
+        return 0
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return sum(_array_bytes(getattr(obj, f.name), depth + 1) for f in dataclasses.fields(obj))
+    if isinstance(obj, (list, tuple)):
+        return sum(_array_bytes(x, depth + 1) for x in obj)
+    if isinstance(obj, dict):
+        return sum(_array_bytes(x, depth + 1) for x in obj.values())
+    return 0
+
+
+_CACHE: OrderedDict[int, tuple[weakref.ref[Surface], Prepared, int]] = OrderedDict()
 _CACHE_LOCK = threading.Lock()
 #: (key, reference) of collected surfaces, noted by the references' callbacks and dropped by ``prepared``.
 _DEAD: list[tuple[int, weakref.ref[Surface]]] = []
@@ -462,9 +486,10 @@ def _prepare(surface: Surface) -> Prepared:
 
 def prepared(surface: Surface) -> Prepared:
     """The surface's ``Prepared`` search, built once per surface object and process: kept in a least
-    recently used table of ``PREPARED_CACHE`` entries keyed by the object's identity and checked by a weak
-    reference (an entry whose surface was collected is dropped, never reused by a new object at the same
-    address). Surfaces are frozen, so what is derived from one stays valid while it lives."""
+    recently used table of at most ``PREPARED_CACHE`` entries and ``PREPARED_CACHE_BYTES`` of arrays, keyed
+    by the object's identity and checked by a weak reference (an entry whose surface was collected is
+    dropped, never reused by a new object at the same address). Surfaces are frozen, so what is derived
+    from one stays valid while it lives."""
     key = id(surface)
     with _CACHE_LOCK:
         while _DEAD:
@@ -481,11 +506,15 @@ def prepared(surface: Surface) -> Prepared:
         ref: weakref.ref[Surface] = weakref.ref(surface, _forgetter(key))
     except TypeError:  # a surface that cannot be weakly referenced is not cached
         return out
+    size = out.nbytes()
+    if size > PREPARED_CACHE_BYTES:
+        return out
     with _CACHE_LOCK:
-        _CACHE[key] = (ref, out)
+        _CACHE[key] = (ref, out, size)
         _CACHE.move_to_end(key)
-        while len(_CACHE) > PREPARED_CACHE:
-            _CACHE.popitem(last=False)
+        held = sum(e[2] for e in _CACHE.values())
+        while len(_CACHE) > PREPARED_CACHE or held > PREPARED_CACHE_BYTES:
+            held -= _CACHE.popitem(last=False)[1][2]
     return out
 
 
