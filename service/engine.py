@@ -617,11 +617,10 @@ def ffd_mesh(
     data: bytes, fmt: str, lattice: Any, max_vertices: int, max_work: int | None = None
 ) -> Export:
     """Deform an uploaded mesh's vertices by a lattice; the answer is the mesh in the same format."""
-    import io
-
     import trimesh
 
     from surfbridge.converters.constructions.ffd import deform_points
+    from surfbridge.converters.meshing.mesh import read_mesh_arrays
 
     if fmt not in MESH_FORMATS:
         raise InvalidInput(
@@ -635,35 +634,12 @@ def ffd_mesh(
         lat = build_lattice(lattice)
     except SurfbridgeError as exc:
         raise prefixed(exc, "lattice") from None
-    try:
-        mesh = trimesh.load(io.BytesIO(data), file_type=fmt, process=False, force="mesh")
-    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds on malformed files
-        raise InvalidInput(
-            f"the upload is not a readable {fmt.upper()} mesh ({type(exc).__name__})", code="bad_file", field=("file",)
-        ) from exc
-    vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64)
-    faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64)
-    if vertices.size == 0 or faces.size == 0:
-        raise InvalidInput("the mesh has no triangles", code="bad_file", field=("file",))
+    vertices, faces = read_mesh_arrays(data, fmt)
     if vertices.shape[0] > max_vertices:
         raise InvalidInput(
             f"the mesh has {vertices.shape[0]} vertices, over the limit of {max_vertices}",
             code="too_many_points",
             field=("file",),
-        )
-    if not np.all(np.isfinite(vertices)):
-        raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
-    from surfbridge.converters.core import limits
-
-    if np.abs(vertices).max() > limits.MAX_COORDINATE:
-        raise InvalidInput(
-            f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
-            code="coordinate_too_large",
-            field=("file",),
-        )
-    if faces.min() < 0 or faces.max() >= vertices.shape[0]:
-        raise InvalidInput(
-            f"a face refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file", field=("file",)
         )
     work = int(vertices.shape[0]) * int(np.prod([d + 1 for d in lat.degrees]))
     if max_work is not None and work > max_work:

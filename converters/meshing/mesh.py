@@ -147,13 +147,16 @@ def mesh_file(tm: Trimesh, fmt: str) -> bytes:
 
 def read_mesh_arrays(data: bytes, fmt: str) -> tuple[np.ndarray, np.ndarray]:
     """The vertices ((n, 3) float64) and triangles ((m, 3) int64) of an STL, OBJ or PLY file written by any
-    system, read by trimesh without processing (nothing merged, reordered or dropped).
+    system, read by trimesh without processing (nothing merged, reordered or dropped), and checked: at least
+    one triangle, finite vertices within the coordinate limit, every index a vertex.
 
     Raises:
-        InvalidInput: ``bad_file`` naming ``file`` when trimesh cannot read the bytes as that format.
+        InvalidInput: naming ``file``: ``bad_file`` (unreadable as that format, no triangle, an index out of
+            range), ``not_finite``, ``coordinate_too_large``.
     """
     import trimesh
 
+    from ..core import limits
     from ..core.errors import InvalidInput
 
     try:
@@ -164,4 +167,18 @@ def read_mesh_arrays(data: bytes, fmt: str) -> tuple[np.ndarray, np.ndarray]:
         ) from exc
     vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64).reshape(-1, 3)
     faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    if vertices.size == 0 or faces.size == 0:
+        raise InvalidInput(f"the {fmt.upper()} file holds no triangle", code="bad_file", field=("file",))
+    if not np.all(np.isfinite(vertices)):
+        raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
+    if np.abs(vertices).max() > limits.MAX_COORDINATE:
+        raise InvalidInput(
+            f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
+            code="coordinate_too_large",
+            field=("file",),
+        )
+    if faces.min() < 0 or faces.max() >= vertices.shape[0]:
+        raise InvalidInput(
+            f"a triangle refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file", field=("file",)
+        )
     return vertices, faces

@@ -714,7 +714,6 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             ``not_finite``, ``coordinate_too_large``, ``too_many_points`` (vertices + triangles over
             ``max_points``, checked before any distance).
     """
-    from ..core import limits
     from ..meshing.mesh import READ_FORMATS, read_mesh_arrays
 
     if fmt not in READ_FORMATS:
@@ -724,8 +723,6 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             field=("format",),
         )
     vertices, faces = read_mesh_arrays(data, fmt)
-    if vertices.size == 0 or faces.size == 0:
-        raise InvalidInput(f"the {fmt.upper()} file holds no triangle", code="bad_file", field=("file",))
     if vertices.shape[0] + faces.shape[0] > max_points:
         raise InvalidInput(
             f"the mesh has {vertices.shape[0]} vertices and {faces.shape[0]} triangles: "
@@ -733,18 +730,6 @@ def read_mesh(data: bytes, fmt: str, max_points: int) -> TriangleMesh:
             f"points to compare (vertices + triangle centroids), over the limit of {max_points} (max_compare_points)",
             code="too_many_points",
             field=("file",),
-        )
-    if not np.all(np.isfinite(vertices)):
-        raise InvalidInput("the mesh has non-finite vertex coordinates", code="not_finite", field=("file",))
-    if np.abs(vertices).max() > limits.MAX_COORDINATE:
-        raise InvalidInput(
-            f"vertex coordinates must be <= {limits.MAX_COORDINATE:g} in magnitude",
-            code="coordinate_too_large",
-            field=("file",),
-        )
-    if faces.min() < 0 or faces.max() >= vertices.shape[0]:
-        raise InvalidInput(
-            f"a triangle refers to a vertex outside 0..{vertices.shape[0] - 1}", code="bad_file", field=("file",)
         )
     return TriangleMesh.of(vertices, faces)
 
