@@ -524,7 +524,10 @@ class WorkerPool:
             if w.wait_ready(step):
                 return not self._closed
             if w.failed:
-                log.error("a %s worker died while starting (exit code %s); starting another", w.lane, w.proc.exitcode)
+                if not self._closed:  # a pool closing stops its starting workers: no death to report
+                    log.error(
+                        "a %s worker died while starting (exit code %s); starting another", w.lane, w.proc.exitcode
+                    )
                 return False
             waited += step
             now = w.cpu_seconds()
