@@ -15,6 +15,8 @@ for _ in $(seq 1 120); do
   sleep 0.5
 done
 # the fuzzing phase only (the coverage phase of this schema is very large), deterministic for a seed
+# the JSON Lines bodies of /v1/batch are written by .ci/fuzz_hooks.py (schemathesis has no serializer for them)
+SCHEMATHESIS_HOOKS=fuzz_hooks PYTHONPATH="$(dirname "$0")${PYTHONPATH:+:$PYTHONPATH}" \
 timeout 600 "$bin/schemathesis" run openapi/openapi.json --url "http://127.0.0.1:$port" \
   --max-examples "$examples" --checks not_a_server_error --workers 2 --request-timeout 120 \
   --phases fuzzing --seed 20261213 --generation-deterministic
