@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import asyncio
 import importlib.util
+import logging
 
 import h11
 from uvicorn.protocols.http.h11_impl import H11Protocol
@@ -31,6 +32,43 @@ def protocol_with_header_timeout(header_timeout: float) -> type[asyncio.Protocol
     return h11_with_header_timeout(header_timeout)  # pragma: no cover - httptools is a dependency
 
 
+class _HeaderDeadline:
+    """The deadline shared by both protocols: a timer armed while the request's headers are pending
+    (``_headers_pending``, the protocol's own test) and disarmed once they are complete; when it fires with the
+    headers still pending the connection is closed. Mixed into a uvicorn protocol class (``loop``,
+    ``transport``, ``logger`` are the protocol's)."""
+
+    header_timeout: float
+    _header_timer: asyncio.TimerHandle | None = None
+    loop: asyncio.AbstractEventLoop
+    transport: asyncio.Transport
+    logger: logging.Logger
+
+    def _headers_pending(self) -> bool:
+        raise NotImplementedError
+
+    def _arm(self) -> None:
+        if self._header_timer is None:
+            self._header_timer = self.loop.call_later(self.header_timeout, self._expire)
+
+    def _disarm(self) -> None:
+        if self._header_timer is not None:
+            self._header_timer.cancel()
+            self._header_timer = None
+
+    def _expire(self) -> None:
+        self._header_timer = None
+        if self._headers_pending() and not self.transport.is_closing():
+            self.logger.info("closing a connection whose request headers took over %g s", self.header_timeout)
+            self.transport.close()
+
+    def _after_data(self) -> None:
+        if self._headers_pending():
+            self._arm()  # headers incomplete: the deadline runs from the request's first byte
+        else:
+            self._disarm()
+
+
 def httptools_with_header_timeout(header_timeout: float) -> type[asyncio.Protocol]:
     """An ``HttpToolsProtocol`` subclass that closes a connection whose headers take over ``header_timeout`` s.
 
@@ -38,24 +76,11 @@ def httptools_with_header_timeout(header_timeout: float) -> type[asyncio.Protoco
     (``on_message_begin``) until the parser has them all (``on_headers_complete``)."""
     from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
 
-    class HeaderDeadlineHttpToolsProtocol(HttpToolsProtocol):
-        _header_timer: asyncio.TimerHandle | None = None
+    class HeaderDeadlineHttpToolsProtocol(_HeaderDeadline, HttpToolsProtocol):  # type: ignore[misc]
         _in_headers = True
 
-        def _arm(self) -> None:
-            if self._header_timer is None:
-                self._header_timer = self.loop.call_later(header_timeout, self._expire)
-
-        def _disarm(self) -> None:
-            if self._header_timer is not None:
-                self._header_timer.cancel()
-                self._header_timer = None
-
-        def _expire(self) -> None:
-            self._header_timer = None
-            if self._in_headers and not self.transport.is_closing():
-                self.logger.info("closing a connection whose request headers took over %g s", header_timeout)
-                self.transport.close()
+        def _headers_pending(self) -> bool:
+            return self._in_headers
 
         def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
             super().connection_made(transport)
@@ -64,10 +89,7 @@ def httptools_with_header_timeout(header_timeout: float) -> type[asyncio.Protoco
 
         def data_received(self, data: bytes) -> None:
             super().data_received(data)
-            if self._in_headers:
-                self._arm()  # headers incomplete: the deadline runs from the request's first byte
-            else:
-                self._disarm()
+            self._after_data()
 
         def on_message_begin(self) -> None:
             super().on_message_begin()
@@ -87,29 +109,16 @@ def httptools_with_header_timeout(header_timeout: float) -> type[asyncio.Protoco
             self._disarm()
             super().connection_lost(exc)
 
+    HeaderDeadlineHttpToolsProtocol.header_timeout = header_timeout
     return HeaderDeadlineHttpToolsProtocol
 
 
 def h11_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
     """An ``H11Protocol`` subclass that closes a connection whose headers take over ``header_timeout`` s."""
 
-    class HeaderDeadlineProtocol(H11Protocol):
-        _header_timer: asyncio.TimerHandle | None = None
-
-        def _arm(self) -> None:
-            if self._header_timer is None:
-                self._header_timer = self.loop.call_later(header_timeout, self._expire)
-
-        def _disarm(self) -> None:
-            if self._header_timer is not None:
-                self._header_timer.cancel()
-                self._header_timer = None
-
-        def _expire(self) -> None:
-            self._header_timer = None
-            if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
-                self.logger.info("closing a connection whose request headers took over %g s", header_timeout)
-                self.transport.close()
+    class HeaderDeadlineProtocol(_HeaderDeadline, H11Protocol):  # type: ignore[misc]
+        def _headers_pending(self) -> bool:
+            return bool(self.conn.their_state is h11.IDLE)
 
         def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
             super().connection_made(transport)
@@ -117,10 +126,7 @@ def h11_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
 
         def data_received(self, data: bytes) -> None:
             super().data_received(data)
-            if self.conn.their_state is h11.IDLE:
-                self._arm()  # headers incomplete: the deadline runs from the request's first byte
-            else:
-                self._disarm()
+            self._after_data()
 
         def on_response_complete(self) -> None:
             super().on_response_complete()
@@ -130,4 +136,5 @@ def h11_with_header_timeout(header_timeout: float) -> type[H11Protocol]:
             self._disarm()
             super().connection_lost(exc)
 
+    HeaderDeadlineProtocol.header_timeout = header_timeout
     return HeaderDeadlineProtocol
