@@ -95,9 +95,11 @@ def evaluate(
     clamp: bool = False,
     evaluator: str = "auto",
     curvature: bool = False,
+    include_params: bool = True,
 ) -> dict[str, Any]:
     """Evaluation at params or on a grid, all points at once (``evaluator``: see ``Surface.evaluate_grid``);
-    order 3 and ``curvature`` as ``converters.ops.curvature`` computes them."""
+    order 3 and ``curvature`` as ``converters.ops.curvature`` computes them. A tensor grid's answer carries
+    ``us``/``vs`` always and its full ``params`` only with ``include_params`` (scattered points always)."""
     asked = derivatives
     derivatives = min(derivatives, 2)
     if (params is None) == (grid is None):
@@ -150,12 +152,16 @@ def evaluate(
         else:
             gu, gv = surface.grid(nu, nv)
             res = surface.evaluate(gu, gv, derivatives, normals, evaluator)
-        out = {"params": np.stack([gu, gv], axis=1), "grid": {"nu": nu, "nv": nv}}
+        out = {"grid": {"nu": nu, "nv": nv}}
         if surface.tensor_domain:
             out["us"], out["vs"] = us, vs
+        if include_params or not surface.tensor_domain or asked >= 3 or curvature:  # the analysis reads them
+            out["params"] = np.stack([gu, gv], axis=1)
     out.update(res)
     if asked >= 3 or curvature:
         _analysis_fields(surface, out, asked, curvature, evaluator)
+    if not include_params and "us" in out:
+        out.pop("params", None)
     return out
 
 

@@ -38,13 +38,14 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
     arrow = kw.get("arrow", False)
     if arrow:  # an Arrow answer's numbers cost 8 bytes each, no text (Settings)
         limits = replace(limits, max_response_values=limits.max_arrow_response_values)
-    include = kw.get("include_params")
+    asked = kw.get("include_params")
+    include = bool(asked) if asked is not None else not arrow  # the default: params in JSON, not in Arrow
     if params is not None and grid is None:  # scattered points always answer their params
         budget.check_evaluate(s, len(params), nder, normals, limits, "params", curvature, True)
-    elif grid is not None and params is None:
+    elif grid is not None and params is None:  # a grid without us/vs (triangular) always answers its params
         points = int(grid["nu"]) * int(grid["nv"])
-        answered = include if include is not None else not arrow
-        budget.check_evaluate(s, points, nder, normals, limits, "grid", curvature, bool(answered))
+        answered = include or not s.tensor_domain
+        budget.check_evaluate(s, points, nder, normals, limits, "grid", curvature, answered)
     return engine.evaluate(
         s,
         kw["settings"],
@@ -55,6 +56,7 @@ def _evaluate(kw: dict[str, Any]) -> dict[str, Any]:
         clamp=kw.get("clamp", False),
         evaluator=kw.get("evaluator", "auto"),
         curvature=kw.get("curvature", False),
+        include_params=include,
     )
 
 

@@ -67,7 +67,4 @@ def evaluate(req: EvaluateRequest, s: SettingsDep, pool: PoolDep, edge: EdgeDep)
             "include_params": req.include_params,
         },
     )
-    include = req.include_params if req.include_params is not None else not edge.arrow
-    if req.grid is not None and not include and "us" in out:
-        out.pop("params", None)
     return edge.answer(out, EVALUATE_COLUMNS)
