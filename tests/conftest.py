@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 from collections.abc import Mapping
 from typing import Any
 
@@ -17,6 +18,13 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     from surfbridge import converters
 
     converters.warm()
+
+
+def free_port() -> int:
+    """A free TCP port on the loopback (for a live ``surfbridge serve`` a test starts)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
 
 
 def spec_build(cls: type[Any], spec: Mapping[str, Any]) -> Any:

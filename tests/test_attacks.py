@@ -28,6 +28,8 @@ from surfbridge.service.pool import TEMP_PREFIX, WorkerCrashed, clean_stale_temp
 from surfbridge.service.settings import Settings
 from surfbridge.service.uploads import CrashMemory, run_upload
 
+from .conftest import free_port
+
 ROOT = Path(__file__).resolve().parents[1]
 #: the bound a concurrent /healthz must keep (the issue's 0.5 s, with room for a noisy shared machine).
 HEALTH_BOUND = 1.0
@@ -79,16 +81,10 @@ def _post_json(base: str, path: str, body: Any, timeout: float = 120) -> Answer:
         c.close()
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
 def server() -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
     """A live service: 2 general workers and a cheap one, a short header deadline and a small queue."""
-    port = _free_port()
+    port = free_port()
     env = {
         **os.environ,
         "SURFBRIDGE_WORKERS": "2",

@@ -12,7 +12,6 @@ import base64
 import json
 import os
 import re
-import socket
 import subprocess
 import sys
 import threading
@@ -31,6 +30,8 @@ from surfbridge import build
 from surfbridge.service.app import create_app
 from surfbridge.service.routes.batch import BATCH_MEDIA_TYPES, batch_ops
 from surfbridge.service.settings import Settings
+
+from .conftest import free_port
 
 NDJSON = {"content-type": "application/x-ndjson"}
 
@@ -241,16 +242,10 @@ def test_items_not_started_within_the_batch_time_are_504_in_place() -> None:
         assert results[2]["body"]["field"] == "items.2"
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @contextmanager
 def _serve(env: dict[str, str], log: Path) -> Iterator[tuple[str, subprocess.Popen[bytes]]]:
     """``surfbridge serve`` in its own process on a free port (so that no client shares its GIL)."""
-    port = _free_port()
+    port = free_port()
     with log.open("wb") as sink:
         proc = subprocess.Popen(
             [str(Path(sys.executable).parent / "surfbridge"), "serve", "--port", str(port), "--log-level", "warning"],

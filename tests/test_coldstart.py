@@ -8,7 +8,6 @@ the library's answer once the pool is up. The timings are measured by ``bench/co
 from __future__ import annotations
 
 import os
-import socket
 import subprocess
 import sys
 import threading
@@ -23,17 +22,13 @@ import pytest
 from surfbridge import build
 from surfbridge.converters.examples import example
 
+from .conftest import free_port
+
 pytestmark = pytest.mark.slow
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 def test_fresh_cache_healthz_at_once_readyz_later_early_request_served(tmp_path: Path) -> None:
-    port = _free_port()
+    port = free_port()
     base = f"http://127.0.0.1:{port}"
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
     env.update(SURFBRIDGE_CACHE_DIR=str(tmp_path / "cache"), SURFBRIDGE_WORKERS="1", SURFBRIDGE_CHEAP_WORKERS="0")

@@ -13,7 +13,6 @@ import json
 import os
 import re
 import shutil
-import socket
 import struct
 import tempfile
 import threading
@@ -34,6 +33,8 @@ from surfbridge.converters import example, occt
 from surfbridge.service.app import create_app
 from surfbridge.service.settings import Settings
 from surfbridge.service.viewer import STATIC
+
+from .conftest import free_port
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
@@ -66,17 +67,11 @@ MODEL_SAMPLES = 9
 # ---------------------------------------------------------------- a live server on a loopback port
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
 def server() -> Iterator[str]:
     import uvicorn
 
-    port = _free_port()
+    port = free_port()
     config = uvicorn.Config(create_app(Settings(workers=0)), host="127.0.0.1", port=port, log_level="warning")
     srv = uvicorn.Server(config)
     thread = threading.Thread(target=srv.run, daemon=True)
